@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled as well as CXX: ITK's HDF5 configuration checks need a C compiler.
+project(MeshSegmentation VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_TESTING "Build the CTest tests" ON)
+option(MESHSEG_BUILD_GUI "Build the Qt widgets, the module plugin and the host application" ON)
+option(MESHSEG_BUILD_PYTHON "Build the meshseg Python module" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(MESHSEG_PYTHON_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+include(GenerateExportHeader)
+
+find_package(OpenMesh REQUIRED)
+find_package(VTK 9 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  FiltersCore FiltersGeneral IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
+find_package(ITK 5 REQUIRED COMPONENTS
+  ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOGDCM ITKImageGrid ITKSmoothing)
+include(${ITK_USE_FILE})
+
+add_subdirectory(MRML)
+add_subdirectory(Logic)
+
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,226 @@
+// The `meshseg` command (SCRIPTING_API.md): batch access to the module's logic.
+// Each subcommand explains itself with --help; bad input exits with status 1 and one line on
+// stderr, a wrong command line with status 2.
+
+#include "MeshSegDemoData.h"
+#include "MeshSegErrors.h"
+#include "MeshSegFileUtilities.h"
+#include "MeshSegMeshIO.h"
+#include "MeshSegSelfIntersection.h"
+#include "MeshSegVolumeIO.h"
+
+#include <itkImage.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Subcommand
+{
+  std::string synopsis;
+  std::string help;
+  std::function<void(const std::vector<std::string>&)> run;
+};
+
+bool IsMeshFile(const std::string& path)
+{
+  const auto& extensions = meshseg::SurfaceMeshFileExtensions();
+  return std::find(extensions.begin(), extensions.end(), meshseg::FileExtension(path)) != extensions.end();
+}
+
+std::string Triple(const double* v)
+{
+  std::ostringstream out;
+  out << std::setprecision(6) << v[0] << " x " << v[1] << " x " << v[2];
+  return out.str();
+}
+
+void MeshInfo(const std::string& path, bool json)
+{
+  meshseg::MeshCheckReport report;
+  const meshseg::SurfaceMesh mesh = meshseg::ReadSurfaceMesh(path, &report);
+  const size_t selfIntersections = meshseg::CountSelfIntersections(mesh);
+  double lower[3] = { INFINITY, INFINITY, INFINITY }, upper[3] = { -INFINITY, -INFINITY, -INFINITY };
+  for (const auto vh : mesh.vertices())
+    for (int d = 0; d < 3; ++d)
+    {
+      lower[d] = std::min(lower[d], mesh.point(vh)[d]);
+      upper[d] = std::max(upper[d], mesh.point(vh)[d]);
+    }
+  if (json)
+  {
+    std::cout << "{\"type\": \"mesh\", \"vertices\": " << report.numberOfVertices << ", \"faces\": " << report.numberOfFaces
+              << ", \"edges\": " << mesh.n_edges() << ", \"closed\": " << (report.closed ? "true" : "false")
+              << ", \"manifold\": " << (report.manifold ? "true" : "false")
+              << ", \"euler_characteristic\": " << report.eulerCharacteristic
+              << ", \"boundary_edges\": " << report.numberOfBoundaryEdges
+              << ", \"self_intersections\": " << selfIntersections << ", \"bounds\": [" << lower[0] << ", " << upper[0]
+              << ", " << lower[1] << ", " << upper[1] << ", " << lower[2] << ", " << upper[2] << "]}\n";
+    return;
+  }
+  std::cout << "mesh:               " << path << "\n"
+            << "vertices:           " << report.numberOfVertices << "\n"
+            << "faces:              " << report.numberOfFaces << "\n"
+            << "edges:              " << mesh.n_edges() << "\n"
+            << "closed:             " << (report.closed ? "yes" : "no") << "\n"
+            << "manifold:           " << (report.manifold ? "yes" : "no") << "\n"
+            << "euler:              " << report.eulerCharacteristic << "\n"
+            << "self-intersections: " << selfIntersections << "\n"
+            << "bounds (mm):        [" << lower[0] << ", " << upper[0] << "] [" << lower[1] << ", " << upper[1] << "] ["
+            << lower[2] << ", " << upper[2] << "]\n";
+  for (const auto& warning : report.warnings)
+    std::cout << "warning:            " << warning << "\n";
+}
+
+void VolumeInfo(const std::string& path, bool json)
+{
+  std::vector<meshseg::LoadedVolume> volumes;
+  if (std::filesystem::is_directory(path))
+    volumes.push_back(meshseg::ReadVolume(path));
+  else
+    volumes = meshseg::ReadVolumeSeries(path);
+  const meshseg::FloatImage3* image = volumes.front().image;
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  float minimum = std::numeric_limits<float>::max(), maximum = std::numeric_limits<float>::lowest();
+  for (const auto& volume : volumes)
+  {
+    const float* voxels = volume.image->GetBufferPointer();
+    const auto [lo, hi] = std::minmax_element(voxels, voxels + volume.image->GetLargestPossibleRegion().GetNumberOfPixels());
+    minimum = std::min(minimum, *lo);
+    maximum = std::max(maximum, *hi);
+  }
+  const double dims[3] = { double(size[0]), double(size[1]), double(size[2]) };
+  const double* spacing = image->GetSpacing().GetDataPointer();
+  const double* origin = image->GetOrigin().GetDataPointer();
+  if (json)
+  {
+    std::cout << "{\"type\": \"volume\", \"volumes\": " << volumes.size() << ", \"size\": [" << size[0] << ", " << size[1]
+              << ", " << size[2] << "], \"spacing\": [" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
+              << "], \"origin\": [" << origin[0] << ", " << origin[1] << ", " << origin[2] << "], \"component_type\": \""
+              << volumes.front().componentType << "\", \"range\": [" << minimum << ", " << maximum << "]}\n";
+    return;
+  }
+  std::cout << "volume:         " << path << "\n"
+            << "volumes:        " << volumes.size() << (volumes.size() > 1 ? " (4D)" : "") << "\n"
+            << "size:           " << Triple(dims) << " voxels\n"
+            << "spacing (mm):   " << Triple(spacing) << "\n"
+            << "origin (mm):    " << Triple(origin) << "\n"
+            << "direction:      ";
+  for (unsigned r = 0; r < 3; ++r)
+    std::cout << "[" << image->GetDirection()(r, 0) << " " << image->GetDirection()(r, 1) << " " << image->GetDirection()(r, 2)
+              << "]";
+  std::cout << "\n"
+            << "component type: " << volumes.front().componentType << "\n"
+            << "range:          " << minimum << " .. " << maximum << "\n";
+}
+
+std::map<std::string, Subcommand> Subcommands()
+{
+  std::map<std::string, Subcommand> commands;
+  commands["info"] = { "info FILE [--json]",
+                       "Describe a volume (NRRD, NIfTI, MetaImage, DICOM folder; 3D or 4D): size, spacing, origin,\n"
+                       "direction, pixel type, intensity range. Or a mesh (OBJ, STL, PLY, OFF, VTK, VTP): vertices,\n"
+                       "faces, closed, manifold, Euler characteristic, self-intersections, bounds.\n"
+                       "--json prints one JSON object instead.",
+                       [](const std::vector<std::string>& args) {
+                         std::vector<std::string> files;
+                         bool json = false;
+                         for (const auto& arg : args)
+                           (arg == "--json") ? void(json = true) : files.push_back(arg);
+                         if (files.size() != 1)
+                           throw UsageError("info takes one FILE");
+                         meshseg::RequireExistingPath(files[0]);
+                         IsMeshFile(files[0]) ? MeshInfo(files[0], json) : VolumeInfo(files[0], json);
+                       } };
+  commands["demo-data"] = { "demo-data DIR",
+                            "Write the synthetic demo data into DIR: a 3D MR-like brain phantom, a 3D+T beating\n"
+                            "left ventricle (25 time points) and a 3D+M phantom (CT, MR-T2, PET), each with ground\n"
+                            "truth labelmaps and meshes and a start sphere. DIR/MANIFEST.txt lists the files.",
+                            [](const std::vector<std::string>& args) {
+                              if (args.size() != 1)
+                                throw UsageError("demo-data takes one DIR");
+                              const auto files = meshseg::WriteDemoData(args[0]);
+                              std::cout << "wrote " << files.size() << " files into " << args[0] << "\n";
+                            } };
+  commands["convert"] = { "convert IN OUT",
+                          "Convert a mesh between OBJ, STL, PLY, OFF, VTK and VTP (by the file extensions).\n"
+                          "Polygons are triangulated; the mesh is checked on reading and warnings are printed.",
+                          [](const std::vector<std::string>& args) {
+                            if (args.size() != 2)
+                              throw UsageError("convert takes IN and OUT");
+                            meshseg::MeshCheckReport report;
+                            const meshseg::SurfaceMesh mesh = meshseg::ReadSurfaceMesh(args[0], &report);
+                            for (const auto& warning : report.warnings)
+                              std::cerr << "meshseg: warning: " << warning << "\n";
+                            meshseg::WriteSurfaceMesh(mesh, args[1]);
+                            std::cout << "wrote " << args[1] << " (" << mesh.n_vertices() << " vertices, " << mesh.n_faces()
+                                      << " faces)\n";
+                          } };
+  return commands;
+}
+
+void PrintUsage(const std::map<std::string, Subcommand>& commands, std::ostream& out)
+{
+  out << "usage: meshseg SUBCOMMAND [ARGS]\n\n"
+         "Deformation-based segmentation of 3D and 4D images: batch tools.\n\nsubcommands:\n";
+  for (const auto& [name, command] : commands)
+    out << "  " << std::left << std::setw(24) << command.synopsis << "\n";
+  out << "\n'meshseg SUBCOMMAND --help' explains one.\n";
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const auto commands = Subcommands();
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h")
+  {
+    PrintUsage(commands, args.empty() ? std::cerr : std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  const auto command = commands.find(args[0]);
+  if (command == commands.end())
+  {
+    std::cerr << "meshseg: error: unknown subcommand '" << args[0] << "' (see 'meshseg --help')\n";
+    return 2;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (std::find(rest.begin(), rest.end(), "--help") != rest.end() || std::find(rest.begin(), rest.end(), "-h") != rest.end())
+  {
+    std::cout << "usage: meshseg " << command->second.synopsis << "\n\n" << command->second.help << "\n";
+    return 0;
+  }
+  try
+  {
+    command->second.run(rest);
+  }
+  catch (const UsageError& error)
+  {
+    std::cerr << "meshseg: error: " << error.what() << " (usage: meshseg " << command->second.synopsis << ")\n";
+    return 2;
+  }
+  catch (const std::exception& error)
+  {
+    std::string message = error.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::cerr << "meshseg: error: " << message << "\n";
+    return 1;
+  }
+  return 0;
+}

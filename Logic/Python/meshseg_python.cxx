@@ -1,0 +1,272 @@
+// The `meshseg` Python module (SCRIPTING_API.md): a thin layer over the scene nodes and the
+// logic. Every call checks its arguments and raises a Python exception with a clear message;
+// a failed call leaves the scene unchanged.
+
+#include "MeshSegErrors.h"
+#include "MeshSegMeshIO.h"
+#include "MeshSegSceneLoading.h"
+#include "MeshSegVolumeIO.h"
+#include "vtkMRMLMeshDisplayNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
+
+#include <itkImage.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace py = pybind11;
+
+// VTK objects are reference counted: pybind11 keeps them in vtkSmartPointer holders.
+PYBIND11_DECLARE_HOLDER_TYPE(T, vtkSmartPointer<T>, true);
+namespace pybind11::detail {
+template <typename T> struct holder_helper<vtkSmartPointer<T>>
+{
+  static T* get(const vtkSmartPointer<T>& p) { return p.Get(); }
+};
+} // namespace pybind11::detail
+
+namespace {
+
+template <typename T> using Holder = vtkSmartPointer<T>;
+using Vector3 = std::array<double, 3>;
+
+py::array_t<double> MeshVertices(const vtkMRMLMeshNode& node)
+{
+  const auto& mesh = node.GetMesh();
+  py::array_t<double> result({ static_cast<py::ssize_t>(mesh.n_vertices()), py::ssize_t(3) });
+  auto out = result.mutable_unchecked<2>();
+  for (const auto vh : mesh.vertices())
+    for (int d = 0; d < 3; ++d)
+      out(vh.idx(), d) = mesh.point(vh)[d];
+  return result;
+}
+
+py::array_t<int64_t> MeshFaces(const vtkMRMLMeshNode& node)
+{
+  const auto& mesh = node.GetMesh();
+  py::array_t<int64_t> result({ static_cast<py::ssize_t>(mesh.n_faces()), py::ssize_t(3) });
+  auto out = result.mutable_unchecked<2>();
+  for (const auto fh : mesh.faces())
+  {
+    int corner = 0;
+    for (const auto vh : mesh.fv_range(fh))
+      out(fh.idx(), corner++) = vh.idx();
+  }
+  return result;
+}
+
+void SetMeshVertices(vtkMRMLMeshNode& node, const py::array_t<double, py::array::c_style | py::array::forcecast>& array)
+{
+  auto& mesh = node.GetMutableMesh();
+  if (array.ndim() != 2 || array.shape(1) != 3 || array.shape(0) != static_cast<py::ssize_t>(mesh.n_vertices()))
+    throw std::invalid_argument("set_vertices needs an array of shape (" + std::to_string(mesh.n_vertices()) + ", 3)");
+  auto in = array.unchecked<2>();
+  for (py::ssize_t i = 0; i < in.shape(0); ++i)
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(in(i, d)))
+        throw std::invalid_argument("set_vertices: vertex " + std::to_string(i) + " has a non-finite coordinate");
+  for (const auto vh : mesh.vertices())
+    mesh.set_point(vh, meshseg::SurfaceMesh::Point(in(vh.idx(), 0), in(vh.idx(), 1), in(vh.idx(), 2)));
+  node.PointsModified();
+}
+
+py::dict CheckReportToDict(const meshseg::MeshCheckReport& report)
+{
+  py::dict d;
+  d["vertices"] = report.numberOfVertices;
+  d["faces"] = report.numberOfFaces;
+  d["closed"] = report.closed;
+  d["manifold"] = report.manifold;
+  d["euler_characteristic"] = report.eulerCharacteristic;
+  d["boundary_edges"] = report.numberOfBoundaryEdges;
+  d["zero_area_faces"] = report.numberOfZeroAreaFaces;
+  d["warnings"] = report.warnings;
+  return d;
+}
+
+py::array_t<float> VolumeArray(const vtkMRMLVolumeNode& node)
+{
+  const auto dims = node.GetDimensions();
+  py::array_t<float> result({ static_cast<py::ssize_t>(dims[2]), static_cast<py::ssize_t>(dims[1]),
+                              static_cast<py::ssize_t>(dims[0]) });
+  std::memcpy(result.mutable_data(), node.GetImage()->GetBufferPointer(), sizeof(float) * dims[0] * dims[1] * dims[2]);
+  return result;
+}
+
+py::array_t<double> DirectionArray(const vtkMRMLVolumeNode& node)
+{
+  const auto m = node.GetDirection();
+  py::array_t<double> result({ py::ssize_t(3), py::ssize_t(3) });
+  auto out = result.mutable_unchecked<2>();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      out(r, c) = m[r][c];
+  return result;
+}
+
+int NormalisedItem(const vtkMRMLVolumeSequenceNode& sequence, int item)
+{
+  const int n = sequence.GetNumberOfItems();
+  if (item < 0)
+    item += n;
+  if (item < 0 || item >= n)
+    throw py::index_error("sequence item " + std::to_string(item) + " is out of range (" + std::to_string(n) + " items)");
+  return item;
+}
+
+} // namespace
+
+PYBIND11_MODULE(meshseg, m)
+{
+  m.doc() = "MeshSegmentation: deformation-based segmentation of 3D and 4D medical images.";
+
+  static py::exception<meshseg::DataError> dataError(m, "DataError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try
+    {
+      if (p)
+        std::rethrow_exception(p);
+    }
+    catch (const meshseg::FileError& error)
+    {
+      PyErr_SetString(error.GetReason() == meshseg::FileError::Reason::NotFound ? PyExc_FileNotFoundError : PyExc_OSError,
+                      error.what());
+    }
+    catch (const meshseg::DataError& error)
+    {
+      dataError(error.what());
+    }
+  });
+
+  py::class_<vtkMRMLNode, Holder<vtkMRMLNode>>(m, "Node", "A node of the scene.")
+    .def_property_readonly("id", &vtkMRMLNode::GetID)
+    .def_property("name", &vtkMRMLNode::GetName, &vtkMRMLNode::SetName)
+    .def_property_readonly("class_name", [](vtkMRMLNode& n) { return std::string(n.GetClassName()); })
+    .def("__repr__", [](vtkMRMLNode& n) {
+      return "<meshseg." + std::string(n.GetClassName()) + " id='" + n.GetID() + "' name='" + n.GetName() + "'>";
+    });
+
+  py::class_<vtkMRMLVolumeNode, vtkMRMLNode, Holder<vtkMRMLVolumeNode>>(m, "VolumeNode",
+                                                                     "A 3D image with float voxels.")
+    .def_property_readonly("array", &VolumeArray, "Voxels as a numpy array of shape (nz, ny, nx), a copy.")
+    .def_property_readonly("shape", [](vtkMRMLVolumeNode& v) {
+      const auto d = v.GetDimensions();
+      return py::make_tuple(d[2], d[1], d[0]);
+    }, "(nz, ny, nx), the shape of `array`.")
+    .def_property_readonly("spacing", [](vtkMRMLVolumeNode& v) { return v.GetSpacing(); }, "(x, y, z) mm")
+    .def_property_readonly("origin", [](vtkMRMLVolumeNode& v) { return v.GetOrigin(); }, "(x, y, z) mm")
+    .def_property_readonly("direction", &DirectionArray, "3 x 3; column c is the direction of index axis c.")
+    .def_property_readonly("component_type", &vtkMRMLVolumeNode::GetOriginalComponentType,
+                           "Pixel type of the source file, written again on save.")
+    .def("index_to_physical", [](vtkMRMLVolumeNode& v, const Vector3& ijk) { return v.IndexToPhysical(ijk); },
+         py::arg("ijk"))
+    .def("physical_to_index", [](vtkMRMLVolumeNode& v, const Vector3& xyz) { return v.PhysicalToIndex(xyz); },
+         py::arg("xyz"))
+    .def("save", [](vtkMRMLVolumeNode& v, const std::string& path) {
+      meshseg::WriteVolume(v.GetImage(), v.GetOriginalComponentType(), path);
+    }, py::arg("path"), "Write .nrrd, .nii, .nii.gz or .mha in the original pixel type.");
+
+  py::class_<vtkMRMLMeshDisplayNode, vtkMRMLNode, Holder<vtkMRMLMeshDisplayNode>>(m, "MeshDisplayNode")
+    .def_property("color", &vtkMRMLMeshDisplayNode::GetColor, &vtkMRMLMeshDisplayNode::SetColor)
+    .def_property("opacity", &vtkMRMLMeshDisplayNode::GetOpacity, &vtkMRMLMeshDisplayNode::SetOpacity)
+    .def_property("visible_3d", &vtkMRMLMeshDisplayNode::GetVisibility3D, &vtkMRMLMeshDisplayNode::SetVisibility3D)
+    .def_property("visible_2d", &vtkMRMLMeshDisplayNode::GetVisibility2D, &vtkMRMLMeshDisplayNode::SetVisibility2D)
+    .def_property("slice_intersection_thickness", &vtkMRMLMeshDisplayNode::GetSliceIntersectionThickness,
+                  &vtkMRMLMeshDisplayNode::SetSliceIntersectionThickness);
+
+  py::class_<vtkMRMLMeshNode, vtkMRMLNode, Holder<vtkMRMLMeshNode>>(m, "MeshNode", "A triangle surface mesh (mm, LPS).")
+    .def_property_readonly("vertices", &MeshVertices, "(N, 3) float64, a copy.")
+    .def_property_readonly("faces", &MeshFaces, "(M, 3) int64 vertex indices, a copy.")
+    .def("set_vertices", &SetMeshVertices, py::arg("array"), "Replace all vertex positions; shape (N, 3), finite.")
+    .def_property_readonly("n_vertices", [](vtkMRMLMeshNode& n) { return n.GetMesh().n_vertices(); })
+    .def_property_readonly("n_faces", [](vtkMRMLMeshNode& n) { return n.GetMesh().n_faces(); })
+    .def_property_readonly("display", [](vtkMRMLMeshNode& n) { return Holder<vtkMRMLMeshDisplayNode>(n.GetDisplayNode()); })
+    .def("check", [](vtkMRMLMeshNode& n) { return CheckReportToDict(meshseg::CheckSurfaceMesh(n.GetMesh())); },
+         "dict: vertices, faces, closed, manifold, euler_characteristic, boundary_edges, zero_area_faces, warnings")
+    .def("save", [](vtkMRMLMeshNode& n, const std::string& path) { meshseg::WriteSurfaceMesh(n.GetMesh(), path); },
+         py::arg("path"), "Write OBJ, STL, PLY, OFF, VTK or VTP (by extension).");
+
+  py::class_<vtkMRMLVolumeSequenceNode, vtkMRMLNode, Holder<vtkMRMLVolumeSequenceNode>>(
+    m, "VolumeSequenceNode", "A 4D data set: volumes of one grid (time points or modalities), one mesh each.")
+    .def("__len__", &vtkMRMLVolumeSequenceNode::GetNumberOfItems)
+    .def("__getitem__", [](vtkMRMLVolumeSequenceNode& s, int item) {
+      return Holder<vtkMRMLVolumeNode>(s.GetVolume(NormalisedItem(s, item)));
+    })
+    .def_property_readonly("kind", [](vtkMRMLVolumeSequenceNode& s) {
+      return std::string(vtkMRMLVolumeSequenceNode::KindName(s.GetKind()));
+    })
+    .def_property_readonly("index_values", [](vtkMRMLVolumeSequenceNode& s) {
+      std::vector<std::string> values;
+      for (int i = 0; i < s.GetNumberOfItems(); ++i)
+        values.push_back(s.GetIndexValue(i));
+      return values;
+    })
+    .def_property("current_item", &vtkMRMLVolumeSequenceNode::GetCurrentItem,
+                  [](vtkMRMLVolumeSequenceNode& s, int item) { s.SetCurrentItem(NormalisedItem(s, item)); })
+    .def("mesh", [](vtkMRMLVolumeSequenceNode& s, int item) {
+      return Holder<vtkMRMLMeshNode>(s.GetMesh(NormalisedItem(s, item)));
+    }, py::arg("item"), "The mesh of an item, or None.");
+
+  py::class_<vtkMeshSegScene, Holder<vtkMeshSegScene>>(m, "Scene", "The scene: owns volumes, sequences and meshes.")
+    .def(py::init([] { return Holder<vtkMeshSegScene>::New(); }))
+    .def("add_volume_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
+      return Holder<vtkMRMLVolumeNode>(meshseg::AddVolumeFromFile(s, path, name));
+    }, py::arg("path"), py::arg("name") = "", "NRRD, NIfTI (.nii, .nii.gz), MetaImage or a DICOM series folder.")
+    .def("add_volume_sequence_from_files", [](vtkMeshSegScene* s, const std::vector<std::string>& paths,
+                                              const std::string& kind, const std::string& name) {
+      return Holder<vtkMRMLVolumeSequenceNode>(meshseg::AddVolumeSequenceFromFiles(s, paths, kind, name));
+    }, py::arg("paths"), py::arg("kind") = "time", py::arg("name") = "",
+       "3D files in the given order; kind 'time' or 'modality'. The volumes must share one grid.")
+    .def("add_volume_sequence_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& kind,
+                                             const std::string& name) {
+      return Holder<vtkMRMLVolumeSequenceNode>(meshseg::AddVolumeSequenceFromFile(s, path, kind, name));
+    }, py::arg("path"), py::arg("kind") = "time", py::arg("name") = "", "A 4D NRRD, NIfTI or MetaImage file.")
+    .def("add_mesh_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
+      return Holder<vtkMRMLMeshNode>(meshseg::AddMeshFromFile(s, path, nullptr, name));
+    }, py::arg("path"), py::arg("name") = "", "OBJ, STL, PLY, OFF, VTK or VTP.")
+    .def("add_icosphere", [](vtkMeshSegScene* s, const Vector3& center, double radius, int subdivisions,
+                             const std::string& name) {
+      return Holder<vtkMRMLMeshNode>(meshseg::AddIcosphere(s, center, radius, subdivisions, name));
+    }, py::arg("center") = Vector3{ 0, 0, 0 }, py::arg("radius") = 10.0, py::arg("subdivisions") = 5,
+       py::arg("name") = "Sphere", "Icosphere start mesh: 20 * 4^subdivisions triangles (5 -> 20480).")
+    .def("set_sequence_mesh", [](vtkMeshSegScene* s, vtkMRMLVolumeSequenceNode* sequence, vtkMRMLMeshNode* mesh, int item) {
+      meshseg::AssignMeshToSequence(s, sequence, mesh, item);
+    }, py::arg("sequence"), py::arg("mesh"), py::arg("item") = 0,
+       "Make mesh the item's mesh; items without a mesh get a copy (sec. 4.15.1).")
+    .def_property_readonly("nodes", [](vtkMeshSegScene* s) {
+      std::vector<Holder<vtkMRMLNode>> nodes;
+      for (vtkMRMLNode* node : s->GetNodes())
+        nodes.emplace_back(node);
+      return nodes;
+    })
+    .def("__len__", &vtkMeshSegScene::GetNumberOfNodes)
+    .def("get_node", [](vtkMeshSegScene* s, const std::string& id) { return Holder<vtkMRMLNode>(s->GetNodeByID(id)); },
+         py::arg("id"), "The node with this ID, or None.")
+    .def("nodes_by_name", [](vtkMeshSegScene* s, const std::string& name) {
+      std::vector<Holder<vtkMRMLNode>> nodes;
+      for (vtkMRMLNode* node : s->GetNodesByName(name))
+        nodes.emplace_back(node);
+      return nodes;
+    }, py::arg("name"))
+    .def("nodes_by_class", [](vtkMeshSegScene* s, const std::string& className) {
+      std::vector<Holder<vtkMRMLNode>> nodes;
+      for (vtkMRMLNode* node : s->GetNodesByClass(className))
+        nodes.emplace_back(node);
+      return nodes;
+    }, py::arg("class_name"), "e.g. 'vtkMRMLMeshNode'")
+    .def("remove_node", [](vtkMeshSegScene* s, vtkMRMLNode* node) { s->RemoveNode(node); }, py::arg("node"))
+    .def("save", &vtkMeshSegScene::Save, py::arg("path"), "Scene file (XML) with its data files beside it.")
+    .def("import_file", &vtkMeshSegScene::Import, py::arg("path"), "Add the nodes of a scene file.")
+    .def_static("load", [](const std::string& path) {
+      auto scene = Holder<vtkMeshSegScene>::New();
+      scene->Import(path);
+      return scene;
+    }, py::arg("path"), "A new scene read from a scene file.");
+}

@@ -1,0 +1,23 @@
+# MRML: the scene and its nodes, XML scene files and file IO. No Logic, no Qt.
+add_library(MeshSegMRML
+  MeshSegFileUtilities.cxx
+  MeshSegMeshBuilder.cxx
+  MeshSegMeshFormats.cxx
+  MeshSegMeshIO.cxx
+  MeshSegPolyDataConversion.cxx
+  MeshSegVTKMessageCapture.cxx
+  MeshSegVolumeIO.cxx
+  vtkMRMLMeshDisplayNode.cxx
+  vtkMRMLMeshNode.cxx
+  vtkMRMLNode.cxx
+  vtkMRMLVolumeNode.cxx
+  vtkMRMLVolumeSequenceNode.cxx
+  vtkMeshSegScene.cxx
+)
+generate_export_header(MeshSegMRML EXPORT_FILE_NAME MeshSegMRMLExport.h EXPORT_MACRO_NAME MESHSEGMRML_EXPORT)
+target_include_directories(MeshSegMRML PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${ITK_INCLUDE_DIRS})
+target_link_libraries(MeshSegMRML
+  PUBLIC OpenMeshCore VTK::CommonCore VTK::CommonDataModel
+  PRIVATE ${ITK_LIBRARIES} VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser)
+vtk_module_autoinit(TARGETS MeshSegMRML MODULES VTK::CommonCore VTK::IOXML)

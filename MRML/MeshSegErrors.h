@@ -1,0 +1,32 @@
+#pragma once
+// Error types shared by every layer. The bindings map them onto Python's exceptions:
+// FileError -> OSError (FileNotFoundError when the file is missing), DataError -> ValueError,
+// std::invalid_argument -> ValueError.
+
+#include <stdexcept>
+#include <string>
+
+namespace meshseg {
+
+/// A file that cannot be opened, read, written or renamed.
+class FileError : public std::runtime_error
+{
+public:
+  enum class Reason { NotFound, Unreadable, Unwritable };
+  FileError(Reason reason, const std::string& message)
+    : std::runtime_error(message), m_Reason(reason) {}
+  Reason GetReason() const { return m_Reason; }
+
+private:
+  Reason m_Reason;
+};
+
+/// Content that is read but is not valid: a corrupt file, a non-manifold mesh, NaN coordinates,
+/// volumes of one sequence that do not share their geometry.
+class DataError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+} // namespace meshseg

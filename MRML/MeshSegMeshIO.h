@@ -1,0 +1,27 @@
+#pragma once
+// Mesh files: OBJ (the thesis' exchange format, appendix A.3), STL, PLY, OFF, VTK legacy and
+// VTK XML polydata (.vtp). Coordinates are millimetres in LPS, as in Slicer's model files.
+// Reading triangulates polygons and checks the mesh (MeshSegMeshBuilder.h). Writing goes through a
+// temporary file that is renamed over the target.
+
+#include "MeshSegMRMLExport.h"
+#include "MeshSegMeshBuilder.h"
+#include "MeshSegSurfaceMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace meshseg {
+
+/// Extensions accepted by ReadSurfaceMesh and WriteSurfaceMesh.
+MESHSEGMRML_EXPORT const std::vector<std::string>& SurfaceMeshFileExtensions();
+
+/// Throws FileError (missing or unreadable file, unknown extension) or DataError (corrupt content,
+/// out-of-range indices, non-finite coordinates, non-manifold mesh). Warnings go into the report.
+MESHSEGMRML_EXPORT SurfaceMesh ReadSurfaceMesh(const std::string& path, MeshCheckReport* report = nullptr);
+
+/// Throws FileError (cannot write, unknown extension) or DataError (non-finite coordinates).
+/// STL stores single precision; OBJ, OFF, PLY, VTK and VTP keep doubles exactly.
+MESHSEGMRML_EXPORT void WriteSurfaceMesh(const SurfaceMesh& mesh, const std::string& path);
+
+} // namespace meshseg

@@ -1,0 +1,23 @@
+#pragma once
+// The surface mesh every layer works on (sec. 4.2, 5.3): an OpenMesh half-edge triangle mesh with
+// double-precision points in physical millimetres (ITK/LPS space of the volume), vertex and face
+// normals and status flags. The half-edge structure gives the one-ring, edge and face adjacency
+// that the thesis' data structure (Tobler and Maierhofer) gave.
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+namespace meshseg {
+
+struct SurfaceMeshTraits : public OpenMesh::DefaultTraits
+{
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  FaceAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+  HalfedgeAttributes(OpenMesh::Attributes::PrevHalfedge);
+};
+
+using SurfaceMesh = OpenMesh::TriMesh_ArrayKernelT<SurfaceMeshTraits>;
+
+} // namespace meshseg

@@ -1,0 +1,67 @@
+#include "MeshSegVTKMessageCapture.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+
+namespace {
+
+class CollectingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CollectingOutputWindow* New();
+  vtkTypeMacro(CollectingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char* text) override
+  {
+    if (this->FirstError.empty() && text)
+      this->FirstError = text;
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    if (this->FirstWarning.empty() && text)
+      this->FirstWarning = text;
+  }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayDebugText(const char*) override {}
+  std::string FirstError, FirstWarning;
+};
+vtkStandardNewMacro(CollectingOutputWindow);
+
+/// "ERROR: In file, line 12\nvtkXReader (0x...): message\n\n" -> "message"
+std::string WithoutPrefix(std::string message)
+{
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    message.pop_back();
+  const auto colon = message.find("): ");
+  if (colon != std::string::npos)
+    message = message.substr(colon + 3);
+  return message;
+}
+
+} // namespace
+
+namespace meshseg {
+
+VTKMessageCapture::VTKMessageCapture()
+  : Previous(vtkOutputWindow::GetInstance()), Collector(vtkSmartPointer<CollectingOutputWindow>::New())
+{
+  vtkOutputWindow::SetInstance(this->Collector);
+}
+
+VTKMessageCapture::~VTKMessageCapture()
+{
+  vtkOutputWindow::SetInstance(this->Previous);
+}
+
+bool VTKMessageCapture::HasError() const
+{
+  return !static_cast<CollectingOutputWindow*>(this->Collector.Get())->FirstError.empty();
+}
+
+std::string VTKMessageCapture::FirstMessage() const
+{
+  const auto* collector = static_cast<CollectingOutputWindow*>(this->Collector.Get());
+  return WithoutPrefix(collector->FirstError.empty() ? collector->FirstWarning : collector->FirstError);
+}
+
+} // namespace meshseg

@@ -1,0 +1,45 @@
+#pragma once
+// Volume files through ITK: NRRD (.nrrd, .nhdr), NIfTI (.nii, .nii.gz), MetaImage (.mha, .mhd) and
+// DICOM series (a folder, read with GDCM). 4D data: a 4D NRRD/NIfTI (fourth axis, or a
+// multi-component "list" axis), or a list of 3D files. Voxels are read as float; the file's
+// component type is reported so that saving writes it again.
+
+#include "MeshSegImageForward.h"
+#include "MeshSegMRMLExport.h"
+
+#include <string>
+#include <vector>
+
+namespace meshseg {
+
+struct LoadedVolume
+{
+  FloatImage3Pointer image;
+  std::string componentType; ///< ITK's name of the file's pixel component type, e.g. "short"
+};
+
+/// Read a 3D volume file or a DICOM series folder (its first series). Throws FileError (missing,
+/// unreadable) or DataError (corrupt, empty, 4D with more than one volume).
+MESHSEGMRML_EXPORT LoadedVolume ReadVolume(const std::string& path);
+
+/// Read every 3D volume of a 4D file, in file order. A 3D file gives one volume.
+MESHSEGMRML_EXPORT std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path);
+
+/// Write a 3D volume, converting voxels to componentType (rounded and clamped for integer types).
+/// Single-file formats only (.nrrd, .nii, .nii.gz, .mha), written through a temporary file.
+MESHSEGMRML_EXPORT void WriteVolume(const FloatImage3* image, const std::string& componentType,
+                                    const std::string& path);
+
+/// Write volumes of one geometry as a 4D file (.nrrd, .nii, .nii.gz, .mha); the fourth axis has
+/// spacing 1 and origin 0.
+MESHSEGMRML_EXPORT void WriteVolumeSeries(const std::vector<const FloatImage3*>& images,
+                                          const std::string& componentType, const std::string& path);
+
+/// Throws DataError unless the image exists, has voxels, positive finite spacing and an
+/// orthonormal direction. \p what names it in the message.
+MESHSEGMRML_EXPORT void ValidateImageGeometry(const FloatImage3* image, const std::string& what);
+
+/// Component types WriteVolume can write.
+MESHSEGMRML_EXPORT bool IsWritableComponentType(const std::string& componentType);
+
+} // namespace meshseg

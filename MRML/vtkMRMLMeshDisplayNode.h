@@ -1,0 +1,44 @@
+#pragma once
+// Display properties of a mesh node: colour, opacity, 3D and 2D (slice intersection) visibility
+// and the line thickness of the slice intersection.
+
+#include "vtkMRMLNode.h"
+
+#include <array>
+
+class MESHSEGMRML_EXPORT vtkMRMLMeshDisplayNode : public vtkMRMLNode
+{
+public:
+  static vtkMRMLMeshDisplayNode* New();
+  vtkTypeMacro(vtkMRMLMeshDisplayNode, vtkMRMLNode);
+  const char* GetNodeTagName() const override { return "MeshDisplay"; }
+  vtkMRMLNode* CreateNodeInstance() const override { return vtkMRMLMeshDisplayNode::New(); }
+
+  /// RGB, each in [0, 1]; throws std::invalid_argument otherwise.
+  void SetColor(const std::array<double, 3>& rgb);
+  const std::array<double, 3>& GetColor() const { return this->Color; }
+  /// In [0, 1].
+  void SetOpacity(double opacity);
+  double GetOpacity() const { return this->Opacity; }
+  void SetVisibility3D(bool visible);
+  bool GetVisibility3D() const { return this->Visibility3D; }
+  void SetVisibility2D(bool visible);
+  bool GetVisibility2D() const { return this->Visibility2D; }
+  /// Line width of the slice intersection in screen pixels, in (0, 20].
+  void SetSliceIntersectionThickness(double pixels);
+  double GetSliceIntersectionThickness() const { return this->SliceIntersectionThickness; }
+
+  void WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const override;
+  void ReadXML(const vtkXMLDataElement* element, const MeshSegSceneFileContext& context) override;
+
+protected:
+  vtkMRMLMeshDisplayNode() = default;
+  ~vtkMRMLMeshDisplayNode() override = default;
+
+private:
+  std::array<double, 3> Color{ { 1.0, 0.8, 0.1 } };
+  double Opacity = 1.0;
+  bool Visibility3D = true;
+  bool Visibility2D = true;
+  double SliceIntersectionThickness = 2.0;
+};

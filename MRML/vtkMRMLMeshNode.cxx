@@ -1,0 +1,102 @@
+#include "vtkMRMLMeshNode.h"
+
+#include "MeshSegErrors.h"
+#include "MeshSegMeshIO.h"
+#include "MeshSegPolyDataConversion.h"
+#include "vtkMRMLMeshDisplayNode.h"
+#include "vtkMeshSegScene.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+
+#include <filesystem>
+
+vtkStandardNewMacro(vtkMRMLMeshNode);
+
+vtkMRMLMeshNode::vtkMRMLMeshNode() = default;
+vtkMRMLMeshNode::~vtkMRMLMeshNode() = default;
+
+void vtkMRMLMeshNode::SetMesh(meshseg::SurfaceMesh mesh)
+{
+  this->Mesh = std::move(mesh);
+  this->TopologyModified();
+}
+
+void vtkMRMLMeshNode::PointsModified()
+{
+  this->Mesh.update_normals();
+  ++this->PointsVersion;
+  this->InvokeCustomModifiedEvent(MeshModifiedEvent);
+  this->Modified();
+}
+
+void vtkMRMLMeshNode::TopologyModified()
+{
+  ++this->TopologyVersion;
+  this->PointsModified();
+}
+
+vtkPolyData* vtkMRMLMeshNode::GetPolyData()
+{
+  if (!this->PolyData || this->PolyDataTopologyVersion != this->TopologyVersion)
+    this->PolyData = meshseg::SurfaceMeshToPolyData(this->Mesh);
+  else if (this->PolyDataPointsVersion != this->PointsVersion)
+    meshseg::UpdatePolyDataPoints(this->Mesh, this->PolyData);
+  this->PolyDataTopologyVersion = this->TopologyVersion;
+  this->PolyDataPointsVersion = this->PointsVersion;
+  return this->PolyData;
+}
+
+void vtkMRMLMeshNode::SetDisplayNodeID(const std::string& id)
+{
+  if (id == this->DisplayNodeID)
+    return;
+  this->DisplayNodeID = id;
+  this->Modified();
+}
+
+vtkMRMLMeshDisplayNode* vtkMRMLMeshNode::GetDisplayNode() const
+{
+  if (!this->GetScene() || this->DisplayNodeID.empty())
+    return nullptr;
+  return vtkMRMLMeshDisplayNode::SafeDownCast(this->GetScene()->GetNodeByID(this->DisplayNodeID));
+}
+
+std::vector<std::string> vtkMRMLMeshNode::GetReferencedNodeIDs() const
+{
+  if (this->DisplayNodeID.empty())
+    return {};
+  return { this->DisplayNodeID };
+}
+
+void vtkMRMLMeshNode::UpdateReferenceID(const std::string& oldID, const std::string& newID)
+{
+  if (this->DisplayNodeID == oldID)
+    this->DisplayNodeID = newID;
+}
+
+void vtkMRMLMeshNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const
+{
+  this->Superclass::WriteXML(element, context);
+  const std::string fileName = context.fileStem + "." + this->GetID() + ".vtp";
+  meshseg::WriteSurfaceMesh(this->Mesh, (std::filesystem::path(context.folder) / fileName).string());
+  element->SetAttribute("fileName", fileName.c_str());
+  if (!this->DisplayNodeID.empty())
+    element->SetAttribute("displayNodeID", this->DisplayNodeID.c_str());
+}
+
+void vtkMRMLMeshNode::ReadXML(const vtkXMLDataElement* constElement, const MeshSegSceneFileContext& context)
+{
+  auto* element = const_cast<vtkXMLDataElement*>(constElement);
+  const char* fileName = element->GetAttribute("fileName");
+  if (!fileName)
+    throw meshseg::DataError("Mesh element '" + std::string(element->GetAttribute("id") ? element->GetAttribute("id") : "") +
+                             "' has no fileName");
+  meshseg::SurfaceMesh mesh = meshseg::ReadSurfaceMesh((std::filesystem::path(context.folder) / fileName).string());
+  this->Superclass::ReadXML(element, context);
+  const char* displayNodeID = element->GetAttribute("displayNodeID");
+  this->DisplayNodeID = displayNodeID ? displayNodeID : "";
+  this->Mesh = std::move(mesh);
+  ++this->TopologyVersion;
+}

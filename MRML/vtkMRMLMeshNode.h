@@ -1,0 +1,68 @@
+#pragma once
+// A surface mesh in the scene (sec. 4.2, 5.3). Holds the OpenMesh triangle mesh and refers to its
+// display node. Whoever changes the mesh calls PointsModified() (positions only) or
+// TopologyModified() (vertices or faces added or removed); both fire MeshModifiedEvent, and the
+// rendering polydata follows: rebuilt after a topology change, points rewritten in place otherwise.
+
+#include "MeshSegSurfaceMesh.h"
+#include "vtkMRMLNode.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkMRMLMeshDisplayNode;
+class vtkPolyData;
+
+class MESHSEGMRML_EXPORT vtkMRMLMeshNode : public vtkMRMLNode
+{
+public:
+  static vtkMRMLMeshNode* New();
+  vtkTypeMacro(vtkMRMLMeshNode, vtkMRMLNode);
+  const char* GetNodeTagName() const override { return "Mesh"; }
+  vtkMRMLNode* CreateNodeInstance() const override { return vtkMRMLMeshNode::New(); }
+
+  enum : unsigned long
+  {
+    MeshModifiedEvent = vtkCommand::UserEvent + 200,
+  };
+
+  const meshseg::SurfaceMesh& GetMesh() const { return this->Mesh; }
+  /// For in-place edits; call PointsModified() or TopologyModified() afterwards.
+  meshseg::SurfaceMesh& GetMutableMesh() { return this->Mesh; }
+  /// Replace the mesh (a topology change). Normals are recomputed.
+  void SetMesh(meshseg::SurfaceMesh mesh);
+
+  /// Vertex positions changed: recompute normals, fire MeshModifiedEvent.
+  void PointsModified();
+  /// Vertices or faces changed: recompute normals, fire MeshModifiedEvent.
+  void TopologyModified();
+  /// Increases with every topology change; the points version with every change.
+  unsigned long GetTopologyVersion() const { return this->TopologyVersion; }
+  unsigned long GetPointsVersion() const { return this->PointsVersion; }
+
+  /// The mesh as polydata for rendering and VTK filters, kept up to date lazily.
+  vtkPolyData* GetPolyData();
+
+  void SetDisplayNodeID(const std::string& id);
+  const std::string& GetDisplayNodeID() const { return this->DisplayNodeID; }
+  /// The display node, looked up in the scene (nullptr when there is none).
+  vtkMRMLMeshDisplayNode* GetDisplayNode() const;
+
+  std::vector<std::string> GetReferencedNodeIDs() const override;
+  void UpdateReferenceID(const std::string& oldID, const std::string& newID) override;
+  /// Writes the mesh beside the scene file as VTK XML polydata (exact doubles, LPS).
+  void WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const override;
+  void ReadXML(const vtkXMLDataElement* element, const MeshSegSceneFileContext& context) override;
+
+protected:
+  vtkMRMLMeshNode();
+  ~vtkMRMLMeshNode() override;
+
+private:
+  meshseg::SurfaceMesh Mesh;
+  std::string DisplayNodeID;
+  unsigned long TopologyVersion = 1;
+  unsigned long PointsVersion = 1;
+  vtkSmartPointer<vtkPolyData> PolyData;
+  unsigned long PolyDataTopologyVersion = 0;
+  unsigned long PolyDataPointsVersion = 0;
+};

@@ -1,0 +1,96 @@
+#pragma once
+// Base of every scene node. A node holds state only, never runs an algorithm.
+// - Identity: a unique ID given by the scene, and a user-visible name.
+// - Events: vtkCommand::ModifiedEvent plus the custom events of subclasses; between
+//   StartModify() and EndModify() they are held back and fired once each at the end.
+// - Serialisation: WriteXML/ReadXML write and read the node's attributes; bulk data (images,
+//   meshes) is written beside the scene file by the storage functions (see vtkMeshSegScene).
+
+#include "MeshSegMRMLExport.h"
+
+#include <vtkCommand.h>
+#include <vtkObject.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+class vtkMeshSegScene;
+class vtkXMLDataElement;
+
+/// Paths and options a node needs while it is written to or read from a scene file.
+struct MeshSegSceneFileContext
+{
+  std::string folder;    ///< folder of the scene file; data file names are relative to it
+  std::string fileStem;  ///< scene file name without extension, prefixed to data file names
+};
+
+class MESHSEGMRML_EXPORT vtkMRMLNode : public vtkObject
+{
+public:
+  vtkTypeMacro(vtkMRMLNode, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Name of the XML element of this node class; also the prefix of generated IDs.
+  virtual const char* GetNodeTagName() const = 0;
+  /// A new empty node of the same class (used when a scene file is read).
+  virtual vtkMRMLNode* CreateNodeInstance() const = 0;
+
+  const std::string& GetID() const { return this->ID; }
+  const std::string& GetName() const { return this->Name; }
+  void SetName(const std::string& name);
+  vtkMeshSegScene* GetScene() const { return this->Scene; }
+
+  /// Hold back events until the matching EndModify; returns the previous state for EndModify.
+  bool StartModify();
+  /// Restore the state StartModify returned; when events are no longer held, fire each pending
+  /// event once.
+  void EndModify(bool previouslyDisabled);
+  void Modified() override;
+
+  /// Fire a custom event now, or once at EndModify when events are held back.
+  void InvokeCustomModifiedEvent(unsigned long eventId);
+
+  /// IDs of nodes this node refers to; the scene refuses to remove a referenced node.
+  virtual std::vector<std::string> GetReferencedNodeIDs() const { return {}; }
+  /// Called when the scene renames a referenced node (an ID collision on import).
+  virtual void UpdateReferenceID(const std::string& /*oldID*/, const std::string& /*newID*/) {}
+  /// Called after all nodes of a scene file exist, so that references can be resolved.
+  virtual void ResolveReferences(vtkMeshSegScene* /*scene*/) {}
+
+  /// Write attributes (and data files) of the node into an XML element.
+  virtual void WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const;
+  /// Read attributes (and data files); throws DataError or FileError, leaving the node unchanged.
+  virtual void ReadXML(const vtkXMLDataElement* element, const MeshSegSceneFileContext& context);
+
+protected:
+  vtkMRMLNode() = default;
+  ~vtkMRMLNode() override = default;
+
+private:
+  friend class vtkMeshSegScene;
+  std::string ID;
+  std::string Name;
+  vtkMeshSegScene* Scene = nullptr; // not owned: the scene owns its nodes
+  bool ModifiedEventsDisabled = false;
+  bool ModifiedEventPending = false;
+  std::set<unsigned long> PendingCustomEvents;
+
+  vtkMRMLNode(const vtkMRMLNode&) = delete;
+  void operator=(const vtkMRMLNode&) = delete;
+};
+
+/// RAII: holds back a node's events for the lifetime of the blocker.
+class vtkMRMLNodeModifyBlocker
+{
+public:
+  explicit vtkMRMLNodeModifyBlocker(vtkMRMLNode* node)
+    : Node(node), PreviouslyDisabled(node->StartModify()) {}
+  ~vtkMRMLNodeModifyBlocker() { this->Node->EndModify(this->PreviouslyDisabled); }
+  vtkMRMLNodeModifyBlocker(const vtkMRMLNodeModifyBlocker&) = delete;
+  vtkMRMLNodeModifyBlocker& operator=(const vtkMRMLNodeModifyBlocker&) = delete;
+
+private:
+  vtkMRMLNode* Node;
+  bool PreviouslyDisabled;
+};

@@ -1,0 +1,145 @@
+#include "vtkMRMLVolumeNode.h"
+
+#include "MeshSegErrors.h"
+#include "MeshSegVolumeIO.h"
+
+#include <itkImage.h>
+#include <vtkObjectFactory.h>
+#include <vtkXMLDataElement.h>
+
+#include <cmath>
+#include <filesystem>
+
+vtkStandardNewMacro(vtkMRMLVolumeNode);
+
+vtkMRMLVolumeNode::vtkMRMLVolumeNode() = default;
+vtkMRMLVolumeNode::~vtkMRMLVolumeNode() = default;
+
+void vtkMRMLVolumeNode::SetImage(ImageType* image)
+{
+  meshseg::ValidateImageGeometry(image, "volume '" + this->GetName() + "'");
+  this->Image = image;
+  this->Modified();
+}
+
+vtkMRMLVolumeNode::ImageType* vtkMRMLVolumeNode::GetImage() const { return this->Image.GetPointer(); }
+
+bool vtkMRMLVolumeNode::HasImage() const { return this->Image.IsNotNull(); }
+
+void vtkMRMLVolumeNode::SetOriginalComponentType(const std::string& itkComponentTypeName)
+{
+  if (!meshseg::IsWritableComponentType(itkComponentTypeName))
+    throw std::invalid_argument("Unknown voxel component type '" + itkComponentTypeName + "'");
+  this->OriginalComponentType = itkComponentTypeName;
+  this->Modified();
+}
+
+void vtkMRMLVolumeNode::RequireImage(const char* what) const
+{
+  if (!this->Image)
+    throw std::logic_error(std::string(what) + ": volume '" + this->GetName() + "' has no image");
+}
+
+std::array<size_t, 3> vtkMRMLVolumeNode::GetDimensions() const
+{
+  this->RequireImage("GetDimensions");
+  const auto size = this->Image->GetLargestPossibleRegion().GetSize();
+  return { size[0], size[1], size[2] };
+}
+
+vtkMRMLVolumeNode::Vector3 vtkMRMLVolumeNode::GetSpacing() const
+{
+  this->RequireImage("GetSpacing");
+  const auto s = this->Image->GetSpacing();
+  return { s[0], s[1], s[2] };
+}
+
+vtkMRMLVolumeNode::Vector3 vtkMRMLVolumeNode::GetOrigin() const
+{
+  this->RequireImage("GetOrigin");
+  const auto o = this->Image->GetOrigin();
+  return { o[0], o[1], o[2] };
+}
+
+vtkMRMLVolumeNode::Matrix3 vtkMRMLVolumeNode::GetDirection() const
+{
+  this->RequireImage("GetDirection");
+  Matrix3 m;
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c)
+      m[r][c] = this->Image->GetDirection()(r, c);
+  return m;
+}
+
+vtkMRMLVolumeNode::Vector3 vtkMRMLVolumeNode::IndexToPhysical(const Vector3& index) const
+{
+  this->RequireImage("IndexToPhysical");
+  itk::ContinuousIndex<double, 3> continuous;
+  for (unsigned d = 0; d < 3; ++d)
+    continuous[d] = index[d];
+  itk::Point<double, 3> point;
+  this->Image->TransformContinuousIndexToPhysicalPoint(continuous, point);
+  return { point[0], point[1], point[2] };
+}
+
+vtkMRMLVolumeNode::Vector3 vtkMRMLVolumeNode::PhysicalToIndex(const Vector3& physical) const
+{
+  this->RequireImage("PhysicalToIndex");
+  itk::Point<double, 3> point;
+  for (unsigned d = 0; d < 3; ++d)
+    point[d] = physical[d];
+  itk::ContinuousIndex<double, 3> continuous;
+  this->Image->TransformPhysicalPointToContinuousIndex(point, continuous);
+  return { continuous[0], continuous[1], continuous[2] };
+}
+
+bool vtkMRMLVolumeNode::HasSameGeometry(const vtkMRMLVolumeNode* other, std::string* difference) const
+{
+  this->RequireImage("HasSameGeometry");
+  other->RequireImage("HasSameGeometry");
+  auto fail = [&](const std::string& what) {
+    if (difference)
+      *difference = what;
+    return false;
+  };
+  const auto dimensions = this->GetDimensions(), otherDimensions = other->GetDimensions();
+  if (dimensions != otherDimensions)
+    return fail("sizes differ");
+  const auto spacing = this->GetSpacing(), otherSpacing = other->GetSpacing();
+  const auto origin = this->GetOrigin(), otherOrigin = other->GetOrigin();
+  const auto direction = this->GetDirection(), otherDirection = other->GetDirection();
+  const double minimumSpacing = std::min({ spacing[0], spacing[1], spacing[2] });
+  for (unsigned d = 0; d < 3; ++d)
+  {
+    if (std::abs(spacing[d] - otherSpacing[d]) > 1e-4 * spacing[d])
+      return fail("spacings differ");
+    if (std::abs(origin[d] - otherOrigin[d]) > 1e-3 * minimumSpacing)
+      return fail("origins differ");
+    for (unsigned c = 0; c < 3; ++c)
+      if (std::abs(direction[d][c] - otherDirection[d][c]) > 1e-5)
+        return fail("directions differ");
+  }
+  return true;
+}
+
+void vtkMRMLVolumeNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const
+{
+  this->RequireImage("WriteXML");
+  this->Superclass::WriteXML(element, context);
+  const std::string fileName = context.fileStem + "." + this->GetID() + ".nrrd";
+  meshseg::WriteVolume(this->Image, this->OriginalComponentType,
+                       (std::filesystem::path(context.folder) / fileName).string());
+  element->SetAttribute("fileName", fileName.c_str());
+}
+
+void vtkMRMLVolumeNode::ReadXML(const vtkXMLDataElement* constElement, const MeshSegSceneFileContext& context)
+{
+  auto* element = const_cast<vtkXMLDataElement*>(constElement);
+  const char* fileName = element->GetAttribute("fileName");
+  if (!fileName)
+    throw meshseg::DataError("Volume element has no fileName");
+  meshseg::LoadedVolume loaded = meshseg::ReadVolume((std::filesystem::path(context.folder) / fileName).string());
+  this->Superclass::ReadXML(element, context);
+  this->Image = loaded.image;
+  this->OriginalComponentType = loaded.componentType;
+}

@@ -1,0 +1,319 @@
+#include "vtkMeshSegScene.h"
+
+#include "MeshSegErrors.h"
+#include "MeshSegFileUtilities.h"
+#include "MeshSegVTKMessageCapture.h"
+#include "vtkMRMLMeshDisplayNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLUtilities.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+vtkStandardNewMacro(vtkMeshSegScene);
+
+namespace {
+
+constexpr const char* SceneTag = "MeshSegScene";
+constexpr int SceneFileVersion = 1;
+
+std::map<std::string, vtkSmartPointer<vtkMRMLNode>>& NodeClassRegistry()
+{
+  static std::map<std::string, vtkSmartPointer<vtkMRMLNode>> registry = [] {
+    std::map<std::string, vtkSmartPointer<vtkMRMLNode>> builtIn;
+    for (vtkSmartPointer<vtkMRMLNode> prototype :
+         { vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLMeshNode::New()),
+           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLMeshDisplayNode::New()),
+           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeNode::New()),
+           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeSequenceNode::New()) })
+      builtIn[prototype->GetNodeTagName()] = prototype;
+    return builtIn;
+  }();
+  return registry;
+}
+
+MeshSegSceneFileContext ContextFor(const std::string& sceneFile)
+{
+  const fs::path path(sceneFile);
+  MeshSegSceneFileContext context;
+  context.folder = path.parent_path().empty() ? "." : path.parent_path().string();
+  context.fileStem = path.stem().string();
+  return context;
+}
+
+} // namespace
+
+vtkMeshSegScene::~vtkMeshSegScene()
+{
+  for (const auto& [node, tag] : this->ObserverTags)
+  {
+    node->RemoveObserver(tag);
+    node->Scene = nullptr;
+  }
+}
+
+void vtkMeshSegScene::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Nodes: " << this->Nodes.size() << "\n";
+  for (const auto& node : this->Nodes)
+    os << indent.GetNextIndent() << node->GetID() << " (" << node->GetClassName() << ") '"
+       << node->GetName() << "'\n";
+}
+
+void vtkMeshSegScene::RegisterNodeClass(vtkMRMLNode* prototype)
+{
+  if (!prototype)
+    throw std::invalid_argument("RegisterNodeClass: null prototype");
+  NodeClassRegistry()[prototype->GetNodeTagName()] = prototype;
+}
+
+std::string vtkMeshSegScene::GenerateUniqueID(const std::string& tag)
+{
+  int& next = this->NextIDNumber[tag];
+  std::string id;
+  do
+  {
+    id = tag + std::to_string(++next);
+  } while (this->NodesByID.count(id));
+  return id;
+}
+
+vtkMRMLNode* vtkMeshSegScene::AddNode(vtkMRMLNode* node)
+{
+  if (!node)
+    throw std::invalid_argument("AddNode: the node is null");
+  if (node->Scene)
+    throw std::invalid_argument("AddNode: node '" + node->GetID() + "' is already in a scene");
+  if (node->ID.empty() || this->NodesByID.count(node->ID))
+    node->ID = this->GenerateUniqueID(node->GetNodeTagName());
+  node->Scene = this;
+  this->Nodes.emplace_back(node);
+  this->NodesByID[node->ID] = node;
+  this->ObserverTags[node] =
+    node->AddObserver(vtkCommand::ModifiedEvent, this, &vtkMeshSegScene::OnNodeModified);
+  this->InvokeEvent(NodeAddedEvent, node);
+  this->Modified();
+  return node;
+}
+
+std::vector<std::string> vtkMeshSegScene::GetReferencingNodeIDs(const std::string& id) const
+{
+  std::vector<std::string> referencing;
+  for (const auto& node : this->Nodes)
+  {
+    const auto references = node->GetReferencedNodeIDs();
+    if (std::find(references.begin(), references.end(), id) != references.end())
+      referencing.push_back(node->GetID());
+  }
+  return referencing;
+}
+
+void vtkMeshSegScene::RemoveNode(vtkMRMLNode* node)
+{
+  if (!node || node->Scene != this)
+    throw std::invalid_argument("RemoveNode: the node is not in this scene");
+  const auto referencing = this->GetReferencingNodeIDs(node->GetID());
+  if (!referencing.empty())
+    throw std::invalid_argument("RemoveNode: node '" + node->GetID() + "' is referenced by '" +
+                                referencing.front() + "'; remove that node first");
+  vtkSmartPointer<vtkMRMLNode> keepAlive = node; // until the removed event has been handled
+  node->RemoveObserver(this->ObserverTags[node]);
+  this->ObserverTags.erase(node);
+  this->NodesByID.erase(node->GetID());
+  this->Nodes.erase(std::find(this->Nodes.begin(), this->Nodes.end(), keepAlive));
+  node->Scene = nullptr;
+  this->InvokeEvent(NodeRemovedEvent, node);
+  this->Modified();
+}
+
+void vtkMeshSegScene::Clear()
+{
+  vtkMeshSegSceneBatch batch(this);
+  // Remove referencing nodes first: walk from the newest node, which can only refer to older ones
+  // or to nodes that are removed in a later round.
+  while (!this->Nodes.empty())
+  {
+    bool removedAny = false;
+    for (auto it = this->Nodes.rbegin(); it != this->Nodes.rend(); ++it)
+    {
+      if (this->GetReferencingNodeIDs((*it)->GetID()).empty())
+      {
+        this->RemoveNode(*it);
+        removedAny = true;
+        break;
+      }
+    }
+    if (!removedAny)
+      throw std::logic_error("Clear: nodes refer to each other in a cycle");
+  }
+}
+
+vtkMRMLNode* vtkMeshSegScene::GetNodeByID(const std::string& id) const
+{
+  const auto it = this->NodesByID.find(id);
+  return it == this->NodesByID.end() ? nullptr : it->second;
+}
+
+std::vector<vtkMRMLNode*> vtkMeshSegScene::GetNodesByName(const std::string& name) const
+{
+  std::vector<vtkMRMLNode*> found;
+  for (const auto& node : this->Nodes)
+    if (node->GetName() == name)
+      found.push_back(node);
+  return found;
+}
+
+std::vector<vtkMRMLNode*> vtkMeshSegScene::GetNodesByClass(const std::string& className) const
+{
+  std::vector<vtkMRMLNode*> found;
+  for (const auto& node : this->Nodes)
+    if (node->IsA(className.c_str()))
+      found.push_back(node);
+  return found;
+}
+
+std::vector<vtkMRMLNode*> vtkMeshSegScene::GetNodes() const
+{
+  std::vector<vtkMRMLNode*> nodes;
+  for (const auto& node : this->Nodes)
+    nodes.push_back(node);
+  return nodes;
+}
+
+void vtkMeshSegScene::StartBatch()
+{
+  if (this->BatchDepth++ == 0)
+    this->InvokeEvent(StartBatchProcessEvent, nullptr);
+}
+
+void vtkMeshSegScene::EndBatch()
+{
+  if (this->BatchDepth == 0)
+    throw std::logic_error("EndBatch without StartBatch");
+  if (--this->BatchDepth == 0)
+    this->InvokeEvent(EndBatchProcessEvent, nullptr);
+}
+
+void vtkMeshSegScene::OnNodeModified(vtkObject* caller, unsigned long, void*)
+{
+  this->InvokeEvent(NodeModifiedEvent, caller);
+}
+
+void vtkMeshSegScene::Save(const std::string& sceneFile) const
+{
+  for (const auto& node : this->Nodes)
+    for (const auto& reference : node->GetReferencedNodeIDs())
+      if (!this->GetNodeByID(reference))
+        throw meshseg::DataError("Cannot save the scene: node '" + node->GetID() +
+                                 "' refers to '" + reference + "', which is not in the scene");
+
+  const MeshSegSceneFileContext context = ContextFor(sceneFile);
+  vtkNew<vtkXMLDataElement> root;
+  root->SetName(SceneTag);
+  root->SetIntAttribute("version", SceneFileVersion);
+  for (const auto& node : this->Nodes)
+  {
+    vtkNew<vtkXMLDataElement> element;
+    element->SetName(node->GetNodeTagName());
+    node->WriteXML(element, context); // writes the node's data file, if it has one
+    root->AddNestedElement(element);
+  }
+  meshseg::WriteAtomically(sceneFile, [&](const std::string& temporary) {
+    if (!vtkXMLUtilities::WriteElementToFile(root, temporary.c_str(), nullptr))
+      throw meshseg::FileError(meshseg::FileError::Reason::Unwritable, "Cannot write scene file '" + sceneFile + "'");
+  });
+}
+
+void vtkMeshSegScene::Import(const std::string& sceneFile)
+{
+  meshseg::RequireExistingPath(sceneFile);
+  vtkSmartPointer<vtkXMLDataElement> root;
+  {
+    meshseg::VTKMessageCapture messages; // a parse error becomes the exception below
+    root = vtkSmartPointer<vtkXMLDataElement>::Take(vtkXMLUtilities::ReadElementFromFile(sceneFile.c_str()));
+  }
+  if (!root || !root->GetName() || std::string(root->GetName()) != SceneTag)
+    throw meshseg::DataError("'" + sceneFile + "' is not a MeshSegmentation scene file");
+  int version = 0;
+  if (!root->GetScalarAttribute("version", version) || version > SceneFileVersion)
+    throw meshseg::DataError("'" + sceneFile + "': unsupported scene file version");
+
+  // 1. Create and read every node (with its data) without touching this scene.
+  const MeshSegSceneFileContext context = ContextFor(sceneFile);
+  std::vector<vtkSmartPointer<vtkMRMLNode>> created;
+  std::map<std::string, vtkMRMLNode*> createdByID;
+  for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+  {
+    vtkXMLDataElement* element = root->GetNestedElement(i);
+    const auto prototype = NodeClassRegistry().find(element->GetName());
+    if (prototype == NodeClassRegistry().end())
+      throw meshseg::DataError("'" + sceneFile + "': unknown node type '" + element->GetName() + "'");
+    const char* id = element->GetAttribute("id");
+    if (!id || !*id || createdByID.count(id))
+      throw meshseg::DataError("'" + sceneFile + "': a " + std::string(element->GetName()) +
+                               " element has a missing or duplicate id");
+    auto node = vtkSmartPointer<vtkMRMLNode>::Take(prototype->second->CreateNodeInstance());
+    node->ReadXML(element, context);
+    node->ID = id;
+    createdByID[id] = node;
+    created.push_back(node);
+  }
+
+  // 2. Rename IDs that collide with this scene's, and make references follow.
+  std::set<std::string> taken;
+  for (const auto& [id, node] : this->NodesByID)
+    taken.insert(id);
+  for (const auto& node : created)
+    taken.insert(node->ID);
+  for (const auto& node : created)
+  {
+    if (!this->NodesByID.count(node->ID))
+      continue;
+    const std::string oldID = node->ID;
+    std::string newID;
+    int& next = this->NextIDNumber[node->GetNodeTagName()];
+    do
+    {
+      newID = node->GetNodeTagName() + std::to_string(++next);
+    } while (taken.count(newID));
+    taken.insert(newID);
+    node->ID = newID;
+    for (const auto& other : created)
+      other->UpdateReferenceID(oldID, newID);
+  }
+
+  // 3. Resolve references among the new nodes (this checks e.g. a sequence's geometry) before
+  // anything is added.
+  vtkNew<vtkMeshSegScene> staging;
+  for (const auto& node : created)
+  {
+    staging->Nodes.push_back(node);
+    staging->NodesByID[node->ID] = node;
+  }
+  for (const auto& node : created)
+    node->ResolveReferences(staging);
+  for (const auto& node : created)
+    for (const auto& reference : node->GetReferencedNodeIDs())
+      if (!staging->NodesByID.count(reference))
+        throw meshseg::DataError("'" + sceneFile + "': node '" + node->ID + "' refers to missing node '" +
+                                 reference + "'");
+  staging->Nodes.clear();
+  staging->NodesByID.clear();
+
+  // 4. Add them all.
+  vtkMeshSegSceneBatch batch(this);
+  for (const auto& node : created)
+    this->AddNode(node);
+}

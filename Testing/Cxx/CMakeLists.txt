@@ -1,0 +1,31 @@
+# C++ tests (GoogleTest), one file per class or algorithm, registered with CTest.
+set(MESHSEG_TEST_TEMPORARY_DIR ${CMAKE_BINARY_DIR}/Testing/Temporary)
+file(MAKE_DIRECTORY ${MESHSEG_TEST_TEMPORARY_DIR})
+
+function(meshseg_add_test_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MESHSEG_TEST_TEMPORARY_DIR="${MESHSEG_TEST_TEMPORARY_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# MRML is tested without Logic.
+meshseg_add_test_executable(MeshSegMRMLTests
+  SOURCES
+    MeshSegMeshIOTest.cxx
+    MeshSegVolumeIOTest.cxx
+    vtkMRMLMeshNodeTest.cxx
+    vtkMRMLVolumeNodeTest.cxx
+    vtkMRMLVolumeSequenceNodeTest.cxx
+    vtkMeshSegSceneTest.cxx
+  LIBRARIES MeshSegMRML ${ITK_LIBRARIES} VTK::CommonCore VTK::CommonDataModel)
+
+meshseg_add_test_executable(MeshSegLogicTests
+  SOURCES
+    MeshSegIcosphereTest.cxx
+    MeshSegPhantomsTest.cxx
+    MeshSegSceneLoadingTest.cxx
+    MeshSegSelfIntersectionTest.cxx
+  LIBRARIES MeshSegLogic ${ITK_LIBRARIES})

@@ -1,0 +1,13 @@
+# Python tests of the bindings and of the `meshseg` command (pytest), registered in CTest.
+set(MESHSEG_PYTEST_ENVIRONMENT
+  "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY}"
+  "MESHSEG_DEMO_DATA=${MESHSEG_TEST_DATA_DIR}"
+  "MESHSEG_CLI=$<TARGET_FILE:meshseg>"
+  "PYTHONDONTWRITEBYTECODE=1")
+foreach(test_file test_bindings test_cli)
+  add_test(NAME python_${test_file}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py)
+  set_tests_properties(python_${test_file} PROPERTIES
+    ENVIRONMENT "${MESHSEG_PYTEST_ENVIRONMENT}"
+    FIXTURES_REQUIRED demo_data)
+endforeach()

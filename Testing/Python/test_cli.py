@@ -1,0 +1,88 @@
+"""The meshseg command: info, demo-data, convert, --help, and one clear error line on bad input."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+CLI = os.environ["MESHSEG_CLI"]
+
+
+def run(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120)
+
+
+def test_help_for_every_subcommand():
+    top = run("--help")
+    assert top.returncode == 0
+    for sub in ("info", "demo-data", "convert"):
+        assert sub in top.stdout
+        r = run(sub, "--help")
+        assert r.returncode == 0 and r.stdout.startswith("usage: meshseg " + sub)
+    assert run().returncode == 2
+    assert run("frobnicate").returncode == 2
+
+
+def test_info_volume_and_mesh(demo):
+    r = run("info", str(demo / "lv_cine.nrrd"), "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert info["volumes"] == 25 and info["size"] == [96, 96, 10]
+    assert info["spacing"] == pytest.approx([1.5, 1.5, 11.0])
+    r = run("info", str(demo / "mr_brain_structure_a.vtk"), "--json")
+    info = json.loads(r.stdout)
+    assert info["vertices"] == 10242 and info["faces"] == 20480
+    assert info["closed"] and info["manifold"] and info["self_intersections"] == 0
+    text = run("info", str(demo / "mr_brain.nrrd")).stdout
+    assert "128 x 128 x 48" in text and "short" in text
+
+
+def test_info_counts_self_intersections(tmp_path):
+    # Two interpenetrating tetrahedra in one file.
+    tet = "v 0 0 0\nv 4 0 0\nv 0 4 0\nv 0 0 4\nv 1 1 1\nv 5 1 1\nv 1 5 1\nv 1 1 5\n"
+    faces = "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\nf 5 7 6\nf 5 6 8\nf 6 7 8\nf 5 8 7\n"
+    (tmp_path / "two.obj").write_text(tet + faces)
+    info = json.loads(run("info", str(tmp_path / "two.obj"), "--json").stdout)
+    assert info["self_intersections"] > 0
+
+
+def test_convert_between_formats(tmp_path, demo):
+    out = tmp_path / "sphere.stl"
+    r = run("convert", str(demo / "mr_brain_start_sphere.obj"), str(out))
+    assert r.returncode == 0, r.stderr
+    info = json.loads(run("info", str(out), "--json").stdout)
+    assert info["vertices"] == 10242 and info["closed"]
+
+
+def test_demo_data_is_deterministic(tmp_path, demo):
+    r = run("demo-data", str(tmp_path / "again"))
+    assert r.returncode == 0, r.stderr
+    names = sorted(p.name for p in demo.iterdir())
+    assert names == sorted(p.name for p in (tmp_path / "again").iterdir())
+    for name in names:
+        assert (demo / name).read_bytes() == (tmp_path / "again" / name).read_bytes(), name
+
+
+@pytest.mark.parametrize("args", [
+    ("info", "/nonexistent.nrrd"),
+    ("convert", "/nonexistent.obj", "/tmp/x.obj"),
+    ("info", "GARBAGE"),
+])
+def test_bad_input_gives_one_error_line(tmp_path, args):
+    args = [a.replace("GARBAGE", str(tmp_path / "g.obj")) for a in args]
+    (tmp_path / "g.obj").write_text("v 0 0 0\nf 1 2 3\n")
+    r = run(*args)
+    assert r.returncode == 1
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("meshseg: error: ")
+
+
+def test_readme_example_script(tmp_path, demo):
+    script = pathlib.Path(__file__).parents[2] / "docs" / "examples" / "demo_scene.py"
+    r = subprocess.run([sys.executable, str(script), str(demo), str(tmp_path)], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "25 time points" in r.stdout
+    assert (tmp_path / "lv_cine.mseg").is_file()
