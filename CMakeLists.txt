@@ -24,6 +24,7 @@ set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 include(GenerateExportHeader)
 
 find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
   FiltersCore FiltersGeneral IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)

@@ -1,17 +1,25 @@
 # Logic: the thesis' algorithms as free functions over meshes and images, and the functions that
 # apply them to scene nodes. No Qt.
 add_library(MeshSegLogic
+  MeshSegAttenuation.cxx
+  MeshSegDeformation.cxx
+  MeshSegDeformationArea.cxx
   MeshSegDemoData.cxx
   MeshSegIcosphere.cxx
+  MeshSegOperation.cxx
   MeshSegPhantoms.cxx
   MeshSegSceneLoading.cxx
   MeshSegSelfIntersection.cxx
+  MeshSegSliceCut.cxx
+  MeshSegTransforms.cxx
+  MeshSegUndoHistory.cxx
+  vtkSlicerMeshSegmentationLogic.cxx
 )
 generate_export_header(MeshSegLogic EXPORT_FILE_NAME MeshSegLogicExport.h EXPORT_MACRO_NAME MESHSEGLOGIC_EXPORT)
 target_include_directories(MeshSegLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(MeshSegLogic
   PUBLIC MeshSegMRML
-  PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral)
+  PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral nlohmann_json::nlohmann_json)
 
 add_subdirectory(CLI)
 if(MESHSEG_BUILD_PYTHON)

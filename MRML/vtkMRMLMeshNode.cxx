@@ -10,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLDataElement.h>
 
+#include <algorithm>
 #include <filesystem>
 
 vtkStandardNewMacro(vtkMRMLMeshNode);
@@ -26,6 +27,43 @@ void vtkMRMLMeshNode::SetMesh(meshseg::SurfaceMesh mesh)
 void vtkMRMLMeshNode::PointsModified()
 {
   this->Mesh.update_normals();
+  ++this->PointsVersion;
+  this->InvokeCustomModifiedEvent(MeshModifiedEvent);
+  this->Modified();
+}
+
+void vtkMRMLMeshNode::PointsModified(const std::vector<int>& movedVertices)
+{
+  // Each face and vertex is updated once: stamps mark what this call has seen already.
+  if (this->FaceStamp.size() != this->Mesh.n_faces() || this->VertexStamp.size() != this->Mesh.n_vertices())
+  {
+    this->FaceStamp.assign(this->Mesh.n_faces(), 0);
+    this->VertexStamp.assign(this->Mesh.n_vertices(), 0);
+    this->Stamp = 0;
+  }
+  if (++this->Stamp == 0)
+  {
+    std::fill(this->FaceStamp.begin(), this->FaceStamp.end(), 0);
+    std::fill(this->VertexStamp.begin(), this->VertexStamp.end(), 0);
+    this->Stamp = 1;
+  }
+  std::vector<meshseg::SurfaceMesh::VertexHandle> around;
+  for (int v : movedVertices)
+    for (const auto fh : this->Mesh.vf_range(meshseg::SurfaceMesh::VertexHandle(v)))
+    {
+      if (this->FaceStamp[fh.idx()] == this->Stamp)
+        continue;
+      this->FaceStamp[fh.idx()] = this->Stamp;
+      this->Mesh.set_normal(fh, this->Mesh.calc_face_normal(fh));
+      for (const auto vh : this->Mesh.fv_range(fh))
+        if (this->VertexStamp[vh.idx()] != this->Stamp)
+        {
+          this->VertexStamp[vh.idx()] = this->Stamp;
+          around.push_back(vh);
+        }
+    }
+  for (const auto vh : around)
+    this->Mesh.set_normal(vh, this->Mesh.calc_vertex_normal(vh));
   ++this->PointsVersion;
   this->InvokeCustomModifiedEvent(MeshModifiedEvent);
   this->Modified();

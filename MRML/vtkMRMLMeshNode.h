@@ -9,6 +9,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 class vtkMRMLMeshDisplayNode;
 class vtkPolyData;
 
@@ -33,6 +35,9 @@ public:
 
   /// Vertex positions changed: recompute normals, fire MeshModifiedEvent.
   void PointsModified();
+  /// Only these vertices moved: recompute the normals around them (the cost of a mouse move is
+  /// then proportional to the moved region, not to the mesh), fire MeshModifiedEvent.
+  void PointsModified(const std::vector<int>& movedVertices);
   /// Vertices or faces changed: recompute normals, fire MeshModifiedEvent.
   void TopologyModified();
   /// Increases with every topology change; the points version with every change.
@@ -65,4 +70,7 @@ private:
   vtkSmartPointer<vtkPolyData> PolyData;
   unsigned long PolyDataTopologyVersion = 0;
   unsigned long PolyDataPointsVersion = 0;
+  // Scratch of PointsModified(movedVertices): which faces and vertices a call has updated.
+  std::vector<unsigned> FaceStamp, VertexStamp;
+  unsigned Stamp = 0;
 };

@@ -6,6 +6,7 @@
 #include "MeshSegMeshIO.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegVolumeIO.h"
+#include "vtkSlicerMeshSegmentationLogic.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLNode.h"
@@ -20,6 +21,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace py = pybind11;
 
@@ -121,6 +123,33 @@ int NormalisedItem(const vtkMRMLVolumeSequenceNode& sequence, int item)
   return item;
 }
 
+meshseg::Vec3 ToVec3(const Vector3& v) { return meshseg::Vec3(v[0], v[1], v[2]); }
+Vector3 FromVec3(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
+
+meshseg::DeformationSettings Settings(double kernelSize, const std::string& method, const std::string& attenuation)
+{
+  meshseg::DeformationSettings settings;
+  settings.kernelSize = kernelSize;
+  settings.method = meshseg::DeformationMethodFromName(method);
+  settings.attenuation = meshseg::AttenuationFromName(attenuation);
+  return settings;
+}
+
+/// Sticky Edges and automatic smoothing come with edge detection and mesh optimisation; until
+/// then asking for them is an error rather than a silent no-op.
+void RefuseUnbuilt(const py::object& stickyEdges, const py::object& autoSmooth)
+{
+  if (!stickyEdges.is_none() && stickyEdges.cast<bool>())
+    throw py::value_error("sticky_edges: Sticky Edges needs edge detection, which this version does not have yet");
+  if (!autoSmooth.is_none() && autoSmooth.cast<bool>())
+    throw py::value_error("auto_smooth: automatic smoothing is not in this version yet");
+}
+
+py::dict RecordToDict(const meshseg::OperationRecord& record)
+{
+  return py::module_::import("json").attr("loads")(meshseg::OperationToJson(record));
+}
+
 } // namespace
 
 PYBIND11_MODULE(meshseg, m)
@@ -142,6 +171,10 @@ PYBIND11_MODULE(meshseg, m)
     catch (const meshseg::DataError& error)
     {
       dataError(error.what());
+    }
+    catch (const std::out_of_range& error)
+    {
+      PyErr_SetString(PyExc_ValueError, error.what()); // a slice index or item out of range is a bad value
     }
   });
 
@@ -269,4 +302,91 @@ PYBIND11_MODULE(meshseg, m)
       scene->Import(path);
       return scene;
     }, py::arg("path"), "A new scene read from a scene file.");
+
+  using Logic = vtkSlicerMeshSegmentationLogic;
+  py::class_<Logic, Holder<Logic>>(m, "Logic", "Applies the thesis' operations to a scene; owns undo and redo.")
+    .def(py::init([](vtkMeshSegScene* scene) {
+      auto logic = Holder<Logic>::New();
+      logic->SetScene(scene);
+      return logic;
+    }), py::arg("scene"))
+    .def("set_active", [](Logic& l, vtkMRMLMeshNode* mesh, py::object volume, int item) {
+      if (py::isinstance<vtkMRMLVolumeSequenceNode>(volume))
+        l.SetActive(mesh, volume.cast<vtkMRMLVolumeSequenceNode*>(), item);
+      else
+        l.SetActive(mesh, volume.cast<vtkMRMLVolumeNode*>());
+    }, py::arg("mesh"), py::arg("volume"), py::arg("item") = 0,
+       "Edit mesh on a volume, or on item `item` of a sequence (items without a mesh get a copy).")
+    .def_property_readonly("active_mesh", [](Logic& l) { return Holder<vtkMRMLMeshNode>(l.GetActiveMesh()); })
+    .def_property_readonly("active_volume", [](Logic& l) { return Holder<vtkMRMLVolumeNode>(l.GetActiveVolume()); })
+    .def("slice_cut", [](Logic& l, int axis, int index) {
+      const meshseg::SliceCut cut = l.CutSlice(axis, index);
+      py::list polylines;
+      for (size_t i = 0; i < cut.polylines.size(); ++i)
+      {
+        const auto positions = cut.PolylinePositions(static_cast<int>(i));
+        py::array_t<double> array({ static_cast<py::ssize_t>(positions.size()), py::ssize_t(3) });
+        auto out = array.mutable_unchecked<2>();
+        for (size_t p = 0; p < positions.size(); ++p)
+          for (int d = 0; d < 3; ++d)
+            out(p, d) = positions[p][d];
+        polylines.append(array);
+      }
+      return polylines;
+    }, py::arg("axis"), py::arg("index"), "Ordered polylines of the cut, (K, 3) arrays; closed ones repeat no point.")
+    .def("deform", [](Logic& l, int axis, int index, const Vector3& press, const Vector3& release, double kernelSize,
+                      const std::string& method, const std::string& attenuation, py::object stickyEdges, py::object autoSmooth) {
+      RefuseUnbuilt(stickyEdges, autoSmooth);
+      const auto result = l.Deform(axis, index, ToVec3(press), ToVec3(release), Settings(kernelSize, method, attenuation));
+      py::dict d;
+      d["moved"] = result.moved;
+      d["label"] = result.label;
+      d["centre"] = FromVec3(result.centre);
+      return d;
+    }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("release"), py::arg("kernel_size"),
+       py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = py::none(),
+       py::arg("auto_smooth") = py::none(),
+       "One deformation: the cut point nearest to press is the centre, dropped at release (sec. 4.7, 5.4.3).")
+    .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, double kernelSize, const std::string& method,
+                          const std::string& attenuation) {
+      l.BeginDrag(axis, index, ToVec3(press), Settings(kernelSize, method, attenuation));
+    }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("kernel_size"), py::arg("method") = "simple",
+       py::arg("attenuation") = "gauss")
+    .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); }, py::arg("release"))
+    .def("end_drag", &Logic::EndDrag)
+    .def("cancel_drag", &Logic::CancelDrag)
+    .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
+    .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {
+      return l.Rotate(ToVec3(axis), angle, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);
+    }, py::arg("axis_vector"), py::arg("angle_degrees"), py::arg("center") = py::none())
+    .def("scale", [](Logic& l, double factor, std::optional<Vector3> center) {
+      return l.Scale(factor, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);
+    }, py::arg("factor"), py::arg("center") = py::none())
+    .def("transform_from_mouse", [](Logic& l, const std::string& mode, const Vector3& press, const Vector3& current,
+                                    const Vector3& viewNormal) {
+      return l.TransformFromMouse(mode, ToVec3(press), ToVec3(current), ToVec3(viewNormal));
+    }, py::arg("mode"), py::arg("press"), py::arg("current"), py::arg("view_normal") = Vector3{ 0, 0, 1 },
+       "mode 'translate', 'rotate' or 'scale', values from the mouse as sec. 5.4.2 defines them.")
+    .def("undo", [](Logic& l) {
+      if (!l.CanUndo())
+        throw py::value_error("Nothing to undo");
+      l.Undo();
+    })
+    .def("redo", [](Logic& l) {
+      if (!l.CanRedo())
+        throw py::value_error("Nothing to redo");
+      l.Redo();
+    })
+    .def("can_undo", &Logic::CanUndo)
+    .def("can_redo", &Logic::CanRedo)
+    .def("history", &Logic::GetHistoryLabels, "Labels of the undoable steps, oldest first.")
+    .def("set_history_memory_limit", [](Logic& l, size_t bytes) { l.GetUndoHistory().SetMemoryLimit(bytes); },
+         py::arg("bytes"))
+    .def("start_recording", &Logic::StartRecording)
+    .def("stop_recording", [](Logic& l) {
+      py::list records;
+      for (const auto& record : l.StopRecording())
+        records.append(RecordToDict(record));
+      return records;
+    }, "The operations since start_recording, as JSON-serialisable dicts.");
 }

@@ -24,8 +24,11 @@ meshseg_add_test_executable(MeshSegMRMLTests
 
 meshseg_add_test_executable(MeshSegLogicTests
   SOURCES
+    MeshSegDeformationTest.cxx
     MeshSegIcosphereTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegSceneLoadingTest.cxx
     MeshSegSelfIntersectionTest.cxx
+    MeshSegSliceCutTest.cxx
+    vtkSlicerMeshSegmentationLogicTest.cxx
   LIBRARIES MeshSegLogic ${ITK_LIBRARIES})

@@ -1,0 +1,37 @@
+#pragma once
+// The deformation area (sec. 4.7, 4.15.1): the vertices whose shortest edge-path distance from
+// the deformation centre is below the kernel size k (Dijkstra over the mesh edges, stopped at k).
+//
+// The centre lies on a mesh edge (it is a point of the 2D cut); both ends of that edge start at
+// distance 0, so that the whole centre edge moves with the full deformation vector and the centre
+// itself moves exactly by it. The finder keeps its scratch arrays between calls, so that a call
+// costs time in proportion to the area, not to the mesh.
+
+#include "MeshSegLogicExport.h"
+#include "MeshSegSurfaceMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace meshseg {
+
+struct AreaVertex
+{
+  int vertex;
+  double distance; ///< shortest edge-path distance from the centre edge, mm
+};
+
+class MESHSEGLOGIC_EXPORT DeformationAreaFinder
+{
+public:
+  /// Vertices within distance < k of the edge \p centreEdge, nearest first.
+  /// Throws std::invalid_argument for k <= 0 or an edge index out of range.
+  std::vector<AreaVertex> Find(const SurfaceMesh& mesh, int centreEdge, double kernelSize);
+
+private:
+  std::vector<double> Distance;
+  std::vector<uint32_t> Stamp;
+  uint32_t Current = 0;
+};
+
+} // namespace meshseg

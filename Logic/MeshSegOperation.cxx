@@ -1,0 +1,98 @@
+#include "MeshSegOperation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace meshseg {
+
+namespace {
+
+using Json = nlohmann::json;
+
+void PutPoint(Json& json, const char* key, const std::optional<OperationRecord::Point>& point)
+{
+  if (point)
+    json[key] = *point;
+}
+
+void GetPoint(const Json& json, const char* key, std::optional<OperationRecord::Point>& point)
+{
+  if (json.contains(key))
+    point = json.at(key).get<OperationRecord::Point>();
+}
+
+} // namespace
+
+std::string OperationToJson(const OperationRecord& r)
+{
+  Json json;
+  json["type"] = r.type;
+  json["label"] = r.label;
+  json["mesh"] = r.meshID;
+  if (r.sliceAxis >= 0)
+  {
+    json["slice_axis"] = r.sliceAxis;
+    json["slice_index"] = r.sliceIndex;
+  }
+  PutPoint(json, "press", r.press);
+  PutPoint(json, "release", r.release);
+  if (r.type == "deform")
+  {
+    json["method"] = r.method;
+    json["attenuation"] = r.attenuation;
+    json["kernel_size"] = r.kernelSize;
+    PutPoint(json, "gradient_direction", r.gradientDirection);
+  }
+  PutPoint(json, "vector", r.vector);
+  PutPoint(json, "axis", r.axis);
+  if (r.type == "rotate")
+    json["angle_degrees"] = r.angleDegrees;
+  if (r.type == "scale")
+    json["factor"] = r.factor;
+  PutPoint(json, "center", r.center);
+  return json.dump();
+}
+
+OperationRecord OperationFromJson(const std::string& text)
+{
+  try
+  {
+    const Json json = Json::parse(text);
+    OperationRecord r;
+    r.type = json.at("type").get<std::string>();
+    if (r.type != "deform" && r.type != "translate" && r.type != "rotate" && r.type != "scale")
+      throw std::invalid_argument("unknown operation type '" + r.type + "'");
+    r.label = json.value("label", "");
+    r.meshID = json.value("mesh", "");
+    r.sliceAxis = json.value("slice_axis", -1);
+    r.sliceIndex = json.value("slice_index", -1);
+    GetPoint(json, "press", r.press);
+    GetPoint(json, "release", r.release);
+    r.method = json.value("method", "");
+    r.attenuation = json.value("attenuation", "");
+    r.kernelSize = json.value("kernel_size", 0.0);
+    GetPoint(json, "gradient_direction", r.gradientDirection);
+    GetPoint(json, "vector", r.vector);
+    GetPoint(json, "axis", r.axis);
+    r.angleDegrees = json.value("angle_degrees", 0.0);
+    r.factor = json.value("factor", 1.0);
+    GetPoint(json, "center", r.center);
+    return r;
+  }
+  catch (const Json::exception& error)
+  {
+    throw std::invalid_argument(std::string("Not a recorded operation: ") + error.what());
+  }
+}
+
+std::string SliceOrientationName(const std::array<double, 3>& n)
+{
+  const double x = std::abs(n[0]), y = std::abs(n[1]), z = std::abs(n[2]);
+  if (z >= x && z >= y)
+    return "axial";
+  return y >= x ? "coronal" : "sagittal";
+}
+
+} // namespace meshseg

@@ -1,0 +1,35 @@
+#pragma once
+// Transformations of the whole mesh (sec. 4.7, figure 4.6) and their values from a mouse drag
+// (sec. 5.4.2). The mesh centre is the centre of its bounding box, as for the edge-detection box
+// (sec. 4.3) and the edge recompute criteria (sec. 4.15.1).
+
+#include "MeshSegLogicExport.h"
+#include "MeshSegSurfaceMesh.h"
+
+namespace meshseg {
+
+using Vec3 = OpenMesh::Vec3d;
+
+MESHSEGLOGIC_EXPORT Vec3 MeshCentre(const SurfaceMesh& mesh);
+/// Maximal extent per axis (max - min of the vertex coordinates).
+MESHSEGLOGIC_EXPORT Vec3 MeshExtent(const SurfaceMesh& mesh);
+
+/// Every vertex moved by t (figure 4.6 a). Throws std::invalid_argument for non-finite values.
+MESHSEGLOGIC_EXPORT void TranslateMesh(SurfaceMesh& mesh, const Vec3& translation);
+/// Rotation by angle (degrees, right-handed) about an axis through centre (figure 4.6 c-e).
+/// Throws std::invalid_argument for a zero axis or non-finite values.
+MESHSEGLOGIC_EXPORT void RotateMesh(SurfaceMesh& mesh, const Vec3& axis, double angleDegrees, const Vec3& centre);
+/// Uniform scaling about centre (figure 4.6 b). Throws std::invalid_argument unless factor > 0.
+MESHSEGLOGIC_EXPORT void ScaleMesh(SurfaceMesh& mesh, double factor, const Vec3& centre);
+
+/// Sec. 5.4.2 translation: current - press.
+MESHSEGLOGIC_EXPORT Vec3 TranslationFromMouse(const Vec3& press, const Vec3& current);
+/// Sec. 5.4.2 rotation: the angle (degrees) between centre->press and centre->current, about
+/// their common normal (returned in axis; the slice normal when the two are parallel).
+MESHSEGLOGIC_EXPORT double RotationFromMouse(const Vec3& centre, const Vec3& press, const Vec3& current,
+                                             const Vec3& viewNormal, Vec3& axis);
+/// Sec. 5.4.2 scaling: 1 + (the largest coordinate difference of current - press, with its sign)
+/// / (the mesh's extent along that coordinate). Throws std::invalid_argument when that is <= 0.
+MESHSEGLOGIC_EXPORT double ScaleFactorFromMouse(const Vec3& extent, const Vec3& press, const Vec3& current);
+
+} // namespace meshseg

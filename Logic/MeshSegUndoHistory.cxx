@@ -1,0 +1,80 @@
+#include "MeshSegUndoHistory.h"
+
+#include <stdexcept>
+
+namespace meshseg {
+
+namespace {
+size_t MeshBytes(const std::shared_ptr<const SurfaceMesh>& mesh)
+{
+  // Points and normals, half-edges, faces: a close estimate of OpenMesh's arrays.
+  return mesh ? mesh->n_vertices() * 64 + mesh->n_halfedges() * 16 + mesh->n_faces() * 40 : 0;
+}
+} // namespace
+
+size_t UndoStep::Bytes() const
+{
+  return sizeof(UndoStep) + this->vertices.size() * sizeof(int) +
+    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + MeshBytes(this->meshBefore) +
+    MeshBytes(this->meshAfter);
+}
+
+void UndoHistory::Push(UndoStep step)
+{
+  for (const UndoStep& undone : this->Undone)
+    this->MemoryUsed -= undone.Bytes();
+  this->Undone.clear();
+  this->MemoryUsed += step.Bytes();
+  this->Done.push_back(std::move(step));
+  this->Trim();
+}
+
+const UndoStep& UndoHistory::Undo()
+{
+  if (this->Done.empty())
+    throw std::logic_error("Nothing to undo");
+  this->Undone.push_back(std::move(this->Done.back()));
+  this->Done.pop_back();
+  return this->Undone.back();
+}
+
+const UndoStep& UndoHistory::Redo()
+{
+  if (this->Undone.empty())
+    throw std::logic_error("Nothing to redo");
+  this->Done.push_back(std::move(this->Undone.back()));
+  this->Undone.pop_back();
+  return this->Done.back();
+}
+
+std::vector<std::string> UndoHistory::Labels() const
+{
+  std::vector<std::string> labels;
+  for (const UndoStep& step : this->Done)
+    labels.push_back(step.record.label);
+  return labels;
+}
+
+void UndoHistory::Clear()
+{
+  this->Done.clear();
+  this->Undone.clear();
+  this->MemoryUsed = 0;
+}
+
+void UndoHistory::SetMemoryLimit(size_t bytes)
+{
+  this->MemoryLimit = bytes;
+  this->Trim();
+}
+
+void UndoHistory::Trim()
+{
+  while (this->MemoryUsed > this->MemoryLimit && this->Done.size() > 1)
+  {
+    this->MemoryUsed -= this->Done.front().Bytes();
+    this->Done.pop_front();
+  }
+}
+
+} // namespace meshseg

@@ -1,0 +1,56 @@
+#pragma once
+// Undo and redo (every mutating operation is one labelled step). A step keeps what it changed:
+// the moved vertices with their positions before and after (bit-exact restore), or, for an
+// operation that changes the topology, the whole mesh before and after. The history drops its
+// oldest steps when it holds more than its memory limit.
+
+#include "MeshSegLogicExport.h"
+#include "MeshSegOperation.h"
+#include "MeshSegSurfaceMesh.h"
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace meshseg {
+
+struct UndoStep
+{
+  OperationRecord record; ///< its label names the step
+  std::string meshID;
+  std::vector<int> vertices;                        ///< moved vertices
+  std::vector<OpenMesh::Vec3d> before, after;       ///< their positions
+  std::shared_ptr<const SurfaceMesh> meshBefore, meshAfter; ///< set for topology changes
+  size_t Bytes() const;
+};
+
+class MESHSEGLOGIC_EXPORT UndoHistory
+{
+public:
+  /// Record a new step; clears the redo steps; drops the oldest steps beyond the memory limit.
+  void Push(UndoStep step);
+  bool CanUndo() const { return !this->Done.empty(); }
+  bool CanRedo() const { return !this->Undone.empty(); }
+  /// The step to undo, moved to the redo list (throws std::logic_error when there is none).
+  const UndoStep& Undo();
+  /// The step to redo, moved back to the undo list (throws std::logic_error when there is none).
+  const UndoStep& Redo();
+  /// Labels of the undoable steps, oldest first.
+  std::vector<std::string> Labels() const;
+  void Clear();
+
+  /// Default 256 MiB. A single step larger than the limit is still kept (the newest one).
+  void SetMemoryLimit(size_t bytes);
+  size_t GetMemoryLimit() const { return this->MemoryLimit; }
+  size_t GetMemoryUsed() const { return this->MemoryUsed; }
+
+private:
+  void Trim();
+  std::deque<UndoStep> Done;
+  std::vector<UndoStep> Undone;
+  size_t MemoryLimit = size_t(256) << 20;
+  size_t MemoryUsed = 0;
+};
+
+} // namespace meshseg

@@ -1,0 +1,473 @@
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+#include "MeshSegSceneLoading.h"
+#include "MeshSegTransforms.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
+
+#include <vtkObjectFactory.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkSlicerMeshSegmentationLogic);
+
+using meshseg::OperationRecord;
+using meshseg::SurfaceMesh;
+
+struct vtkSlicerMeshSegmentationLogic::CutterCache
+{
+  std::string meshID;
+  Vec3 normal;
+  double binWidth = 0.0;
+  unsigned long topologyVersion = 0, pointsVersion = 0;
+  std::unique_ptr<meshseg::SliceCutter> cutter;
+};
+
+struct vtkSlicerMeshSegmentationLogic::DragState
+{
+  std::string meshID;
+  int axis = 0, index = 0;
+  SlicePlane plane;
+  Vec3 press;
+  Vec3 release;
+  meshseg::DeformationFrame frame;
+};
+
+namespace {
+
+OperationRecord::Point ToPoint(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
+{
+  char text[160];
+  std::snprintf(text, sizeof(text), format, a, b, c);
+  return text;
+}
+
+bool Finite(const meshseg::Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+} // namespace
+
+vtkSlicerMeshSegmentationLogic::vtkSlicerMeshSegmentationLogic()
+{
+  this->Cutters.resize(3);
+}
+
+vtkSlicerMeshSegmentationLogic::~vtkSlicerMeshSegmentationLogic() = default;
+
+void vtkSlicerMeshSegmentationLogic::SetScene(vtkMeshSegScene* scene)
+{
+  this->Scene = scene;
+  this->ActiveMeshID.clear();
+  this->ActiveVolumeID.clear();
+  this->Drag.reset();
+  this->History.Clear();
+  for (auto& cache : this->Cutters)
+    cache.reset();
+}
+
+void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* volume)
+{
+  if (!this->Scene)
+    throw std::logic_error("The logic has no scene");
+  if (!mesh || mesh->GetScene() != this->Scene || !volume || volume->GetScene() != this->Scene)
+    throw std::invalid_argument("SetActive: the mesh and the volume must be nodes of the logic's scene");
+  if (this->Drag)
+    throw std::logic_error("SetActive: a drag is in progress");
+  this->ActiveMeshID = mesh->GetID();
+  this->ActiveVolumeID = volume->GetID();
+}
+
+void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeSequenceNode* sequence, int item)
+{
+  if (!sequence || sequence->GetScene() != this->Scene)
+    throw std::invalid_argument("SetActive: the sequence must be a node of the logic's scene");
+  if (item < 0 || item >= sequence->GetNumberOfItems())
+    throw std::out_of_range("SetActive: item " + std::to_string(item) + " is out of range (" +
+                            std::to_string(sequence->GetNumberOfItems()) + " items)");
+  vtkMRMLVolumeNode* volume = sequence->GetVolume(item);
+  this->SetActive(mesh, volume); // checks everything else before the sequence changes
+  meshseg::AssignMeshToSequence(this->Scene, sequence, mesh, item);
+}
+
+vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::GetActiveMesh() const
+{
+  return this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->ActiveMeshID)) : nullptr;
+}
+
+vtkMRMLVolumeNode* vtkSlicerMeshSegmentationLogic::GetActiveVolume() const
+{
+  return this->Scene ? vtkMRMLVolumeNode::SafeDownCast(this->Scene->GetNodeByID(this->ActiveVolumeID)) : nullptr;
+}
+
+vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::RequireActiveMesh() const
+{
+  vtkMRMLMeshNode* mesh = this->GetActiveMesh();
+  if (!mesh || !this->GetActiveVolume())
+    throw std::logic_error("No active mesh: call SetActive(mesh, volume) first");
+  return mesh;
+}
+
+vtkSlicerMeshSegmentationLogic::SlicePlane vtkSlicerMeshSegmentationLogic::PlaneOf(int axis, int index) const
+{
+  this->RequireActiveMesh();
+  const vtkMRMLVolumeNode* volume = this->GetActiveVolume();
+  if (axis < 0 || axis > 2)
+    throw std::out_of_range("The slice axis must be 0, 1 or 2, got " + std::to_string(axis));
+  const auto dimensions = volume->GetDimensions();
+  if (index < 0 || index >= static_cast<int>(dimensions[axis]))
+    throw std::out_of_range("Slice index " + std::to_string(index) + " is out of range [0, " +
+                            std::to_string(dimensions[axis] - 1) + "] along axis " + std::to_string(axis));
+  const auto direction = volume->GetDirection();
+  const auto spacing = volume->GetSpacing();
+  SlicePlane plane;
+  plane.normal = Vec3(direction[0][axis], direction[1][axis], direction[2][axis]).normalized();
+  std::array<double, 3> ijk{ 0.0, 0.0, 0.0 };
+  ijk[axis] = index;
+  const auto point = volume->IndexToPhysical(ijk);
+  plane.offset = plane.normal | Vec3(point[0], point[1], point[2]);
+  plane.binWidth = spacing[axis];
+  plane.pickSpacing = std::min(spacing[(axis + 1) % 3], spacing[(axis + 2) % 3]);
+  return plane;
+}
+
+meshseg::SliceCutter& vtkSlicerMeshSegmentationLogic::CutterFor(int axis)
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  const SlicePlane plane = this->PlaneOf(axis, 0);
+  std::unique_ptr<CutterCache>& cache = this->Cutters[axis];
+  if (!cache || cache->meshID != mesh->GetID() || cache->topologyVersion != mesh->GetTopologyVersion() ||
+      cache->normal != plane.normal || cache->binWidth != plane.binWidth)
+  {
+    cache = std::make_unique<CutterCache>();
+    cache->meshID = mesh->GetID();
+    cache->normal = plane.normal;
+    cache->binWidth = plane.binWidth;
+    cache->cutter = std::make_unique<meshseg::SliceCutter>(mesh->GetMesh(), plane.normal, plane.binWidth);
+  }
+  else if (cache->pointsVersion != mesh->GetPointsVersion())
+    cache->cutter->Rebuild(); // moved by someone else than this logic
+  cache->topologyVersion = mesh->GetTopologyVersion();
+  cache->pointsVersion = mesh->GetPointsVersion();
+  return *cache->cutter;
+}
+
+void vtkSlicerMeshSegmentationLogic::VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices)
+{
+  const unsigned long before = mesh->GetPointsVersion();
+  mesh->PointsModified(vertices);
+  for (auto& cache : this->Cutters)
+    if (cache && cache->meshID == mesh->GetID() && cache->pointsVersion == before &&
+        cache->topologyVersion == mesh->GetTopologyVersion())
+    {
+      cache->cutter->VerticesMoved(vertices);
+      cache->pointsVersion = mesh->GetPointsVersion();
+    }
+}
+
+meshseg::SliceCut vtkSlicerMeshSegmentationLogic::CutSlice(int axis, int index)
+{
+  const SlicePlane plane = this->PlaneOf(axis, index);
+  return this->CutterFor(axis).Cut(plane.offset);
+}
+
+void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& press,
+                                               const meshseg::DeformationSettings& settings)
+{
+  if (this->Drag)
+    throw std::logic_error("BeginDrag: a drag is already in progress");
+  if (!(settings.kernelSize > 0.0) || !std::isfinite(settings.kernelSize))
+    throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(settings.kernelSize));
+  if (!Finite(press))
+    throw std::invalid_argument("The press position must be finite");
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  const SlicePlane plane = this->PlaneOf(axis, index);
+  const Vec3 onPlane = press - plane.normal * ((plane.normal | press) - plane.offset);
+  const meshseg::SliceCut cut = this->CutterFor(axis).Cut(plane.offset);
+  double distance = 0.0;
+  const int nearest = cut.FindNearest(onPlane, &distance);
+  const double tolerance = std::max(settings.kernelSize, 2.0 * plane.pickSpacing);
+  if (nearest < 0)
+    throw std::invalid_argument("The mesh does not cross slice " + std::to_string(index) + " of axis " +
+                                std::to_string(axis));
+  if (distance > tolerance)
+    throw std::invalid_argument(Format("The press is %.3g mm from the mesh outline; it must be within %.3g mm", distance,
+                                       tolerance));
+  auto drag = std::make_unique<DragState>();
+  drag->meshID = mesh->GetID();
+  drag->axis = axis;
+  drag->index = index;
+  drag->plane = plane;
+  drag->press = onPlane;
+  drag->release = cut.points[nearest].position;
+  drag->frame = meshseg::PrepareDeformation(mesh->GetMesh(), cut.points[nearest], plane.normal, settings, this->AreaFinder);
+  this->Drag = std::move(drag);
+}
+
+int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
+{
+  if (!this->Drag)
+    throw std::logic_error("UpdateDrag: no drag in progress");
+  if (!Finite(release))
+    throw std::invalid_argument("The release position must be finite");
+  vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->Drag->meshID));
+  if (!mesh)
+    throw std::logic_error("UpdateDrag: the mesh was removed during the drag");
+  const SlicePlane& plane = this->Drag->plane;
+  this->Drag->release = release - plane.normal * ((plane.normal | release) - plane.offset);
+  // The deformation vector points from the centre to where it is dropped (sec. 5.4.3).
+  const Vec3 vector = this->Drag->release - this->Drag->frame.centre;
+  const int moved = meshseg::ApplyDeformation(this->Drag->frame, vector, mesh->GetMutableMesh());
+  this->VerticesMoved(mesh, this->Drag->frame.vertices);
+  return moved;
+}
+
+const std::vector<int>& vtkSlicerMeshSegmentationLogic::GetDragArea() const
+{
+  if (!this->Drag)
+    throw std::logic_error("GetDragArea: no drag in progress");
+  return this->Drag->frame.vertices;
+}
+
+std::string vtkSlicerMeshSegmentationLogic::EndDrag()
+{
+  if (!this->Drag)
+    throw std::logic_error("EndDrag: no drag in progress");
+  std::unique_ptr<DragState> drag = std::move(this->Drag);
+  vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(drag->meshID));
+  if (!mesh)
+    throw std::logic_error("EndDrag: the mesh was removed during the drag");
+  meshseg::UndoStep step;
+  step.meshID = drag->meshID;
+  step.vertices = drag->frame.vertices;
+  step.before = drag->frame.positions;
+  step.after.reserve(step.vertices.size());
+  for (int v : step.vertices)
+    step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
+  if (step.after == step.before)
+    return ""; // nothing moved: not an operation
+
+  const meshseg::DeformationSettings& settings = drag->frame.settings;
+  const vtkMRMLVolumeNode* volume = this->GetActiveVolume();
+  const auto direction = volume->GetDirection();
+  const std::array<double, 3> normal{ direction[0][drag->axis], direction[1][drag->axis], direction[2][drag->axis] };
+  OperationRecord& record = step.record;
+  record.type = "deform";
+  record.meshID = drag->meshID;
+  record.sliceAxis = drag->axis;
+  record.sliceIndex = drag->index;
+  record.press = ToPoint(drag->press);
+  record.release = ToPoint(drag->release);
+  record.method = meshseg::DeformationMethodName(settings.method);
+  record.attenuation = meshseg::AttenuationName(settings.attenuation);
+  record.kernelSize = settings.kernelSize;
+  record.label = "Deform (" + record.method + ", k=" + Format("%g", settings.kernelSize) + " mm) at " +
+    meshseg::SliceOrientationName(normal) + " slice " + std::to_string(drag->index);
+  if (this->Recording)
+    this->Recorded.push_back(record);
+  const std::string label = record.label;
+  this->History.Push(std::move(step));
+  return label;
+}
+
+void vtkSlicerMeshSegmentationLogic::CancelDrag()
+{
+  if (!this->Drag)
+    return;
+  std::unique_ptr<DragState> drag = std::move(this->Drag);
+  vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(drag->meshID));
+  if (!mesh)
+    return;
+  for (size_t i = 0; i < drag->frame.vertices.size(); ++i)
+    mesh->GetMutableMesh().set_point(SurfaceMesh::VertexHandle(drag->frame.vertices[i]), drag->frame.positions[i]);
+  this->VerticesMoved(mesh, drag->frame.vertices);
+}
+
+vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Deform(
+  int axis, int index, const Vec3& press, const Vec3& release, const meshseg::DeformationSettings& settings)
+{
+  if (!Finite(release))
+    throw std::invalid_argument("The release position must be finite");
+  this->BeginDrag(axis, index, press, settings);
+  DeformResult result;
+  result.centre = this->Drag->frame.centre;
+  result.moved = this->UpdateDrag(release);
+  result.label = this->EndDrag();
+  return result;
+}
+
+namespace {
+std::vector<meshseg::Vec3> Positions(const SurfaceMesh& mesh)
+{
+  std::vector<meshseg::Vec3> positions;
+  positions.reserve(mesh.n_vertices());
+  for (const auto vh : mesh.vertices())
+    positions.push_back(mesh.point(vh));
+  return positions;
+}
+} // namespace
+
+std::string vtkSlicerMeshSegmentationLogic::TransformMesh(OperationRecord record,
+                                                          const std::function<void(SurfaceMesh&)>& apply)
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  if (this->Drag)
+    throw std::logic_error("A transformation cannot start during a drag");
+  meshseg::UndoStep step;
+  step.before = Positions(mesh->GetMesh());
+  apply(mesh->GetMutableMesh()); // validates its numbers before it moves anything
+  mesh->PointsModified();
+  step.meshID = mesh->GetID();
+  step.vertices.resize(step.before.size());
+  for (size_t v = 0; v < step.before.size(); ++v)
+    step.vertices[v] = static_cast<int>(v);
+  step.after = Positions(mesh->GetMesh());
+  record.meshID = mesh->GetID();
+  step.record = record;
+  if (this->Recording)
+    this->Recorded.push_back(record);
+  this->History.Push(std::move(step));
+  return record.label;
+}
+
+namespace {
+
+OperationRecord TranslationRecord(const meshseg::Vec3& vector)
+{
+  OperationRecord record;
+  record.type = "translate";
+  record.vector = ToPoint(vector);
+  record.label = Format("Translate by (%.3g, %.3g, %.3g) mm", vector[0], vector[1], vector[2]);
+  return record;
+}
+
+OperationRecord RotationRecord(const meshseg::Vec3& axis, double angleDegrees, const meshseg::Vec3& centre)
+{
+  OperationRecord record;
+  record.type = "rotate";
+  record.axis = ToPoint(axis);
+  record.angleDegrees = angleDegrees;
+  record.center = ToPoint(centre);
+  const double length = axis.norm();
+  const meshseg::Vec3 u = length > 0.0 ? axis / length : axis;
+  record.label = Format("Rotate %.3g degrees about ", angleDegrees) + Format("(%.2g, %.2g, %.2g)", u[0], u[1], u[2]);
+  return record;
+}
+
+OperationRecord ScaleRecord(double factor, const meshseg::Vec3& centre)
+{
+  OperationRecord record;
+  record.type = "scale";
+  record.factor = factor;
+  record.center = ToPoint(centre);
+  record.label = Format("Scale by %.4g", factor);
+  return record;
+}
+
+} // namespace
+
+std::string vtkSlicerMeshSegmentationLogic::Translate(const Vec3& vector)
+{
+  return this->TransformMesh(TranslationRecord(vector), [&](SurfaceMesh& m) { meshseg::TranslateMesh(m, vector); });
+}
+
+std::string vtkSlicerMeshSegmentationLogic::Rotate(const Vec3& axis, double angleDegrees, const std::optional<Vec3>& centre)
+{
+  const Vec3 about = centre ? *centre : meshseg::MeshCentre(this->RequireActiveMesh()->GetMesh());
+  return this->TransformMesh(RotationRecord(axis, angleDegrees, about),
+                             [&](SurfaceMesh& m) { meshseg::RotateMesh(m, axis, angleDegrees, about); });
+}
+
+std::string vtkSlicerMeshSegmentationLogic::Scale(double factor, const std::optional<Vec3>& centre)
+{
+  const Vec3 about = centre ? *centre : meshseg::MeshCentre(this->RequireActiveMesh()->GetMesh());
+  return this->TransformMesh(ScaleRecord(factor, about), [&](SurfaceMesh& m) { meshseg::ScaleMesh(m, factor, about); });
+}
+
+std::string vtkSlicerMeshSegmentationLogic::TransformFromMouse(const std::string& mode, const Vec3& press,
+                                                               const Vec3& current, const Vec3& viewNormal)
+{
+  const SurfaceMesh& mesh = this->RequireActiveMesh()->GetMesh();
+  if (!Finite(press) || !Finite(current))
+    throw std::invalid_argument("The mouse positions must be finite");
+  OperationRecord record;
+  std::function<void(SurfaceMesh&)> apply;
+  if (mode == "translate")
+  {
+    const Vec3 vector = meshseg::TranslationFromMouse(press, current);
+    record = TranslationRecord(vector);
+    apply = [vector](SurfaceMesh& m) { meshseg::TranslateMesh(m, vector); };
+  }
+  else if (mode == "rotate")
+  {
+    const Vec3 centre = meshseg::MeshCentre(mesh);
+    Vec3 axis;
+    const double angle = meshseg::RotationFromMouse(centre, press, current, viewNormal, axis);
+    record = RotationRecord(axis, angle, centre);
+    apply = [=](SurfaceMesh& m) { meshseg::RotateMesh(m, axis, angle, centre); };
+  }
+  else if (mode == "scale")
+  {
+    const Vec3 centre = meshseg::MeshCentre(mesh);
+    const double factor = meshseg::ScaleFactorFromMouse(meshseg::MeshExtent(mesh), press, current);
+    record = ScaleRecord(factor, centre);
+    apply = [=](SurfaceMesh& m) { meshseg::ScaleMesh(m, factor, centre); };
+  }
+  else
+    throw std::invalid_argument("The transformation mode must be 'translate', 'rotate' or 'scale', got '" + mode + "'");
+  record.press = ToPoint(press); // the mouse positions are part of the record (sec. 4.15.2)
+  record.release = ToPoint(current);
+  return this->TransformMesh(record, apply);
+}
+
+void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool forward)
+{
+  vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
+  if (!mesh)
+    throw std::logic_error("The mesh of '" + step.record.label + "' is no longer in the scene");
+  const auto& positions = forward ? step.after : step.before;
+  SurfaceMesh& m = mesh->GetMutableMesh();
+  for (size_t i = 0; i < step.vertices.size(); ++i)
+    m.set_point(SurfaceMesh::VertexHandle(step.vertices[i]), positions[i]);
+  if (step.vertices.size() == m.n_vertices())
+    mesh->PointsModified();
+  else
+    this->VerticesMoved(mesh, step.vertices);
+}
+
+void vtkSlicerMeshSegmentationLogic::Undo()
+{
+  if (this->Drag)
+    throw std::logic_error("Undo: a drag is in progress");
+  if (!this->History.CanUndo())
+    throw std::logic_error("Nothing to undo");
+  this->Restore(this->History.Undo(), false);
+}
+
+void vtkSlicerMeshSegmentationLogic::Redo()
+{
+  if (this->Drag)
+    throw std::logic_error("Redo: a drag is in progress");
+  if (!this->History.CanRedo())
+    throw std::logic_error("Nothing to redo");
+  this->Restore(this->History.Redo(), true);
+}
+
+void vtkSlicerMeshSegmentationLogic::StartRecording()
+{
+  this->Recording = true;
+  this->Recorded.clear();
+}
+
+std::vector<OperationRecord> vtkSlicerMeshSegmentationLogic::StopRecording()
+{
+  if (!this->Recording)
+    throw std::logic_error("StopRecording: not recording");
+  this->Recording = false;
+  return std::move(this->Recorded);
+}

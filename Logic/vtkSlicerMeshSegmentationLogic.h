@@ -1,0 +1,131 @@
+#pragma once
+// The module's logic facade: applies the thesis' operations to the scene's nodes, records them
+// (sec. 4.15.2) and owns undo/redo. Every mutating call is one labelled undo step, checks all its
+// arguments before it changes anything, and throws std::invalid_argument / std::out_of_range
+// (bad arguments) or std::logic_error (no active mesh, no drag) with a clear message.
+//
+// The active mesh is edited on the active volume: slice (axis, index) is the plane through the
+// voxel centres of that slice, its normal the volume's direction along the axis.
+
+#include "MeshSegDeformation.h"
+#include "MeshSegLogicExport.h"
+#include "MeshSegOperation.h"
+#include "MeshSegSliceCut.h"
+#include "MeshSegUndoHistory.h"
+
+#include <vtkObject.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+class vtkMeshSegScene;
+class vtkMRMLMeshNode;
+class vtkMRMLVolumeNode;
+class vtkMRMLVolumeSequenceNode;
+
+class MESHSEGLOGIC_EXPORT vtkSlicerMeshSegmentationLogic : public vtkObject
+{
+public:
+  using Vec3 = meshseg::Vec3;
+  static vtkSlicerMeshSegmentationLogic* New();
+  vtkTypeMacro(vtkSlicerMeshSegmentationLogic, vtkObject);
+
+  void SetScene(vtkMeshSegScene* scene);
+  vtkMeshSegScene* GetScene() const { return this->Scene; }
+
+  /// Edit mesh on a volume. Both must be in the scene.
+  void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* volume);
+  /// Edit mesh on item \p item of a sequence: the mesh becomes that item's mesh, and the items
+  /// that have none get a copy (sec. 4.15.1).
+  void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeSequenceNode* sequence, int item);
+  vtkMRMLMeshNode* GetActiveMesh() const;
+  vtkMRMLVolumeNode* GetActiveVolume() const;
+
+  /// The 2D cut of the active mesh with slice (axis, index) of the active volume (sec. 4.6).
+  meshseg::SliceCut CutSlice(int axis, int index);
+
+  /// A drag in a slice view (sec. 5.4.3): the cut point nearest to press becomes the deformation
+  /// centre; it must lie within the pick tolerance max(k, 2 in-plane voxels). Press and release
+  /// are projected onto the slice plane. Each UpdateDrag recomputes from the mesh as it was at the
+  /// press; EndDrag commits one operation and returns its label.
+  void BeginDrag(int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings);
+  int UpdateDrag(const Vec3& release);
+  std::string EndDrag();
+  void CancelDrag();
+  bool IsDragging() const { return this->Drag != nullptr; }
+  /// The current drag's deformation area (vertex indices), for highlighting it.
+  const std::vector<int>& GetDragArea() const;
+
+  struct DeformResult
+  {
+    int moved = 0;
+    std::string label;
+    Vec3 centre; ///< the deformation centre at the press
+  };
+  /// One-shot deformation: BeginDrag, UpdateDrag(release), EndDrag.
+  DeformResult Deform(int axis, int index, const Vec3& press, const Vec3& release,
+                      const meshseg::DeformationSettings& settings);
+
+  /// Transformations of the whole active mesh (sec. 4.7); the centre defaults to the mesh's.
+  std::string Translate(const Vec3& vector);
+  std::string Rotate(const Vec3& axis, double angleDegrees, const std::optional<Vec3>& centre = std::nullopt);
+  std::string Scale(double factor, const std::optional<Vec3>& centre = std::nullopt);
+  /// A transformation from a mouse drag (sec. 5.4.2): mode "translate", "rotate" or "scale",
+  /// press and current positions; viewNormal is the axis for a rotation whose vectors are parallel.
+  std::string TransformFromMouse(const std::string& mode, const Vec3& press, const Vec3& current,
+                                 const Vec3& viewNormal = Vec3(0, 0, 1));
+
+  void Undo();
+  void Redo();
+  bool CanUndo() const { return this->History.CanUndo(); }
+  bool CanRedo() const { return this->History.CanRedo(); }
+  std::vector<std::string> GetHistoryLabels() const { return this->History.Labels(); }
+  meshseg::UndoHistory& GetUndoHistory() { return this->History; }
+
+  /// Record the operations from now on (sec. 4.15.2, "Prop. Start").
+  void StartRecording();
+  /// Stop recording and return what was recorded ("Prop. End").
+  std::vector<meshseg::OperationRecord> StopRecording();
+  bool IsRecording() const { return this->Recording; }
+
+protected:
+  vtkSlicerMeshSegmentationLogic();
+  ~vtkSlicerMeshSegmentationLogic() override;
+
+private:
+  struct SlicePlane
+  {
+    Vec3 normal;
+    double offset;
+    double binWidth;
+    double pickSpacing; // smallest in-plane voxel spacing
+  };
+  struct CutterCache;
+  struct DragState;
+
+  vtkMRMLMeshNode* RequireActiveMesh() const;
+  SlicePlane PlaneOf(int axis, int index) const;
+  meshseg::SliceCutter& CutterFor(int axis);
+  /// Tell the mesh node and the in-sync cutters which vertices moved.
+  void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
+  /// Apply a whole-mesh transformation as one undo step.
+  std::string TransformMesh(meshseg::OperationRecord record, const std::function<void(meshseg::SurfaceMesh&)>& apply);
+  void Restore(const meshseg::UndoStep& step, bool forward);
+
+  vtkSmartPointer<vtkMeshSegScene> Scene;
+  std::string ActiveMeshID, ActiveVolumeID;
+  std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis
+  std::unique_ptr<DragState> Drag;
+  meshseg::DeformationAreaFinder AreaFinder;
+  meshseg::UndoHistory History;
+  bool Recording = false;
+  std::vector<meshseg::OperationRecord> Recorded;
+
+  vtkSlicerMeshSegmentationLogic(const vtkSlicerMeshSegmentationLogic&) = delete;
+  void operator=(const vtkSlicerMeshSegmentationLogic&) = delete;
+};

@@ -1,0 +1,7 @@
+# Google Benchmark: `meshseg_bench`, ours side by side with the library baselines. Not timed in
+# CI; the smoke test only checks that the smallest cases run.
+find_package(benchmark REQUIRED)
+add_executable(meshseg_bench meshseg_bench.cxx)
+target_link_libraries(meshseg_bench PRIVATE MeshSegLogic ${ITK_LIBRARIES} benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+add_test(NAME benchmark_smoke COMMAND meshseg_bench --benchmark_filter=/20480$ --benchmark_min_time=0.001)

@@ -1,0 +1,225 @@
+// The logic facade: cuts of the active mesh, drags, transformations, recording, undo/redo and
+// the errors that leave everything unchanged.
+#include "MeshSegLogicTestUtilities.h"
+#include "MeshSegOperation.h"
+#include "MeshSegTransforms.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace meshseg;
+using meshseg::testing::LogicFixture;
+
+TEST(vtkSlicerMeshSegmentationLogic, CutOfTheActiveMeshIsInThePlaneOfTheSlice)
+{
+  LogicFixture f(4, 20.0, { 0.8, 0.9, 2.0 });
+  const SliceCut cut = f.logic->CutSlice(2, 35); // z = (35 - 31.5) * 2 = 7
+  ASSERT_EQ(cut.polylines.size(), 1u);
+  for (const CutPoint& p : cut.points)
+    EXPECT_NEAR(p.position[2], 7.0, 1e-9);
+  const SliceCut sagittal = f.logic->CutSlice(0, 40); // x = 8.5 * 0.8 = 6.8
+  for (const CutPoint& p : sagittal.points)
+    EXPECT_NEAR(p.position[0], 6.8, 1e-9);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, BadParametersChangeNothing)
+{
+  LogicFixture f(3);
+  const auto before = f.Positions();
+  DeformationSettings settings;
+  const Vec3 press(19.5, 0.0, 0.5), release(25.0, 0.0, 0.5);
+  settings.kernelSize = 0.0;
+  EXPECT_THROW(f.logic->Deform(2, 32, press, release, settings), std::invalid_argument);
+  settings.kernelSize = -3.0;
+  EXPECT_THROW(f.logic->Deform(2, 32, press, release, settings), std::invalid_argument);
+  settings.kernelSize = 10.0;
+  EXPECT_THROW(f.logic->Deform(2, 64, press, release, settings), std::out_of_range);
+  EXPECT_THROW(f.logic->Deform(3, 10, press, release, settings), std::out_of_range);
+  EXPECT_THROW(f.logic->Deform(2, 32, Vec3(0.0, 0.0, 0.5), release, settings), std::invalid_argument)
+    << "20 mm from the outline, beyond k";
+  EXPECT_THROW(f.logic->Deform(2, 0, press, release, settings), std::invalid_argument) << "the slice misses the mesh";
+  EXPECT_THROW(f.logic->Deform(2, 32, press, Vec3(NAN, 0, 0), settings), std::invalid_argument);
+  EXPECT_THROW(f.logic->Scale(0.0), std::invalid_argument);
+  EXPECT_THROW(f.logic->Rotate(Vec3(0, 0, 0), 10.0), std::invalid_argument);
+  EXPECT_THROW(f.logic->Translate(Vec3(INFINITY, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(f.logic->TransformFromMouse("shear", press, release), std::invalid_argument);
+  EXPECT_EQ(f.Positions(), before);
+  EXPECT_FALSE(f.logic->CanUndo());
+  EXPECT_FALSE(f.logic->IsDragging());
+
+  vtkNew<vtkSlicerMeshSegmentationLogic> noActive;
+  noActive->SetScene(f.scene);
+  EXPECT_THROW(noActive->Deform(2, 32, press, release, settings), std::logic_error);
+  EXPECT_THROW(noActive->CutSlice(2, 32), std::logic_error);
+  EXPECT_THROW(noActive->Translate(Vec3(1, 0, 0)), std::logic_error);
+  EXPECT_THROW(noActive->Undo(), std::logic_error);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, OperationsAreLabelledUndoSteps)
+{
+  LogicFixture f(3);
+  DeformationSettings settings;
+  settings.kernelSize = 20.0;
+  f.logic->Deform(2, 41, Vec3(12.0, 12.0, 9.5), Vec3(15.0, 15.0, 9.5), settings);
+  f.logic->Translate(Vec3(1.0, 2.0, 0.0));
+  f.logic->Rotate(Vec3(0, 0, 2), 15.0);
+  f.logic->Scale(1.1);
+  const auto labels = f.logic->GetHistoryLabels();
+  ASSERT_EQ(labels.size(), 4u);
+  EXPECT_EQ(labels[0], "Deform (simple, k=20 mm) at axial slice 41");
+  EXPECT_EQ(labels[1], "Translate by (1, 2, 0) mm");
+  EXPECT_EQ(labels[2], "Rotate 15 degrees about (0, 0, 1)");
+  EXPECT_EQ(labels[3], "Scale by 1.1");
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, TransformationsFromTheMouseFollowSection5_4_2)
+{
+  LogicFixture f(3, 20.0);
+  const Vec3 centre = MeshCentre(f.mesh->GetMesh());
+  const Vec3 extent = MeshExtent(f.mesh->GetMesh());
+  // Translation: current - press.
+  auto before = f.Positions();
+  f.logic->TransformFromMouse("translate", Vec3(1, 1, 1), Vec3(4, -1, 1));
+  EXPECT_NEAR((f.mesh->GetMesh().point(SurfaceMesh::VertexHandle(0)) - before[0] - Vec3(3, -2, 0)).norm(), 0.0, 1e-12);
+  // Rotation: the angle between centre->press and centre->current (90 degrees here).
+  const Vec3 c = MeshCentre(f.mesh->GetMesh());
+  before = f.Positions();
+  f.logic->TransformFromMouse("rotate", c + Vec3(10, 0, 0), c + Vec3(0, 10, 0));
+  const Vec3 q = before[5] - c, expected = c + Vec3(-q[1], q[0], q[2]);
+  EXPECT_NEAR((f.mesh->GetMesh().point(SurfaceMesh::VertexHandle(5)) - expected).norm(), 0.0, 1e-9);
+  // Scaling: 1 + the largest coordinate difference / the extent along it.
+  f.logic->TransformFromMouse("scale", Vec3(0, 0, 0), Vec3(4, 1, -2));
+  EXPECT_NEAR(MeshExtent(f.mesh->GetMesh())[0], extent[0] * (1.0 + 4.0 / extent[0]), 1e-9);
+  EXPECT_THROW(f.logic->TransformFromMouse("scale", Vec3(0, 0, 0), Vec3(-1000, 0, 0)), std::invalid_argument);
+  (void)centre;
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, ThousandRandomOperationsUndoBitForBit)
+{
+  LogicFixture f(4, 20.0);
+  const auto original = f.Positions();
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int done = 0, attempts = 0;
+  while (done < 1000 && attempts < 5000)
+  {
+    ++attempts;
+    const int kind = static_cast<int>(random() % 6);
+    try
+    {
+      if (kind < 3)
+      {
+        const int axis = static_cast<int>(random() % 3);
+        const int index = 32 + static_cast<int>(random() % 21) - 10;
+        const SliceCut cut = f.logic->CutSlice(axis, index);
+        if (cut.points.empty())
+          continue;
+        const Vec3 press = cut.points[random() % cut.points.size()].position;
+        Vec3 move(unit(random), unit(random), unit(random));
+        move[axis] = 0.0;
+        DeformationSettings settings;
+        settings.kernelSize = 4.0 + 16.0 * (unit(random) + 1.0) / 2.0;
+        settings.method = random() % 2 ? DeformationMethod::Simple : DeformationMethod::Normals;
+        settings.attenuation = random() % 2 ? Attenuation::Gauss : Attenuation::Cubic;
+        if (f.logic->Deform(axis, index, press, press + move * 4.0, settings).label.empty())
+          continue;
+      }
+      else if (kind == 3)
+        f.logic->Translate(Vec3(unit(random), unit(random), unit(random)) * 0.5);
+      else if (kind == 4)
+        f.logic->Rotate(Vec3(unit(random), unit(random), unit(random)), 5.0 * unit(random));
+      else
+        f.logic->Scale(1.0 + 0.02 * unit(random));
+      ++done;
+    }
+    catch (const std::invalid_argument&)
+    {
+      // e.g. a slice the drifting mesh no longer crosses; nothing changed
+    }
+  }
+  ASSERT_EQ(done, 1000);
+  ASSERT_EQ(f.logic->GetHistoryLabels().size(), 1000u);
+  const auto final = f.Positions();
+  for (int i = 0; i < 1000; ++i)
+    f.logic->Undo();
+  EXPECT_FALSE(f.logic->CanUndo());
+  EXPECT_EQ(f.Positions(), original) << "bit for bit";
+  for (int i = 0; i < 1000; ++i)
+    f.logic->Redo();
+  EXPECT_EQ(f.Positions(), final);
+  // The cuts follow undo and redo: the cut equals that of a fresh logic on the same mesh.
+  vtkNew<vtkSlicerMeshSegmentationLogic> fresh;
+  fresh->SetScene(f.scene);
+  fresh->SetActive(f.mesh, f.volume);
+  EXPECT_EQ(f.logic->CutSlice(2, 30).points.size(), fresh->CutSlice(2, 30).points.size());
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, HistoryMemoryIsCapped)
+{
+  LogicFixture f(3);
+  const size_t perTranslation = [&] {
+    f.logic->Translate(Vec3(0.1, 0, 0));
+    return f.logic->GetUndoHistory().GetMemoryUsed();
+  }();
+  f.logic->GetUndoHistory().SetMemoryLimit(5 * perTranslation);
+  for (int i = 0; i < 20; ++i)
+    f.logic->Translate(Vec3(0.1, 0, 0));
+  EXPECT_EQ(f.logic->GetHistoryLabels().size(), 5u);
+  EXPECT_LE(f.logic->GetUndoHistory().GetMemoryUsed(), 5 * perTranslation);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, RecordedOperationsRoundTripThroughJson)
+{
+  LogicFixture f(3);
+  f.logic->StartRecording();
+  DeformationSettings settings;
+  settings.kernelSize = 15.0;
+  settings.method = DeformationMethod::Normals;
+  settings.attenuation = Attenuation::Cubic;
+  f.logic->Deform(1, 33, Vec3(0.5, 1.5, 19.0), Vec3(0.5, 1.5, 23.0), settings);
+  f.logic->TransformFromMouse("translate", Vec3(0, 0, 0), Vec3(1, 0, 0));
+  const auto records = f.logic->StopRecording();
+  ASSERT_EQ(records.size(), 2u);
+  const OperationRecord& deform = records[0];
+  EXPECT_EQ(deform.type, "deform");
+  EXPECT_EQ(deform.sliceAxis, 1);
+  EXPECT_EQ(deform.sliceIndex, 33);
+  EXPECT_EQ(deform.method, "normals");
+  EXPECT_EQ(deform.attenuation, "cubic");
+  EXPECT_EQ(deform.kernelSize, 15.0);
+  ASSERT_TRUE(deform.press && deform.release);
+  EXPECT_NEAR((*deform.release)[2], 23.0, 1e-12);
+  EXPECT_EQ(deform.label, "Deform (normals, k=15 mm) at coronal slice 33");
+  EXPECT_TRUE(records[1].press.has_value());
+  for (const OperationRecord& r : records)
+  {
+    const OperationRecord back = OperationFromJson(OperationToJson(r));
+    EXPECT_EQ(OperationToJson(back), OperationToJson(r));
+  }
+  EXPECT_THROW(OperationFromJson("{\"type\": \"explode\"}"), std::invalid_argument);
+  EXPECT_THROW(OperationFromJson("not json"), std::invalid_argument);
+  EXPECT_THROW(f.logic->StopRecording(), std::logic_error);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, ActiveItemOfASequenceGetsTheMeshAndOthersACopy)
+{
+  LogicFixture f(3);
+  vtkNew<vtkMRMLVolumeSequenceNode> sequence;
+  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  for (int i = 0; i < 3; ++i)
+  {
+    auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    volume->SetImage(f.volume->GetImage());
+    f.scene->AddNode(volume);
+    sequence->AddItem(volume, std::to_string(i));
+  }
+  f.scene->AddNode(sequence);
+  f.logic->SetActive(f.mesh, sequence, 1);
+  EXPECT_EQ(sequence->GetMesh(1), f.mesh);
+  EXPECT_NE(sequence->GetMesh(0), nullptr);
+  EXPECT_NE(sequence->GetMesh(0), f.mesh);
+  EXPECT_EQ(f.logic->GetActiveVolume(), sequence->GetVolume(1));
+  EXPECT_THROW(f.logic->SetActive(f.mesh, sequence, 3), std::out_of_range);
+}

@@ -1,0 +1,114 @@
+"""The Logic class: cuts, deformations, drags, transformations, undo/redo and recording."""
+import json
+
+import numpy as np
+import pytest
+
+import meshseg
+
+
+@pytest.fixture
+def setup(demo):
+    scene = meshseg.Scene()
+    vol = scene.add_volume_from_file(str(demo / "mr_brain.nrrd"))
+    # A sphere on the tumour; axial slice 27 is at z = -47 + 2 * 27 = 7 mm.
+    mesh = scene.add_icosphere(center=(0.0, 36.0, 8.0), radius=9.0, subdivisions=4)
+    logic = meshseg.Logic(scene)
+    logic.set_active(mesh, vol)
+    return scene, vol, mesh, logic
+
+
+def test_slice_cut_is_a_closed_circle(setup):
+    scene, vol, mesh, logic = setup
+    lines = logic.slice_cut(2, 27)
+    assert len(lines) == 1
+    ring = lines[0]
+    assert ring.shape[1] == 3 and len(ring) > 50
+    np.testing.assert_allclose(ring[:, 2], 7.0, atol=1e-9)
+    r = np.hypot(ring[:, 0], ring[:, 1] - 36.0)
+    np.testing.assert_allclose(r, np.sqrt(81.0 - 1.0), atol=0.05)
+    assert len(np.unique(ring, axis=0)) == len(ring)
+    assert logic.slice_cut(2, 0) == []
+
+
+def test_deform_undo_redo_and_history(setup):
+    scene, vol, mesh, logic = setup
+    before = mesh.vertices
+    result = logic.deform(2, 27, press=(9.0, 36.0, 7.0), release=(12.0, 36.0, 7.0), kernel_size=6.0)
+    assert result["moved"] > 10
+    assert result["label"] == "Deform (simple, k=6 mm) at axial slice 27"
+    after = mesh.vertices
+    assert not np.array_equal(after, before)
+    logic.translate((1.0, 0.0, 0.0))
+    assert logic.history() == ["Deform (simple, k=6 mm) at axial slice 27", "Translate by (1, 0, 0) mm"]
+    logic.undo()
+    logic.undo()
+    np.testing.assert_array_equal(mesh.vertices, before)
+    assert not logic.can_undo() and logic.can_redo()
+    logic.redo()
+    np.testing.assert_array_equal(mesh.vertices, after)
+    logic.redo()
+    with pytest.raises(ValueError, match="Nothing to redo"):
+        logic.redo()
+
+
+def test_drag_equals_one_shot(setup, demo):
+    scene, vol, mesh, logic = setup
+    press, release = (9.0, 36.0, 7.0), (11.0, 39.0, 7.0)
+    logic.begin_drag(2, 27, press, kernel_size=8.0, method="normals")
+    for t in np.linspace(0, 1, 20)[1:]:
+        logic.update_drag(tuple(np.array(press) + t * (np.array(release) - np.array(press))))
+    logic.end_drag()
+    dragged = mesh.vertices
+    other = scene.add_icosphere(center=(0.0, 36.0, 8.0), radius=9.0, subdivisions=4)
+    logic2 = meshseg.Logic(scene)
+    logic2.set_active(other, vol)
+    logic2.deform(2, 27, press, release, kernel_size=8.0, method="normals")
+    np.testing.assert_array_equal(other.vertices, dragged)
+
+
+def test_bad_parameters_raise_and_change_nothing(setup):
+    scene, vol, mesh, logic = setup
+    before = mesh.vertices
+    with pytest.raises(ValueError, match="kernel size"):
+        logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=0.0)
+    with pytest.raises(ValueError, match="out of range"):
+        logic.deform(2, 48, (9, 36, 7), (12, 36, 7), kernel_size=5.0)
+    with pytest.raises(ValueError, match="outline"):
+        logic.deform(2, 27, (40, 0, 7), (45, 0, 7), kernel_size=5.0)
+    with pytest.raises(ValueError, match="method"):
+        logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, method="magic")
+    with pytest.raises(ValueError, match="Sticky Edges"):
+        logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, sticky_edges=True)
+    with pytest.raises(ValueError):
+        logic.scale(-1.0)
+    np.testing.assert_array_equal(mesh.vertices, before)
+    assert logic.history() == []
+    with pytest.raises(RuntimeError, match="No active mesh"):
+        meshseg.Logic(scene).translate((1, 0, 0))
+
+
+def test_recording_gives_json_serialisable_operations(setup):
+    scene, vol, mesh, logic = setup
+    logic.start_recording()
+    logic.deform(2, 27, (9.0, 36.0, 7.0), (12.0, 36.0, 7.0), kernel_size=6.0, attenuation="cubic")
+    extent_x = np.ptp(mesh.vertices[:, 0])
+    logic.transform_from_mouse("scale", (0, 0, 0), (1.8, 0, 0))
+    ops = logic.stop_recording()
+    assert [op["type"] for op in ops] == ["deform", "scale"]
+    assert ops[0]["slice_axis"] == 2 and ops[0]["slice_index"] == 27
+    assert ops[0]["kernel_size"] == 6.0 and ops[0]["attenuation"] == "cubic"
+    assert ops[1]["factor"] == pytest.approx(1.0 + 1.8 / extent_x, rel=1e-12)
+    assert ops[1]["press"] == [0, 0, 0] and ops[1]["release"] == [1.8, 0, 0]
+    assert json.loads(json.dumps(ops)) == ops
+
+
+def test_set_active_on_a_sequence_item(demo):
+    scene = meshseg.Scene()
+    cine = scene.add_volume_sequence_from_file(str(demo / "lv_cine.nrrd"))
+    mesh = scene.add_mesh_from_file(str(demo / "lv_cine_start_sphere.obj"))
+    logic = meshseg.Logic(scene)
+    logic.set_active(mesh, cine, item=4)
+    assert cine.mesh(4).id == mesh.id
+    assert all(cine.mesh(i) is not None for i in range(len(cine)))
+    assert logic.active_volume.id == cine[4].id
