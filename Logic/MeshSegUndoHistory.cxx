@@ -4,19 +4,10 @@
 
 namespace meshseg {
 
-namespace {
-size_t MeshBytes(const std::shared_ptr<const SurfaceMesh>& mesh)
-{
-  // Points and normals, half-edges, faces: a close estimate of OpenMesh's arrays.
-  return mesh ? mesh->n_vertices() * 64 + mesh->n_halfedges() * 16 + mesh->n_faces() * 40 : 0;
-}
-} // namespace
-
 size_t UndoStep::Bytes() const
 {
   return sizeof(UndoStep) + this->vertices.size() * sizeof(int) +
-    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + MeshBytes(this->meshBefore) +
-    MeshBytes(this->meshAfter);
+    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + this->record.label.size();
 }
 
 void UndoHistory::Push(UndoStep step)

@@ -1,15 +1,15 @@
 #pragma once
 // Undo and redo (every mutating operation is one labelled step). A step keeps what it changed:
-// the moved vertices with their positions before and after (bit-exact restore), or, for an
-// operation that changes the topology, the whole mesh before and after. The history drops its
-// oldest steps when it holds more than its memory limit.
+// the moved vertices with their positions before and after, so that undo and redo restore them
+// bit for bit. (Operations that change the topology, subdivision and decimation, will keep the
+// mesh before and after.) The history drops its oldest steps when it holds more than its memory
+// limit.
 
 #include "MeshSegLogicExport.h"
 #include "MeshSegOperation.h"
 #include "MeshSegSurfaceMesh.h"
 
 #include <deque>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,7 +21,6 @@ struct UndoStep
   std::string meshID;
   std::vector<int> vertices;                        ///< moved vertices
   std::vector<OpenMesh::Vec3d> before, after;       ///< their positions
-  std::shared_ptr<const SurfaceMesh> meshBefore, meshAfter; ///< set for topology changes
   size_t Bytes() const;
 };
 
