@@ -87,6 +87,34 @@ OperationRecord OperationFromJson(const std::string& text)
   }
 }
 
+std::vector<OperationRecord> OperationsFromJson(const std::string& text)
+{
+  Json json;
+  try
+  {
+    json = Json::parse(text);
+  }
+  catch (const Json::exception& error)
+  {
+    throw std::invalid_argument(std::string("Not a list of recorded operations: ") + error.what());
+  }
+  if (!json.is_array())
+    throw std::invalid_argument("Not a list of recorded operations: expected a JSON array");
+  std::vector<OperationRecord> records;
+  for (size_t i = 0; i < json.size(); ++i)
+  {
+    try
+    {
+      records.push_back(OperationFromJson(json[i].dump()));
+    }
+    catch (const std::invalid_argument& error)
+    {
+      throw std::invalid_argument("Operation " + std::to_string(i) + ": " + error.what());
+    }
+  }
+  return records;
+}
+
 std::string SliceOrientationName(const std::array<double, 3>& n)
 {
   const double x = std::abs(n[0]), y = std::abs(n[1]), z = std::abs(n[2]);

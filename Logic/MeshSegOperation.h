@@ -12,6 +12,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace meshseg {
 
@@ -40,6 +41,8 @@ struct OperationRecord
 MESHSEGLOGIC_EXPORT std::string OperationToJson(const OperationRecord& record);
 /// Throws std::invalid_argument for text that is not an operation.
 MESHSEGLOGIC_EXPORT OperationRecord OperationFromJson(const std::string& json);
+/// A JSON array of operations (what stop_recording returns, dumped); throws std::invalid_argument.
+MESHSEGLOGIC_EXPORT std::vector<OperationRecord> OperationsFromJson(const std::string& json);
 
 /// "axial", "coronal" or "sagittal" for a slice normal (LPS), by its largest component.
 MESHSEGLOGIC_EXPORT std::string SliceOrientationName(const std::array<double, 3>& normal);

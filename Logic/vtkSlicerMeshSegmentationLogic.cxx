@@ -425,6 +425,37 @@ std::string vtkSlicerMeshSegmentationLogic::TransformFromMouse(const std::string
   return this->TransformMesh(record, apply);
 }
 
+std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord& record)
+{
+  auto vec = [&](const std::optional<OperationRecord::Point>& p, const char* what) {
+    if (!p)
+      throw std::invalid_argument("The recorded " + record.type + " has no " + what);
+    return Vec3((*p)[0], (*p)[1], (*p)[2]);
+  };
+  auto centre = [&]() -> std::optional<Vec3> {
+    if (!record.center)
+      return std::nullopt;
+    return vec(record.center, "centre");
+  };
+  if (record.type == "deform")
+  {
+    meshseg::DeformationSettings settings;
+    settings.kernelSize = record.kernelSize;
+    settings.method = meshseg::DeformationMethodFromName(record.method);
+    settings.attenuation = meshseg::AttenuationFromName(record.attenuation);
+    return this->Deform(record.sliceAxis, record.sliceIndex, vec(record.press, "press position"),
+                        vec(record.release, "release position"), settings)
+      .label;
+  }
+  if (record.type == "translate")
+    return this->Translate(vec(record.vector, "vector"));
+  if (record.type == "rotate")
+    return this->Rotate(vec(record.axis, "axis"), record.angleDegrees, centre());
+  if (record.type == "scale")
+    return this->Scale(record.factor, centre());
+  throw std::invalid_argument("Unknown operation type '" + record.type + "'");
+}
+
 void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool forward)
 {
   vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
@@ -432,6 +463,9 @@ void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool
     throw std::logic_error("The mesh of '" + step.record.label + "' is no longer in the scene");
   const auto& positions = forward ? step.after : step.before;
   SurfaceMesh& m = mesh->GetMutableMesh();
+  for (int v : step.vertices)
+    if (v >= static_cast<int>(m.n_vertices()))
+      throw std::logic_error("The mesh of '" + step.record.label + "' has changed its vertices since; it cannot be restored");
   for (size_t i = 0; i < step.vertices.size(); ++i)
     m.set_point(SurfaceMesh::VertexHandle(step.vertices[i]), positions[i]);
   if (step.vertices.size() == m.n_vertices())

@@ -80,6 +80,11 @@ public:
   std::string TransformFromMouse(const std::string& mode, const Vec3& press, const Vec3& current,
                                  const Vec3& viewNormal = Vec3(0, 0, 1));
 
+  /// Apply a recorded operation to the active mesh (batch replay, and the simulation of a user's
+  /// step on another volume, sec. 4.14): a deformation is the same drag from press to release in
+  /// the same slice; a transformation uses its recorded numbers. One undo step; returns its label.
+  std::string ApplyRecorded(const meshseg::OperationRecord& record);
+
   void Undo();
   void Redo();
   bool CanUndo() const { return this->History.CanUndo(); }

@@ -6,14 +6,22 @@
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
 #include "MeshSegMeshIO.h"
+#include "MeshSegOperation.h"
+#include "MeshSegSceneLoading.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegVolumeIO.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMeshSegScene.h"
+#include "vtkSlicerMeshSegmentationLogic.h"
 
 #include <itkImage.h>
+#include <vtkNew.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -129,6 +137,73 @@ void VolumeInfo(const std::string& path, bool json)
             << "range:          " << minimum << " .. " << maximum << "\n";
 }
 
+/// `replay OPS.json --volume V [V ...] --mesh MESH --out OUT`: the recorded operations applied in
+/// order to the mesh on each volume; with several volumes, OUT_<i> is written for volume i.
+void Replay(const std::vector<std::string>& args)
+{
+  std::string operations, mesh, out;
+  std::vector<std::string> volumes;
+  std::string* target = nullptr;
+  for (const auto& arg : args)
+  {
+    if (arg == "--volume" || arg == "--mesh" || arg == "--out")
+    {
+      target = arg == "--volume" ? nullptr : arg == "--mesh" ? &mesh : &out;
+      if (arg == "--volume")
+        volumes.emplace_back(); // collect from here on
+      continue;
+    }
+    if (target)
+    {
+      *target = arg;
+      target = nullptr;
+    }
+    else if (!volumes.empty())
+      volumes.back().empty() ? void(volumes.back() = arg) : volumes.push_back(arg);
+    else if (operations.empty())
+      operations = arg;
+    else
+      throw UsageError("unexpected argument '" + arg + "'");
+  }
+  if (!volumes.empty() && volumes.back().empty())
+    volumes.pop_back();
+  if (operations.empty() || volumes.empty() || mesh.empty() || out.empty())
+    throw UsageError("replay needs OPS.json, --volume, --mesh and --out");
+  meshseg::RequireExistingPath(operations);
+  std::ifstream file(operations);
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::vector<meshseg::OperationRecord> records = meshseg::OperationsFromJson(text);
+
+  for (size_t v = 0; v < volumes.size(); ++v)
+  {
+    vtkNew<vtkMeshSegScene> scene;
+    vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+    logic->SetScene(scene);
+    auto* volume = meshseg::AddVolumeFromFile(scene, volumes[v]);
+    auto* meshNode = meshseg::AddMeshFromFile(scene, mesh);
+    logic->SetActive(meshNode, volume);
+    for (size_t r = 0; r < records.size(); ++r)
+    {
+      try
+      {
+        std::cout << volumes[v] << ": " << logic->ApplyRecorded(records[r]) << "\n";
+      }
+      catch (const std::exception& error)
+      {
+        throw std::runtime_error("operation " + std::to_string(r) + " on '" + volumes[v] + "': " + error.what());
+      }
+    }
+    std::string path = out;
+    if (volumes.size() > 1)
+    {
+      const std::string extension = meshseg::FileExtension(out);
+      path = out.substr(0, out.size() - extension.size()) + "_" + std::to_string(v) + extension;
+    }
+    meshseg::WriteSurfaceMesh(meshNode->GetMesh(), path);
+    std::cout << "wrote " << path << "\n";
+  }
+}
+
 std::map<std::string, Subcommand> Subcommands()
 {
   std::map<std::string, Subcommand> commands;
@@ -171,6 +246,11 @@ std::map<std::string, Subcommand> Subcommands()
                             std::cout << "wrote " << args[1] << " (" << mesh.n_vertices() << " vertices, " << mesh.n_faces()
                                       << " faces)\n";
                           } };
+  commands["replay"] = { "replay OPS.json --volume V [V ...] --mesh MESH --out OUT",
+                         "Apply recorded operations (the JSON list Logic.stop_recording returns) in order to MESH\n"
+                         "on each volume: deformations as the same drags in the same slices, transformations\n"
+                         "with their numbers. With several volumes, OUT_<i> is written for volume i.",
+                         Replay };
   return commands;
 }
 

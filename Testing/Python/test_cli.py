@@ -17,7 +17,7 @@ def run(*args):
 def test_help_for_every_subcommand():
     top = run("--help")
     assert top.returncode == 0
-    for sub in ("info", "demo-data", "convert"):
+    for sub in ("info", "demo-data", "convert", "replay"):
         assert sub in top.stdout
         r = run(sub, "--help")
         assert r.returncode == 0 and r.stdout.startswith("usage: meshseg " + sub)
@@ -86,3 +86,32 @@ def test_readme_example_script(tmp_path, demo):
     assert r.returncode == 0, r.stderr
     assert "25 time points" in r.stdout
     assert (tmp_path / "lv_cine.mseg").is_file()
+
+
+def test_replay_applies_recorded_operations(tmp_path, demo):
+    import meshseg
+
+    scene = meshseg.Scene()
+    vol = scene.add_volume_from_file(str(demo / "mr_brain.nrrd"))
+    mesh = scene.add_mesh_from_file(str(demo / "mr_brain_start_sphere.obj"))
+    logic = meshseg.Logic(scene)
+    logic.set_active(mesh, vol)
+    logic.start_recording()
+    logic.translate((0.5, 0.0, 0.0))
+    centre = mesh.vertices.mean(axis=0)
+    logic.deform(2, 27, press=(centre[0] + 8.0, centre[1], 7.0), release=(centre[0] + 11.0, centre[1], 7.0),
+                 kernel_size=6.0, method="normals")
+    ops = logic.stop_recording()
+    (tmp_path / "ops.json").write_text(json.dumps(ops))
+    r = run("replay", str(tmp_path / "ops.json"), "--volume", str(demo / "mr_brain.nrrd"),
+            "--mesh", str(demo / "mr_brain_start_sphere.obj"), "--out", str(tmp_path / "out.obj"))
+    assert r.returncode == 0, r.stderr
+    assert "Deform (normals, k=6 mm) at axial slice 27" in r.stdout
+    replayed = scene.add_mesh_from_file(str(tmp_path / "out.obj"))
+    import numpy as np
+    np.testing.assert_array_equal(replayed.vertices, mesh.vertices)
+    (tmp_path / "bad.json").write_text('[{"type": "deform", "slice_axis": 2, "slice_index": 99}]')
+    r = run("replay", str(tmp_path / "bad.json"), "--volume", str(demo / "mr_brain.nrrd"),
+            "--mesh", str(demo / "mr_brain_start_sphere.obj"), "--out", str(tmp_path / "bad.obj"))
+    assert r.returncode == 1 and r.stderr.startswith("meshseg: error: operation 0")
+    assert not (tmp_path / "bad.obj").exists()
