@@ -29,7 +29,7 @@ find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
   FiltersCore FiltersGeneral IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
 find_package(ITK 5 REQUIRED COMPONENTS
-  ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOGDCM ITKImageGrid ITKSmoothing)
+  ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOGDCM ITKImageGrid ITKSmoothing ITKImageFeature ITKAnisotropicSmoothing)
 include(${ITK_USE_FILE})
 
 add_subdirectory(MRML)

@@ -5,12 +5,17 @@ add_library(MeshSegLogic
   MeshSegDeformation.cxx
   MeshSegDeformationArea.cxx
   MeshSegDemoData.cxx
+  MeshSegEdgeBox.cxx
+  MeshSegEdgeClassification.cxx
+  MeshSegEdgeDetection.cxx
   MeshSegIcosphere.cxx
+  MeshSegNoiseEstimate.cxx
   MeshSegOperation.cxx
   MeshSegPhantoms.cxx
   MeshSegSceneLoading.cxx
   MeshSegSelfIntersection.cxx
   MeshSegSliceCut.cxx
+  MeshSegStickyEdges.cxx
   MeshSegTransforms.cxx
   MeshSegUndoHistory.cxx
   vtkSlicerMeshSegmentationLogic.cxx

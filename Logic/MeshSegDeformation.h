@@ -41,6 +41,7 @@ struct DeformationSettings
   double kernelSize = 20.0; ///< k, mm
   DeformationMethod method = DeformationMethod::Simple;
   Attenuation attenuation = Attenuation::Gauss;
+  bool stickyEdges = false; ///< run Sticky Edges at the release (sec. 4.8); used by the logic
 };
 
 /// What a drag needs from the mesh as it was at the press.

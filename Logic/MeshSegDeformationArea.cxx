@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <queue>
 #include <stdexcept>
 #include <string>
 
@@ -11,10 +10,28 @@ namespace meshseg {
 
 std::vector<AreaVertex> DeformationAreaFinder::Find(const SurfaceMesh& mesh, int centreEdge, double kernelSize)
 {
-  if (!(kernelSize > 0.0) || !std::isfinite(kernelSize))
-    throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(kernelSize));
   if (centreEdge < 0 || centreEdge >= static_cast<int>(mesh.n_edges()))
     throw std::invalid_argument("The centre edge " + std::to_string(centreEdge) + " is not an edge of the mesh");
+  const auto h = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(centreEdge), 0);
+  const int seeds[2] = { mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx() };
+  std::vector<AreaVertex> area;
+  this->Search(mesh, seeds, 2, kernelSize, area);
+  return area;
+}
+
+void DeformationAreaFinder::FindAroundVertex(const SurfaceMesh& mesh, int vertex, double kernelSize,
+                                             std::vector<AreaVertex>& area)
+{
+  if (vertex < 0 || vertex >= static_cast<int>(mesh.n_vertices()))
+    throw std::invalid_argument("Vertex " + std::to_string(vertex) + " is not a vertex of the mesh");
+  this->Search(mesh, &vertex, 1, kernelSize, area);
+}
+
+void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const int* seeds, int seedCount, double kernelSize,
+                                   std::vector<AreaVertex>& area)
+{
+  if (!(kernelSize > 0.0) || !std::isfinite(kernelSize))
+    throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(kernelSize));
   if (this->Stamp.size() != mesh.n_vertices())
   {
     this->Distance.assign(mesh.n_vertices(), 0.0);
@@ -28,38 +45,41 @@ std::vector<AreaVertex> DeformationAreaFinder::Find(const SurfaceMesh& mesh, int
   }
   auto known = [&](int v) { return this->Stamp[v] == this->Current; };
 
-  using Item = std::pair<double, int>; // (distance, vertex)
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  const auto h = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(centreEdge), 0);
-  for (const auto v : { mesh.from_vertex_handle(h), mesh.to_vertex_handle(h) })
+  auto& heap = this->Heap;
+  const std::greater<std::pair<double, int>> later;
+  heap.clear();
+  area.clear();
+  for (int s = 0; s < seedCount; ++s)
   {
-    this->Stamp[v.idx()] = this->Current;
-    this->Distance[v.idx()] = 0.0;
-    queue.emplace(0.0, v.idx());
+    this->Stamp[seeds[s]] = this->Current;
+    this->Distance[seeds[s]] = 0.0;
+    heap.emplace_back(0.0, seeds[s]);
+    std::push_heap(heap.begin(), heap.end(), later);
   }
-  std::vector<AreaVertex> area;
-  while (!queue.empty())
+  while (!heap.empty())
   {
-    const auto [distance, v] = queue.top();
-    queue.pop();
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [distance, v] = heap.back();
+    heap.pop_back();
     if (distance > this->Distance[v])
-      continue; // an outdated queue entry
+      continue; // an outdated heap entry
     area.push_back({ v, distance });
-    const auto& p = mesh.point(SurfaceMesh::VertexHandle(v));
-    for (const auto w : mesh.vv_range(SurfaceMesh::VertexHandle(v)))
+    const auto p = mesh.point(SurfaceMesh::VertexHandle(v));
+    for (const auto wh : mesh.vv_range(SurfaceMesh::VertexHandle(v)))
     {
-      const double candidate = distance + (mesh.point(w) - p).norm();
+      const int w = wh.idx();
+      const double candidate = distance + (mesh.point(wh) - p).norm();
       if (candidate >= kernelSize)
         continue;
-      if (!known(w.idx()) || candidate < this->Distance[w.idx()])
+      if (!known(w) || candidate < this->Distance[w])
       {
-        this->Stamp[w.idx()] = this->Current;
-        this->Distance[w.idx()] = candidate;
-        queue.emplace(candidate, w.idx());
+        this->Stamp[w] = this->Current;
+        this->Distance[w] = candidate;
+        heap.emplace_back(candidate, w);
+        std::push_heap(heap.begin(), heap.end(), later);
       }
     }
   }
-  return area;
 }
 
 } // namespace meshseg

@@ -27,8 +27,12 @@ public:
   /// Vertices within distance < k of the edge \p centreEdge, nearest first.
   /// Throws std::invalid_argument for k <= 0 or an edge index out of range.
   std::vector<AreaVertex> Find(const SurfaceMesh& mesh, int centreEdge, double kernelSize);
+  /// The same around a vertex (distance 0 at the vertex), into \p area (reused between calls).
+  void FindAroundVertex(const SurfaceMesh& mesh, int vertex, double kernelSize, std::vector<AreaVertex>& area);
 
 private:
+  void Search(const SurfaceMesh& mesh, const int* seeds, int seedCount, double kernelSize, std::vector<AreaVertex>& area);
+  std::vector<std::pair<double, int>> Heap; // (distance, vertex), a min-heap kept between calls
   std::vector<double> Distance;
   std::vector<uint32_t> Stamp;
   uint32_t Current = 0;

@@ -43,6 +43,7 @@ std::string OperationToJson(const OperationRecord& r)
     json["method"] = r.method;
     json["attenuation"] = r.attenuation;
     json["kernel_size"] = r.kernelSize;
+    json["sticky_edges"] = r.stickyEdges;
     PutPoint(json, "gradient_direction", r.gradientDirection);
   }
   PutPoint(json, "vector", r.vector);
@@ -73,6 +74,7 @@ OperationRecord OperationFromJson(const std::string& text)
     r.method = json.value("method", "");
     r.attenuation = json.value("attenuation", "");
     r.kernelSize = json.value("kernel_size", 0.0);
+    r.stickyEdges = json.value("sticky_edges", false);
     GetPoint(json, "gradient_direction", r.gradientDirection);
     GetPoint(json, "vector", r.vector);
     GetPoint(json, "axis", r.axis);

@@ -29,6 +29,7 @@ struct OperationRecord
   std::string method;        ///< "simple" or "normals"
   std::string attenuation;   ///< "gauss" or "cubic"
   double kernelSize = 0.0;   ///< mm
+  bool stickyEdges = false;
   std::optional<Point> gradientDirection;
   // Transformations from numbers
   std::optional<Point> vector; ///< translation

@@ -1,7 +1,11 @@
 #include "vtkSlicerMeshSegmentationLogic.h"
 
+#include "MeshSegEdgeBox.h"
+#include "MeshSegEdgeClassification.h"
 #include "MeshSegSceneLoading.h"
+#include "MeshSegStickyEdges.h"
 #include "MeshSegTransforms.h"
+#include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
@@ -9,6 +13,7 @@
 
 #include <vtkObjectFactory.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -234,7 +239,7 @@ const std::vector<int>& vtkSlicerMeshSegmentationLogic::GetDragArea() const
   return this->Drag->frame.vertices;
 }
 
-std::string vtkSlicerMeshSegmentationLogic::EndDrag()
+vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::EndDrag()
 {
   if (!this->Drag)
     throw std::logic_error("EndDrag: no drag in progress");
@@ -242,21 +247,48 @@ std::string vtkSlicerMeshSegmentationLogic::EndDrag()
   vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(drag->meshID));
   if (!mesh)
     throw std::logic_error("EndDrag: the mesh was removed during the drag");
+  DeformResult result;
+  result.centre = drag->frame.centre;
   meshseg::UndoStep step;
   step.meshID = drag->meshID;
   step.vertices = drag->frame.vertices;
   step.before = drag->frame.positions;
+  for (size_t i = 0; i < step.vertices.size(); ++i)
+    result.moved += mesh->GetMesh().point(SurfaceMesh::VertexHandle(step.vertices[i])) != step.before[i];
+  if (result.moved == 0)
+    return result; // nothing moved: not an operation
+
+  const meshseg::DeformationSettings& settings = drag->frame.settings;
+  OperationRecord& record = step.record;
+  if (settings.stickyEdges)
+  {
+    if (!this->GetEdgeMap())
+      this->DetectEdges(this->EdgeSettings);
+    meshseg::StickyEdgesResult sticky = meshseg::ApplyStickyEdges(
+      mesh->GetMutableMesh(), drag->frame, drag->release, *this->GetEdgeMap(), *this->GetActiveVolume(), this->AreaFinder);
+    if (!sticky.moved.empty())
+      this->VerticesMoved(mesh, sticky.moved);
+    // Vertices outside the area that the snaps moved join the step with their press positions.
+    std::vector<char> inStep(mesh->GetMesh().n_vertices(), 0);
+    for (int v : step.vertices)
+      inStep[v] = 1;
+    for (size_t i = 0; i < sticky.moved.size(); ++i)
+      if (!inStep[sticky.moved[i]])
+      {
+        step.vertices.push_back(sticky.moved[i]);
+        step.before.push_back(sticky.before[i]);
+      }
+    result.snapped = static_cast<int>(sticky.snapped.size());
+    if (sticky.gradientDirection)
+      record.gradientDirection = ToPoint(*sticky.gradientDirection);
+  }
   step.after.reserve(step.vertices.size());
   for (int v : step.vertices)
     step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
-  if (step.after == step.before)
-    return ""; // nothing moved: not an operation
 
-  const meshseg::DeformationSettings& settings = drag->frame.settings;
   const vtkMRMLVolumeNode* volume = this->GetActiveVolume();
   const auto direction = volume->GetDirection();
   const std::array<double, 3> normal{ direction[0][drag->axis], direction[1][drag->axis], direction[2][drag->axis] };
-  OperationRecord& record = step.record;
   record.type = "deform";
   record.meshID = drag->meshID;
   record.sliceAxis = drag->axis;
@@ -266,13 +298,15 @@ std::string vtkSlicerMeshSegmentationLogic::EndDrag()
   record.method = meshseg::DeformationMethodName(settings.method);
   record.attenuation = meshseg::AttenuationName(settings.attenuation);
   record.kernelSize = settings.kernelSize;
+  record.stickyEdges = settings.stickyEdges;
   record.label = "Deform (" + record.method + ", k=" + Format("%g", settings.kernelSize) + " mm) at " +
     meshseg::SliceOrientationName(normal) + " slice " + std::to_string(drag->index);
   if (this->Recording)
     this->Recorded.push_back(record);
-  const std::string label = record.label;
+  result.label = record.label;
   this->History.Push(std::move(step));
-  return label;
+  result.edgesRecomputed = this->RecomputeEdgesIfNeeded();
+  return result;
 }
 
 void vtkSlicerMeshSegmentationLogic::CancelDrag()
@@ -294,11 +328,8 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Def
   if (!Finite(release))
     throw std::invalid_argument("The release position must be finite");
   this->BeginDrag(axis, index, press, settings);
-  DeformResult result;
-  result.centre = this->Drag->frame.centre;
-  result.moved = this->UpdateDrag(release);
-  result.label = this->EndDrag();
-  return result;
+  this->UpdateDrag(release);
+  return this->EndDrag();
 }
 
 namespace {
@@ -332,6 +363,7 @@ std::string vtkSlicerMeshSegmentationLogic::TransformMesh(OperationRecord record
   if (this->Recording)
     this->Recorded.push_back(record);
   this->History.Push(std::move(step));
+  this->RecomputeEdgesIfNeeded();
   return record.label;
 }
 
@@ -443,6 +475,7 @@ std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord&
     settings.kernelSize = record.kernelSize;
     settings.method = meshseg::DeformationMethodFromName(record.method);
     settings.attenuation = meshseg::AttenuationFromName(record.attenuation);
+    settings.stickyEdges = record.stickyEdges;
     return this->Deform(record.sliceAxis, record.sliceIndex, vec(record.press, "press position"),
                         vec(record.release, "release position"), settings)
       .label;
@@ -490,6 +523,80 @@ void vtkSlicerMeshSegmentationLogic::Redo()
   if (!this->History.CanRedo())
     throw std::logic_error("Nothing to redo");
   this->Restore(this->History.Redo(), true);
+}
+
+vtkMRMLEdgeMapNode* vtkSlicerMeshSegmentationLogic::GetEdgeMap() const
+{
+  if (!this->Scene || this->ActiveVolumeID.empty())
+    return nullptr;
+  for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLEdgeMapNode"))
+  {
+    auto* map = vtkMRMLEdgeMapNode::SafeDownCast(node);
+    if (map->GetVolumeID() == this->ActiveVolumeID)
+      return map;
+  }
+  return nullptr;
+}
+
+vtkSlicerMeshSegmentationLogic::EdgeResult vtkSlicerMeshSegmentationLogic::DetectEdges(
+  const meshseg::EdgeDetectionSettings& settings)
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  vtkMRMLVolumeNode* volume = this->GetActiveVolume();
+  meshseg::ValidateEdgeDetectionSettings(settings);
+  const auto start = std::chrono::steady_clock::now();
+  EdgeResult result;
+  result.box = meshseg::EdgeDetectionBox(mesh->GetMesh(), volume);
+  const meshseg::DetectedEdges detected = meshseg::DetectEdges(volume->GetImage(), result.box, settings);
+  const std::vector<uint32_t> classes = meshseg::ClassifyEdges(detected, volume->GetDimensions());
+  std::vector<vtkMRMLEdgeMapNode::EdgeVoxel> voxels(detected.voxels.size());
+  for (size_t e = 0; e < voxels.size(); ++e)
+  {
+    const auto& g = detected.gradients[e];
+    const auto code = vtkMRMLEdgeMapNode::EncodeDirection({ g[0], g[1], g[2] });
+    voxels[e] = { detected.voxels[e], { code[0], code[1] }, classes[e] };
+  }
+  vtkSmartPointer<vtkMRMLEdgeMapNode> map = this->GetEdgeMap();
+  const bool created = !map;
+  if (created)
+  {
+    map = vtkSmartPointer<vtkMRMLEdgeMapNode>::New();
+    map->SetName(volume->GetName() + " edges");
+    map->SetVolumeID(volume->GetID());
+  }
+  {
+    vtkMRMLNodeModifyBlocker blocker(map);
+    map->SetEdges(std::move(voxels), vtkMRMLEdgeMapNode::GeometryOf(volume), result.box);
+    const Vec3 extent = meshseg::MeshExtent(mesh->GetMesh()), centre = meshseg::MeshCentre(mesh->GetMesh());
+    map->SetMeshReference({ extent[0], extent[1], extent[2] }, { centre[0], centre[1], centre[2] });
+    map->SetDescription(detected.method + Format(" kernel=%g sigma=%g", settings.kernelSize, settings.sigma) +
+                        (detected.method == "log" ? Format(" zc=%g", settings.zeroCrossingThreshold) : std::string()));
+  }
+  if (created)
+    this->Scene->AddNode(map);
+  this->EdgeSettings = settings;
+  result.edgeVoxels = map->GetEdges().size();
+  result.classes = map->GetNumberOfClasses();
+  result.method = detected.method;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+bool vtkSlicerMeshSegmentationLogic::RecomputeEdgesIfNeeded()
+{
+  vtkMRMLEdgeMapNode* map = this->GetEdgeMap();
+  vtkMRMLMeshNode* mesh = this->GetActiveMesh();
+  if (!map || !mesh || !meshseg::EdgesNeedRecompute(map->GetMeshExtent(), map->GetMeshCentre(), mesh->GetMesh()))
+    return false;
+  try
+  {
+    this->DetectEdges(this->EdgeSettings);
+  }
+  catch (const std::invalid_argument&)
+  {
+    return false; // the mesh left the volume: keep the edges it had; Sticky Edges finds none there
+  }
+  return true;
 }
 
 void vtkSlicerMeshSegmentationLogic::StartRecording()

@@ -8,6 +8,7 @@
 // voxel centres of that slice, its normal the volume's direction along the axis.
 
 #include "MeshSegDeformation.h"
+#include "MeshSegEdgeDetection.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegOperation.h"
 #include "MeshSegSliceCut.h"
@@ -24,6 +25,7 @@
 #include <vector>
 
 class vtkMeshSegScene;
+class vtkMRMLEdgeMapNode;
 class vtkMRMLMeshNode;
 class vtkMRMLVolumeNode;
 class vtkMRMLVolumeSequenceNode;
@@ -53,20 +55,24 @@ public:
   /// centre; it must lie within the pick tolerance max(k, 2 in-plane voxels). Press and release
   /// are projected onto the slice plane. Each UpdateDrag recomputes from the mesh as it was at the
   /// press; EndDrag commits one operation and returns its label.
+  struct DeformResult
+  {
+    int moved = 0;
+    std::string label;
+    Vec3 centre;                  ///< the deformation centre at the press
+    int snapped = 0;              ///< vertices Sticky Edges moved onto an edge
+    bool edgesRecomputed = false; ///< the mesh outgrew the edge box (sec. 4.15.1)
+  };
+  /// With settings.stickyEdges, EndDrag runs Sticky Edges (computing the edges first when the
+  /// volume has none yet); the snaps belong to the same undo step.
   void BeginDrag(int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings);
   int UpdateDrag(const Vec3& release);
-  std::string EndDrag();
+  DeformResult EndDrag();
   void CancelDrag();
   bool IsDragging() const { return this->Drag != nullptr; }
   /// The current drag's deformation area (vertex indices), for highlighting it.
   const std::vector<int>& GetDragArea() const;
 
-  struct DeformResult
-  {
-    int moved = 0;
-    std::string label;
-    Vec3 centre; ///< the deformation centre at the press
-  };
   /// One-shot deformation: BeginDrag, UpdateDrag(release), EndDrag.
   DeformResult Deform(int axis, int index, const Vec3& press, const Vec3& release,
                       const meshseg::DeformationSettings& settings);
@@ -79,6 +85,21 @@ public:
   /// press and current positions; viewNormal is the axis for a rotation whose vectors are parallel.
   std::string TransformFromMouse(const std::string& mode, const Vec3& press, const Vec3& current,
                                  const Vec3& viewNormal = Vec3(0, 0, 1));
+
+  struct EdgeResult
+  {
+    size_t edgeVoxels = 0;
+    uint32_t classes = 0;
+    std::array<int64_t, 6> box{};
+    double seconds = 0.0;
+    std::string method; ///< what "auto" chose
+  };
+  /// Detect and classify the edges of the active volume in the box around the active mesh
+  /// (sec. 4.3 to 4.5) into the volume's edge map node (created when it has none). The settings
+  /// are kept for later automatic recomputes. Not an undo step: edges are derived data.
+  EdgeResult DetectEdges(const meshseg::EdgeDetectionSettings& settings);
+  /// The edge map of the active volume, or nullptr.
+  vtkMRMLEdgeMapNode* GetEdgeMap() const;
 
   /// Apply a recorded operation to the active mesh (batch replay, and the simulation of a user's
   /// step on another volume, sec. 4.14): a deformation is the same drag from press to release in
@@ -121,6 +142,8 @@ private:
   /// Apply a whole-mesh transformation as one undo step.
   std::string TransformMesh(meshseg::OperationRecord record, const std::function<void(meshseg::SurfaceMesh&)>& apply);
   void Restore(const meshseg::UndoStep& step, bool forward);
+  /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in.
+  bool RecomputeEdgesIfNeeded();
 
   vtkSmartPointer<vtkMeshSegScene> Scene;
   std::string ActiveMeshID, ActiveVolumeID;
@@ -129,6 +152,7 @@ private:
   meshseg::DeformationAreaFinder AreaFinder;
   meshseg::UndoHistory History;
   bool Recording = false;
+  meshseg::EdgeDetectionSettings EdgeSettings;
   std::vector<meshseg::OperationRecord> Recorded;
 
   vtkSlicerMeshSegmentationLogic(const vtkSlicerMeshSegmentationLogic&) = delete;

@@ -7,6 +7,7 @@ add_library(MeshSegMRML
   MeshSegPolyDataConversion.cxx
   MeshSegVTKMessageCapture.cxx
   MeshSegVolumeIO.cxx
+  vtkMRMLEdgeMapNode.cxx
   vtkMRMLMeshDisplayNode.cxx
   vtkMRMLMeshNode.cxx
   vtkMRMLNode.cxx

@@ -30,3 +30,15 @@ public:
 };
 
 } // namespace meshseg
+
+namespace meshseg {
+
+/// Derived data that no longer matches what it was derived from (an edge map of a volume whose
+/// geometry changed): it is dropped with a warning and computed again when needed.
+class StaleDataError : public DataError
+{
+public:
+  using DataError::DataError;
+};
+
+} // namespace meshseg

@@ -3,6 +3,7 @@
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
 #include "MeshSegVTKMessageCapture.h"
+#include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLNode.h"
@@ -36,7 +37,8 @@ std::map<std::string, vtkSmartPointer<vtkMRMLNode>>& NodeClassRegistry()
          { vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLMeshNode::New()),
            vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLMeshDisplayNode::New()),
            vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeNode::New()),
-           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeSequenceNode::New()) })
+           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeSequenceNode::New()),
+           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLEdgeMapNode::New()) })
       builtIn[prototype->GetNodeTagName()] = prototype;
     return builtIn;
   }();
@@ -302,8 +304,23 @@ void vtkMeshSegScene::Import(const std::string& sceneFile)
     staging->Nodes.push_back(node);
     staging->NodesByID[node->ID] = node;
   }
-  for (const auto& node : created)
-    node->ResolveReferences(staging);
+  this->ImportWarnings.clear();
+  for (auto it = created.begin(); it != created.end();)
+  {
+    try
+    {
+      (*it)->ResolveReferences(staging);
+      ++it;
+    }
+    catch (const meshseg::StaleDataError& stale)
+    {
+      // Derived data that no longer fits (an edge map of a changed volume): leave it out.
+      this->ImportWarnings.push_back(stale.what());
+      staging->NodesByID.erase((*it)->ID);
+      staging->Nodes.erase(std::find(staging->Nodes.begin(), staging->Nodes.end(), *it));
+      it = created.erase(it);
+    }
+  }
   for (const auto& node : created)
     for (const auto& reference : node->GetReferencedNodeIDs())
       if (!staging->NodesByID.count(reference))

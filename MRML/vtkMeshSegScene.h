@@ -66,6 +66,9 @@ public:
   /// All data are read before anything is added: on any error (FileError/DataError) the scene
   /// is left as it was.
   void Import(const std::string& sceneFile);
+  /// What the last Import left out (derived data that no longer matched, e.g. an edge map of a
+  /// volume whose geometry changed).
+  const std::vector<std::string>& GetImportWarnings() const { return this->ImportWarnings; }
 
   /// Make a node class known to Import, by its XML tag. The built-in classes are registered.
   static void RegisterNodeClass(vtkMRMLNode* prototype);
@@ -83,6 +86,7 @@ private:
   std::map<vtkMRMLNode*, unsigned long> ObserverTags;
   std::map<std::string, int> NextIDNumber;
   int BatchDepth = 0;
+  std::vector<std::string> ImportWarnings;
 
   vtkMeshSegScene(const vtkMeshSegScene&) = delete;
   void operator=(const vtkMeshSegScene&) = delete;

@@ -10,6 +10,7 @@
 #include "MeshSegSceneLoading.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegVolumeIO.h"
+#include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -204,6 +205,69 @@ void Replay(const std::vector<std::string>& args)
   }
 }
 
+/// `edges VOLUME --mesh MESH [options] --out FILE`: the edge map in the mesh's bounding box.
+void Edges(const std::vector<std::string>& args)
+{
+  std::string volumePath, meshPath, out;
+  meshseg::EdgeDetectionSettings settings;
+  auto number = [](const std::string& name, const std::string& text) {
+    try
+    {
+      size_t used = 0;
+      const double value = std::stod(text, &used);
+      if (used == text.size())
+        return value;
+    }
+    catch (const std::exception&)
+    {
+    }
+    throw UsageError(name + " needs a number, got '" + text + "'");
+  };
+  for (size_t a = 0; a < args.size(); ++a)
+  {
+    const std::string& arg = args[a];
+    auto value = [&]() -> const std::string& {
+      if (a + 1 >= args.size())
+        throw UsageError(arg + " needs a value");
+      return args[++a];
+    };
+    if (arg == "--mesh")
+      meshPath = value();
+    else if (arg == "--out")
+      out = value();
+    else if (arg == "--method")
+      settings.method = value();
+    else if (arg == "--kernel-size")
+      settings.kernelSize = static_cast<int>(number(arg, value()));
+    else if (arg == "--sigma")
+      settings.sigma = number(arg, value());
+    else if (arg == "--zero-crossing-threshold")
+      settings.zeroCrossingThreshold = number(arg, value());
+    else if (arg == "--canny-upper")
+      settings.cannyUpper = number(arg, value());
+    else if (arg == "--canny-lower")
+      settings.cannyLower = number(arg, value());
+    else if (arg == "--edge-preserving")
+      settings.edgePreservingSmoothing = true;
+    else if (volumePath.empty() && arg.rfind("--", 0) != 0)
+      volumePath = arg;
+    else
+      throw UsageError("unexpected argument '" + arg + "'");
+  }
+  if (volumePath.empty() || meshPath.empty() || out.empty())
+    throw UsageError("edges needs VOLUME, --mesh and --out");
+  vtkNew<vtkMeshSegScene> scene;
+  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+  logic->SetScene(scene);
+  auto* volume = meshseg::AddVolumeFromFile(scene, volumePath);
+  logic->SetActive(meshseg::AddMeshFromFile(scene, meshPath), volume);
+  const auto result = logic->DetectEdges(settings);
+  logic->GetEdgeMap()->WriteFile(out);
+  std::cout << "wrote " << out << ": " << result.edgeVoxels << " edge voxels in " << result.classes << " classes ("
+            << result.method << ", box i " << result.box[0] << "-" << result.box[1] << " j " << result.box[2] << "-"
+            << result.box[3] << " k " << result.box[4] << "-" << result.box[5] << ", " << result.seconds << " s)\n";
+}
+
 std::map<std::string, Subcommand> Subcommands()
 {
   std::map<std::string, Subcommand> commands;
@@ -246,6 +310,15 @@ std::map<std::string, Subcommand> Subcommands()
                             std::cout << "wrote " << args[1] << " (" << mesh.n_vertices() << " vertices, " << mesh.n_faces()
                                       << " faces)\n";
                           } };
+  commands["edges"] = { "edges VOLUME --mesh MESH [--method log|canny|auto] [...] --out FILE",
+                        "Detect and classify the edges of VOLUME in the box 1.5 x the mesh's extent around MESH\n"
+                        "(thesis sec. 4.3 to 4.5) and write the edge map (binary .edges). Options:\n"
+                        "  --method log|canny|auto   (log; auto picks canny on noisy volumes)\n"
+                        "  --kernel-size N --sigma S  (7, 2.3 mm)\n"
+                        "  --zero-crossing-threshold Z  (0.05, LoG)\n"
+                        "  --canny-upper T1 --canny-lower T2  (Canny; automatic when left out)\n"
+                        "  --edge-preserving          (curvature anisotropic diffusion first)",
+                        Edges };
   commands["replay"] = { "replay OPS.json --volume V [V ...] --mesh MESH --out OUT",
                          "Apply recorded operations (the JSON list Logic.stop_recording returns) in order to MESH\n"
                          "on each volume: deformations as the same drags in the same slices, transformations\n"

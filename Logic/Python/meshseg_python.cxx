@@ -126,23 +126,34 @@ int NormalisedItem(const vtkMRMLVolumeSequenceNode& sequence, int item)
 meshseg::Vec3 ToVec3(const Vector3& v) { return meshseg::Vec3(v[0], v[1], v[2]); }
 Vector3 FromVec3(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
 
-meshseg::DeformationSettings Settings(double kernelSize, const std::string& method, const std::string& attenuation)
+meshseg::DeformationSettings Settings(double kernelSize, const std::string& method, const std::string& attenuation,
+                                     bool stickyEdges)
 {
   meshseg::DeformationSettings settings;
+  settings.stickyEdges = stickyEdges;
   settings.kernelSize = kernelSize;
   settings.method = meshseg::DeformationMethodFromName(method);
   settings.attenuation = meshseg::AttenuationFromName(attenuation);
   return settings;
 }
 
-/// Sticky Edges and automatic smoothing come with edge detection and mesh optimisation; until
-/// then asking for them is an error rather than a silent no-op.
-void RefuseUnbuilt(const py::object& stickyEdges, const py::object& autoSmooth)
+/// Automatic smoothing comes with mesh optimisation; until then asking for it is an error rather
+/// than a silent no-op.
+void RefuseUnbuilt(const py::object& autoSmooth)
 {
-  if (!stickyEdges.is_none() && stickyEdges.cast<bool>())
-    throw py::value_error("sticky_edges: Sticky Edges needs edge detection, which this version does not have yet");
   if (!autoSmooth.is_none() && autoSmooth.cast<bool>())
     throw py::value_error("auto_smooth: automatic smoothing is not in this version yet");
+}
+
+py::dict DeformResultToDict(const vtkSlicerMeshSegmentationLogic::DeformResult& result)
+{
+  py::dict d;
+  d["moved"] = result.moved;
+  d["label"] = result.label;
+  d["centre"] = FromVec3(result.centre);
+  d["snapped"] = result.snapped;
+  d["edges_recomputed"] = result.edgesRecomputed;
+  return d;
 }
 
 py::dict RecordToDict(const meshseg::OperationRecord& record)
@@ -335,25 +346,44 @@ PYBIND11_MODULE(meshseg, m)
       return polylines;
     }, py::arg("axis"), py::arg("index"), "Ordered polylines of the cut, (K, 3) arrays; closed ones repeat no point.")
     .def("deform", [](Logic& l, int axis, int index, const Vector3& press, const Vector3& release, double kernelSize,
-                      const std::string& method, const std::string& attenuation, py::object stickyEdges, py::object autoSmooth) {
-      RefuseUnbuilt(stickyEdges, autoSmooth);
-      const auto result = l.Deform(axis, index, ToVec3(press), ToVec3(release), Settings(kernelSize, method, attenuation));
-      py::dict d;
-      d["moved"] = result.moved;
-      d["label"] = result.label;
-      d["centre"] = FromVec3(result.centre);
-      return d;
+                      const std::string& method, const std::string& attenuation, bool stickyEdges, py::object autoSmooth) {
+      RefuseUnbuilt(autoSmooth);
+      return DeformResultToDict(
+        l.Deform(axis, index, ToVec3(press), ToVec3(release), Settings(kernelSize, method, attenuation, stickyEdges)));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("release"), py::arg("kernel_size"),
-       py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = py::none(),
+       py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true,
        py::arg("auto_smooth") = py::none(),
-       "One deformation: the cut point nearest to press is the centre, dropped at release (sec. 4.7, 5.4.3).")
+       "One deformation: the cut point nearest to press is the centre, dropped at release (sec. 4.7, 5.4.3);\n"
+       "then Sticky Edges (sec. 4.8; the edges are detected first if the volume has none yet).")
     .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, double kernelSize, const std::string& method,
-                          const std::string& attenuation) {
-      l.BeginDrag(axis, index, ToVec3(press), Settings(kernelSize, method, attenuation));
+                          const std::string& attenuation, bool stickyEdges) {
+      l.BeginDrag(axis, index, ToVec3(press), Settings(kernelSize, method, attenuation, stickyEdges));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("kernel_size"), py::arg("method") = "simple",
-       py::arg("attenuation") = "gauss")
+       py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true)
     .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); }, py::arg("release"))
-    .def("end_drag", &Logic::EndDrag)
+    .def("end_drag", [](Logic& l) { return DeformResultToDict(l.EndDrag()); })
+    .def("detect_edges", [](Logic& l, const std::string& method, int kernelSize, double sigma, double zeroCrossing,
+                            std::optional<double> upper, std::optional<double> lower, bool edgePreserving) {
+      meshseg::EdgeDetectionSettings settings;
+      settings.method = method;
+      settings.kernelSize = kernelSize;
+      settings.sigma = sigma;
+      settings.zeroCrossingThreshold = zeroCrossing;
+      settings.cannyUpper = upper;
+      settings.cannyLower = lower;
+      settings.edgePreservingSmoothing = edgePreserving;
+      const auto result = l.DetectEdges(settings);
+      py::dict d;
+      d["edge_voxels"] = result.edgeVoxels;
+      d["classes"] = result.classes;
+      d["bbox"] = result.box;
+      d["seconds"] = result.seconds;
+      d["method"] = result.method;
+      return d;
+    }, py::arg("method") = "log", py::arg("kernel_size") = 7, py::arg("sigma") = 2.3,
+       py::arg("zero_crossing_threshold") = 0.05, py::arg("canny_upper") = py::none(), py::arg("canny_lower") = py::none(),
+       py::arg("edge_preserving") = false,
+       "Edges of the active volume around the active mesh (sec. 4.3-4.5); bbox = (i0, i1, j0, j1, k0, k1).")
     .def("cancel_drag", &Logic::CancelDrag)
     .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
     .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {

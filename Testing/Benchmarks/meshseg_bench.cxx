@@ -9,10 +9,22 @@
 //                                      view shows (the slice and two slices above and below)
 //   BM_DragPressAndMove/<triangles>    the same plus the press: the cut that finds the centre and
 //                                      the deformation area (Dijkstra), then undoing the move
+//   BM_EdgesLoG/eighth|whole, BM_EdgesCanny/eighth|whole
+//                                      edge detection plus classification on a 512 x 512 x 414
+//                                      volume (the size of the thesis' data set 2): the box of a mesh
+//                                      covering an eighth of it, and the whole volume; counter
+//                                      peak_rss_mb is the process's peak resident memory during it
+//                                      (the 434 MB float volume included)
+//   BM_StickyEdges/20480               the Sticky Edges step after one drag (k = 10 mm) of a 20480-
+//                                      triangle sphere onto a ball's boundary
 //
 // Compare ratios of medians: run with --benchmark_repetitions=9 --benchmark_report_aggregates_only.
 
+#include "MeshSegEdgeClassification.h"
+#include "MeshSegEdgeDetection.h"
 #include "MeshSegIcosphere.h"
+#include "MeshSegStickyEdges.h"
+#include "vtkMRMLEdgeMapNode.h"
 #include "MeshSegPolyDataConversion.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegSliceCut.h"
@@ -30,8 +42,11 @@
 #include <vtkStripper.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <random>
+#include <string>
 
 using namespace meshseg;
 
@@ -158,6 +173,138 @@ void BM_DragPressAndMove(benchmark::State& state)
   }
 }
 
+/// Peak resident memory (VmHWM), MB; ResetPeakMemory starts a new peak (Linux clear_refs 5).
+double PeakMemoryMB()
+{
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0)
+      return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+void ResetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+/// 512 x 512 x 414 voxels (0.7 x 0.7 x 1 mm) with bright ellipsoids of different brightness on a
+/// dark background and Gaussian noise: something like a CT of the thorax, with many edges.
+const FloatImage3* LargeVolume()
+{
+  static FloatImage3Pointer image;
+  if (image)
+    return image;
+  image = FloatImage3::New();
+  FloatImage3::RegionType region;
+  region.SetSize({ { 512, 512, 414 } });
+  image->SetRegions(region);
+  const double spacing[3] = { 0.7, 0.7, 1.0 };
+  image->SetSpacing(spacing);
+  image->Allocate();
+  std::mt19937 random(11);
+  std::normal_distribution<float> noise(0.0f, 20.0f);
+  struct Blob
+  {
+    double c[3], r[3];
+    float value;
+  };
+  const Blob blobs[] = { { { 180, 180, 200 }, { 90, 70, 120 }, 400 }, { { 180, 180, 200 }, { 30, 30, 40 }, 900 },
+                         { { 0, 0, 0 }, { 40, 40, 60 }, 700 } };
+  float* v = image->GetBufferPointer();
+  for (int k = 0; k < 414; ++k)
+    for (int j = 0; j < 512; ++j)
+      for (int i = 0; i < 512; ++i)
+      {
+        const double p[3] = { 0.7 * i, 0.7 * j, 1.0 * k };
+        float value = 100.0f;
+        for (const Blob& b : blobs)
+        {
+          double s = 0.0;
+          for (int d = 0; d < 3; ++d)
+          {
+            const double centre = b.c[d] ? b.c[d] : (d == 2 ? 300.0 : 260.0);
+            s += (p[d] - centre) * (p[d] - centre) / (b.r[d] * b.r[d]);
+          }
+          if (s < 1.0)
+            value = b.value;
+        }
+        *v++ = value + noise(random);
+      }
+  return image;
+}
+
+void Edges(benchmark::State& state, const std::string& method, bool whole)
+{
+  const FloatImage3* image = LargeVolume();
+  const std::array<int64_t, 6> box = whole ? std::array<int64_t, 6>{ 0, 511, 0, 511, 0, 413 }
+                                           : std::array<int64_t, 6>{ 128, 383, 128, 383, 103, 309 };
+  EdgeDetectionSettings settings;
+  settings.method = method;
+  ResetPeakMemory();
+  size_t edges = 0, classes = 0;
+  for (auto _ : state)
+  {
+    const DetectedEdges detected = DetectEdges(image, box, settings);
+    const std::vector<uint32_t> labels = ClassifyEdges(detected, { 512, 512, 414 });
+    edges = detected.voxels.size();
+    classes = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
+  }
+  state.counters["peak_rss_mb"] = PeakMemoryMB();
+  state.counters["edge_voxels"] = static_cast<double>(edges);
+  state.counters["classes"] = static_cast<double>(classes);
+}
+
+void BM_EdgesLoG(benchmark::State& state, bool whole) { Edges(state, "log", whole); }
+void BM_EdgesCanny(benchmark::State& state, bool whole) { Edges(state, "canny", whole); }
+
+void BM_StickyEdges(benchmark::State& state)
+{
+  // A 64^3 volume of 1 mm voxels with a bright ball of 15 mm; the sphere of 12 mm is dragged onto it.
+  vtkNew<vtkMeshSegScene> scene;
+  auto image = FloatImage3::New();
+  FloatImage3::RegionType region;
+  region.SetSize({ { 64, 64, 64 } });
+  image->SetRegions(region);
+  const double origin[3] = { -31.5, -31.5, -31.5 };
+  image->SetOrigin(origin);
+  image->Allocate();
+  std::mt19937 random(5);
+  std::normal_distribution<float> noise(0.0f, 5.0f);
+  float* v = image->GetBufferPointer();
+  for (int k = 0; k < 64; ++k)
+    for (int j = 0; j < 64; ++j)
+      for (int i = 0; i < 64; ++i)
+      {
+        const double x = i - 31.5, y = j - 31.5, z = k - 31.5;
+        *v++ = (x * x + y * y + z * z < 225.0 ? 500.0f : 100.0f) + noise(random);
+      }
+  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  volume->SetImage(image);
+  scene->AddNode(volume);
+  vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, LevelFor(state.range(0)));
+  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+  logic->SetScene(scene);
+  logic->SetActive(mesh, volume);
+  logic->DetectEdges(EdgeDetectionSettings());
+  const SliceCut cut = logic->CutSlice(2, 32);
+  DeformationSettings settings;
+  settings.kernelSize = 10.0;
+  DeformationAreaFinder finder;
+  const DeformationFrame frame =
+    PrepareDeformation(mesh->GetMesh(), cut.points[cut.FindNearest(Vec3(12.0, 0.0, 0.5))], Vec3(0, 0, 1), settings, finder);
+  const Vec3 drop(std::sqrt(224.75), 0.0, 0.5);
+  const SurfaceMesh pressed = mesh->GetMesh();
+  size_t snapped = 0;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    SurfaceMesh dragged = pressed;
+    ApplyDeformation(frame, drop - frame.centre, dragged);
+    dragged.update_normals();
+    state.ResumeTiming();
+    snapped = ApplyStickyEdges(dragged, frame, drop, *logic->GetEdgeMap(), *volume, finder).snapped.size();
+  }
+  state.counters["snapped"] = static_cast<double>(snapped);
+}
+
 void Sizes(benchmark::internal::Benchmark* b)
 {
   for (int64_t triangles : { 20480, 81920, 327680, 1310720 })
@@ -172,5 +319,11 @@ BENCHMARK(BM_SliceCut_vtkCutter)->Apply(Sizes);
 BENCHMARK(BM_SliceCutIndexBuild)->Apply(Sizes);
 BENCHMARK(BM_DragUpdate)->Apply(Sizes);
 BENCHMARK(BM_DragPressAndMove)->Apply(Sizes);
+
+BENCHMARK_CAPTURE(BM_EdgesLoG, eighth, false)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK_CAPTURE(BM_EdgesLoG, whole, true)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK_CAPTURE(BM_EdgesCanny, eighth, false)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK_CAPTURE(BM_EdgesCanny, whole, true)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_StickyEdges)->Arg(20480)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -25,10 +25,12 @@ meshseg_add_test_executable(MeshSegMRMLTests
 meshseg_add_test_executable(MeshSegLogicTests
   SOURCES
     MeshSegDeformationTest.cxx
+    MeshSegEdgesTest.cxx
     MeshSegIcosphereTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegSceneLoadingTest.cxx
     MeshSegSelfIntersectionTest.cxx
     MeshSegSliceCutTest.cxx
+    MeshSegStickyEdgesTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx
   LIBRARIES MeshSegLogic ${ITK_LIBRARIES})

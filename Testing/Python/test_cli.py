@@ -17,7 +17,7 @@ def run(*args):
 def test_help_for_every_subcommand():
     top = run("--help")
     assert top.returncode == 0
-    for sub in ("info", "demo-data", "convert", "replay"):
+    for sub in ("info", "demo-data", "convert", "replay", "edges"):
         assert sub in top.stdout
         r = run(sub, "--help")
         assert r.returncode == 0 and r.stdout.startswith("usage: meshseg " + sub)
@@ -115,3 +115,13 @@ def test_replay_applies_recorded_operations(tmp_path, demo):
             "--mesh", str(demo / "mr_brain_start_sphere.obj"), "--out", str(tmp_path / "bad.obj"))
     assert r.returncode == 1 and r.stderr.startswith("meshseg: error: operation 0")
     assert not (tmp_path / "bad.obj").exists()
+
+
+def test_edges_writes_an_edge_map(tmp_path, demo):
+    out = tmp_path / "tumour.edges"
+    r = run("edges", str(demo / "mr_brain.nrrd"), "--mesh", str(demo / "mr_brain_tumour.vtk"), "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "edge voxels" in r.stdout and out.stat().st_size > 1000
+    r = run("edges", str(demo / "mr_brain.nrrd"), "--mesh", str(demo / "mr_brain_tumour.vtk"), "--sigma", "-1",
+            "--out", str(out))
+    assert r.returncode == 1 and "sigma" in r.stderr

@@ -78,8 +78,8 @@ def test_bad_parameters_raise_and_change_nothing(setup):
         logic.deform(2, 27, (40, 0, 7), (45, 0, 7), kernel_size=5.0)
     with pytest.raises(ValueError, match="method"):
         logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, method="magic")
-    with pytest.raises(ValueError, match="Sticky Edges"):
-        logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, sticky_edges=True)
+    with pytest.raises(ValueError, match="auto_smooth"):
+        logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, auto_smooth=True)
     with pytest.raises(ValueError):
         logic.scale(-1.0)
     np.testing.assert_array_equal(mesh.vertices, before)
@@ -112,3 +112,21 @@ def test_set_active_on_a_sequence_item(demo):
     assert cine.mesh(4).id == mesh.id
     assert all(cine.mesh(i) is not None for i in range(len(cine)))
     assert logic.active_volume.id == cine[4].id
+
+
+def test_detect_edges_and_sticky_deform(setup):
+    scene, vol, mesh, logic = setup
+    with pytest.raises(ValueError, match="sigma"):
+        logic.detect_edges(sigma=0.0)
+    with pytest.raises(ValueError, match="T2"):
+        logic.detect_edges(method="canny", canny_upper=10.0, canny_lower=20.0)
+    result = logic.detect_edges()
+    assert result["method"] == "log" and result["edge_voxels"] > 500 and result["classes"] >= 1
+    i0, i1, j0, j1, k0, k1 = result["bbox"]
+    assert 0 <= i0 < i1 <= 127 and 0 <= k0 < k1 <= 47
+    auto = logic.detect_edges(method="auto")
+    assert auto["method"] in ("log", "canny")
+    # The tumour's border is near r = 10 mm; a drop there snaps area vertices to the edge.
+    out = logic.deform(2, 27, press=(9.0, 36.0, 7.0), release=(10.5, 36.0, 7.0), kernel_size=6.0)
+    assert out["snapped"] > 0
+    assert scene.nodes_by_class("vtkMRMLEdgeMapNode")
