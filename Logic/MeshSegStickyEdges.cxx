@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace meshseg {
 
@@ -163,10 +162,11 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
   result.gradientDirection = Vec3(g[0], g[1], g[2]);
 
   // 2. Snap the area's vertices, nearest to the centre first.
-  std::unordered_map<int, size_t> touched; // vertex -> index in result.moved
+  std::vector<char> touched(mesh.n_vertices(), 0);
   auto remember = [&](int v) {
-    if (touched.emplace(v, result.moved.size()).second)
+    if (!touched[v])
     {
+      touched[v] = 1;
       result.moved.push_back(v);
       result.before.push_back(mesh.point(SurfaceMesh::VertexHandle(v)));
     }
