@@ -308,6 +308,8 @@ PYBIND11_MODULE(meshseg, m)
     .def("remove_node", [](vtkMeshSegScene* s, vtkMRMLNode* node) { s->RemoveNode(node); }, py::arg("node"))
     .def("save", &vtkMeshSegScene::Save, py::arg("path"), "Scene file (XML) with its data files beside it.")
     .def("import_file", &vtkMeshSegScene::Import, py::arg("path"), "Add the nodes of a scene file.")
+    .def_property_readonly("import_warnings", &vtkMeshSegScene::GetImportWarnings,
+                           "What the last load or import left out (e.g. an edge map of a changed volume).")
     .def_static("load", [](const std::string& path) {
       auto scene = Holder<vtkMeshSegScene>::New();
       scene->Import(path);

@@ -130,3 +130,13 @@ def test_detect_edges_and_sticky_deform(setup):
     out = logic.deform(2, 27, press=(9.0, 36.0, 7.0), release=(10.5, 36.0, 7.0), kernel_size=6.0)
     assert out["snapped"] > 0
     assert scene.nodes_by_class("vtkMRMLEdgeMapNode")
+
+
+def test_edge_map_is_saved_with_the_scene(setup, tmp_path):
+    scene, vol, mesh, logic = setup
+    logic.detect_edges()
+    scene.save(str(tmp_path / "s.mseg"))
+    assert list(tmp_path.glob("*.edges"))
+    again = meshseg.Scene.load(str(tmp_path / "s.mseg"))
+    assert again.import_warnings == []
+    assert len(again.nodes_by_class("vtkMRMLEdgeMapNode")) == 1
