@@ -141,10 +141,9 @@ vtkSlicerMeshSegmentationLogic::SlicePlane vtkSlicerMeshSegmentationLogic::Plane
   return plane;
 }
 
-meshseg::SliceCutter& vtkSlicerMeshSegmentationLogic::CutterFor(int axis)
+meshseg::SliceCutter& vtkSlicerMeshSegmentationLogic::CutterFor(int axis, const SlicePlane& plane)
 {
   vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
-  const SlicePlane plane = this->PlaneOf(axis, 0);
   std::unique_ptr<CutterCache>& cache = this->Cutters[axis];
   if (!cache || cache->meshID != mesh->GetID() || cache->topologyVersion != mesh->GetTopologyVersion() ||
       cache->normal != plane.normal || cache->binWidth != plane.binWidth)
@@ -178,7 +177,7 @@ void vtkSlicerMeshSegmentationLogic::VerticesMoved(vtkMRMLMeshNode* mesh, const 
 meshseg::SliceCut vtkSlicerMeshSegmentationLogic::CutSlice(int axis, int index)
 {
   const SlicePlane plane = this->PlaneOf(axis, index);
-  return this->CutterFor(axis).Cut(plane.offset);
+  return this->CutterFor(axis, plane).Cut(plane.offset);
 }
 
 void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& press,
@@ -193,7 +192,7 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
   const SlicePlane plane = this->PlaneOf(axis, index);
   const Vec3 onPlane = press - plane.normal * ((plane.normal | press) - plane.offset);
-  const meshseg::SliceCut cut = this->CutterFor(axis).Cut(plane.offset);
+  const meshseg::SliceCut cut = this->CutterFor(axis, plane).Cut(plane.offset);
   double distance = 0.0;
   const int nearest = cut.FindNearest(onPlane, &distance);
   const double tolerance = std::max(settings.kernelSize, 2.0 * plane.pickSpacing);

@@ -136,7 +136,7 @@ private:
 
   vtkMRMLMeshNode* RequireActiveMesh() const;
   SlicePlane PlaneOf(int axis, int index) const;
-  meshseg::SliceCutter& CutterFor(int axis);
+  meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
   /// Apply a whole-mesh transformation as one undo step.

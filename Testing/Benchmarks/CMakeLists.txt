@@ -4,4 +4,5 @@ find_package(benchmark REQUIRED)
 add_executable(meshseg_bench meshseg_bench.cxx)
 target_link_libraries(meshseg_bench PRIVATE MeshSegLogic ${ITK_LIBRARIES} benchmark::benchmark
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+target_include_directories(meshseg_bench PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Cxx)
 add_test(NAME benchmark_smoke COMMAND meshseg_bench --benchmark_filter=/20480$ --benchmark_min_time=0.001)

@@ -22,6 +22,7 @@
 
 #include "MeshSegEdgeClassification.h"
 #include "MeshSegEdgeDetection.h"
+#include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegIcosphere.h"
 #include "MeshSegStickyEdges.h"
 #include "vtkMRMLEdgeMapNode.h"
@@ -257,25 +258,9 @@ void BM_EdgesCanny(benchmark::State& state, bool whole) { Edges(state, "canny", 
 
 void BM_StickyEdges(benchmark::State& state)
 {
-  // A 64^3 volume of 1 mm voxels with a bright ball of 15 mm; the sphere of 12 mm is dragged onto it.
+  // The 64^3 ball phantom of the Sticky Edges tests (a 15 mm ball); a 12 mm sphere is dragged onto it.
   vtkNew<vtkMeshSegScene> scene;
-  auto image = FloatImage3::New();
-  FloatImage3::RegionType region;
-  region.SetSize({ { 64, 64, 64 } });
-  image->SetRegions(region);
-  const double origin[3] = { -31.5, -31.5, -31.5 };
-  image->SetOrigin(origin);
-  image->Allocate();
-  std::mt19937 random(5);
-  std::normal_distribution<float> noise(0.0f, 5.0f);
-  float* v = image->GetBufferPointer();
-  for (int k = 0; k < 64; ++k)
-    for (int j = 0; j < 64; ++j)
-      for (int i = 0; i < 64; ++i)
-      {
-        const double x = i - 31.5, y = j - 31.5, z = k - 31.5;
-        *v++ = (x * x + y * y + z * z < 225.0 ? 500.0f : 100.0f) + noise(random);
-      }
+  const FloatImage3Pointer image = meshseg::testing::MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0);
   auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
   volume->SetImage(image);
   scene->AddNode(volume);
