@@ -2,20 +2,29 @@
 # apply them to scene nodes. No Qt.
 add_library(MeshSegLogic
   MeshSegAttenuation.cxx
+  MeshSegAutoSmoothing.cxx
+  MeshSegCurvature.cxx
   MeshSegDeformation.cxx
   MeshSegDeformationArea.cxx
+  MeshSegDecimation.cxx
   MeshSegDemoData.cxx
   MeshSegEdgeBox.cxx
   MeshSegEdgeClassification.cxx
   MeshSegEdgeDetection.cxx
   MeshSegIcosphere.cxx
+  MeshSegInterpolation.cxx
+  MeshSegMeshInvariants.cxx
   MeshSegNoiseEstimate.cxx
   MeshSegOperation.cxx
   MeshSegPhantoms.cxx
+  MeshSegQualityMetrics.cxx
   MeshSegSceneLoading.cxx
   MeshSegSelfIntersection.cxx
   MeshSegSliceCut.cxx
+  MeshSegSmoothing.cxx
+  MeshSegSqrt3Subdivision.cxx
   MeshSegStickyEdges.cxx
+  MeshSegSurfaceDistance.cxx
   MeshSegTransforms.cxx
   MeshSegUndoHistory.cxx
   vtkSlicerMeshSegmentationLogic.cxx
@@ -24,7 +33,7 @@ generate_export_header(MeshSegLogic EXPORT_FILE_NAME MeshSegLogicExport.h EXPORT
 target_include_directories(MeshSegLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(MeshSegLogic
   PUBLIC MeshSegMRML
-  PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral nlohmann_json::nlohmann_json)
+  PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
 
 add_subdirectory(CLI)
 if(MESHSEG_BUILD_PYTHON)

@@ -17,6 +17,7 @@
 // the normals of the two vertices of its edge.
 
 #include "MeshSegAttenuation.h"
+#include "MeshSegAutoSmoothing.h"
 #include "MeshSegDeformationArea.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegSliceCut.h"
@@ -42,6 +43,8 @@ struct DeformationSettings
   DeformationMethod method = DeformationMethod::Simple;
   Attenuation attenuation = Attenuation::Gauss;
   bool stickyEdges = false; ///< run Sticky Edges at the release (sec. 4.8); used by the logic
+  bool autoSmooth = false;  ///< then smooth the area's sharp vertices (sec. 4.15.1); used by the logic
+  AutoSmoothingSettings smoothing;
 };
 
 /// What a drag needs from the mesh as it was at the press.
@@ -67,5 +70,29 @@ MESHSEGLOGIC_EXPORT DeformationFrame PrepareDeformation(const SurfaceMesh& mesh,
 /// Write the positions of the area's vertices for deformation vector d (mm). Returns how many
 /// vertices are away from their press position. Normals are not updated.
 MESHSEGLOGIC_EXPORT int ApplyDeformation(const DeformationFrame& frame, const Vec3& deformationVector, SurfaceMesh& mesh);
+
+/// The simple deformation (alg. 4.7) centred on a vertex, used by Sticky Edges (sec. 4.8) and the
+/// interpolation (sec. 4.9): the vertex moves by d exactly; the vertices within edge-path distance
+/// k follow with the Gaussian weight; those whose normal is more than 90 degrees from the
+/// vertex' stay. \p beforeMove(vertex) is called before each vertex moves (to remember where it
+/// was). \p around is scratch. \pre vertex normals up to date; they are not updated.
+template <typename BeforeMove>
+void DeformSimpleAroundVertex(SurfaceMesh& mesh, int vertex, const Vec3& d, double kernelSize,
+                              DeformationAreaFinder& finder, std::vector<AreaVertex>& around, BeforeMove&& beforeMove)
+{
+  const SurfaceMesh::VertexHandle vh(vertex);
+  const Vec3 normal = mesh.normal(vh);
+  const Vec3 target = mesh.point(vh) + d;
+  finder.FindAroundVertex(mesh, vertex, kernelSize, around);
+  for (const AreaVertex& a : around)
+  {
+    const SurfaceMesh::VertexHandle wh(a.vertex);
+    if ((mesh.normal(wh) | normal) <= 0.0)
+      continue;
+    beforeMove(a.vertex);
+    mesh.set_point(wh, mesh.point(wh) + d * AttenuationWeight(Attenuation::Gauss, a.distance, kernelSize));
+  }
+  mesh.set_point(vh, target); // weight 1 at distance 0: exactly by d
+}
 
 } // namespace meshseg

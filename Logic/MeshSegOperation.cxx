@@ -44,6 +44,7 @@ std::string OperationToJson(const OperationRecord& r)
     json["attenuation"] = r.attenuation;
     json["kernel_size"] = r.kernelSize;
     json["sticky_edges"] = r.stickyEdges;
+    json["auto_smooth"] = r.autoSmooth;
     PutPoint(json, "gradient_direction", r.gradientDirection);
   }
   PutPoint(json, "vector", r.vector);
@@ -75,6 +76,7 @@ OperationRecord OperationFromJson(const std::string& text)
     r.attenuation = json.value("attenuation", "");
     r.kernelSize = json.value("kernel_size", 0.0);
     r.stickyEdges = json.value("sticky_edges", false);
+    r.autoSmooth = json.value("auto_smooth", false);
     GetPoint(json, "gradient_direction", r.gradientDirection);
     GetPoint(json, "vector", r.vector);
     GetPoint(json, "axis", r.axis);

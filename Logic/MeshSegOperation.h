@@ -30,6 +30,7 @@ struct OperationRecord
   std::string attenuation;   ///< "gauss" or "cubic"
   double kernelSize = 0.0;   ///< mm
   bool stickyEdges = false;
+  bool autoSmooth = false;
   std::optional<Point> gradientDirection;
   // Transformations from numbers
   std::optional<Point> vector; ///< translation

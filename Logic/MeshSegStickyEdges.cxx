@@ -199,17 +199,8 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
       continue;
     }
     // The simple deformation centred on the vertex, kernel twice the distance (sec. 4.8).
-    const Vec3 normal = mesh.normal(vh);
-    finder.FindAroundVertex(mesh, v, 2.0 * distance, around);
-    for (const AreaVertex& a : around)
-    {
-      const SurfaceMesh::VertexHandle wh(a.vertex);
-      if ((mesh.normal(wh) | normal) <= 0.0)
-        continue;
-      remember(a.vertex);
-      mesh.set_point(wh, mesh.point(wh) + move * AttenuationWeight(Attenuation::Gauss, a.distance, 2.0 * distance));
-    }
-    mesh.set_point(vh, target); // weight 1 at distance 0: exactly onto the edge
+    DeformSimpleAroundVertex(mesh, v, move, 2.0 * distance, finder, around, remember);
+    mesh.set_point(vh, target); // exactly onto the edge, without rounding
     result.snapped.emplace_back(v, edge->voxel);
   }
   return result;

@@ -4,10 +4,22 @@
 
 namespace meshseg {
 
+namespace {
+/// Points, normals and status per vertex; connectivity and status per halfedge, edge and face.
+size_t MeshBytes(const SurfaceMesh* mesh)
+{
+  if (!mesh)
+    return 0;
+  return mesh->n_vertices() * (2 * sizeof(OpenMesh::Vec3d) + 8) + mesh->n_halfedges() * 20 + mesh->n_edges() * 8 +
+    mesh->n_faces() * (sizeof(OpenMesh::Vec3d) + 8);
+}
+} // namespace
+
 size_t UndoStep::Bytes() const
 {
   return sizeof(UndoStep) + this->vertices.size() * sizeof(int) +
-    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + this->record.label.size();
+    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + this->record.label.size() +
+    MeshBytes(this->meshBefore.get()) + MeshBytes(this->meshAfter.get());
 }
 
 void UndoHistory::Push(UndoStep step)

@@ -1,8 +1,8 @@
 #pragma once
 // Undo and redo (every mutating operation is one labelled step). A step keeps what it changed:
 // the moved vertices with their positions before and after, so that undo and redo restore them
-// bit for bit. (Operations that change the topology, subdivision and decimation, will keep the
-// mesh before and after.) The history drops its oldest steps when it holds more than its memory
+// bit for bit; an operation that changes the topology (subdivision, decimation) keeps the whole
+// mesh before and after. The history drops its oldest steps when it holds more than its memory
 // limit.
 
 #include "MeshSegLogicExport.h"
@@ -10,6 +10,7 @@
 #include "MeshSegSurfaceMesh.h"
 
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct UndoStep
   std::string meshID;
   std::vector<int> vertices;                        ///< moved vertices
   std::vector<OpenMesh::Vec3d> before, after;       ///< their positions
+  std::shared_ptr<const SurfaceMesh> meshBefore, meshAfter; ///< set when the topology changed
+  bool ChangesTopology() const { return this->meshBefore != nullptr; }
   size_t Bytes() const;
 };
 

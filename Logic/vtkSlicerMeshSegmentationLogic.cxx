@@ -2,6 +2,8 @@
 
 #include "MeshSegEdgeBox.h"
 #include "MeshSegEdgeClassification.h"
+#include "MeshSegInterpolation.h"
+#include "MeshSegMeshInvariants.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegStickyEdges.h"
 #include "MeshSegTransforms.h"
@@ -187,6 +189,10 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
     throw std::logic_error("BeginDrag: a drag is already in progress");
   if (!(settings.kernelSize > 0.0) || !std::isfinite(settings.kernelSize))
     throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(settings.kernelSize));
+  if (settings.autoSmooth &&
+      (!(settings.smoothing.curvatureThreshold > 0.0) || !std::isfinite(settings.smoothing.curvatureThreshold) ||
+       settings.smoothing.maxPasses < 1))
+    throw std::invalid_argument("Automatic smoothing needs a positive curvature threshold and at least one pass");
   if (!Finite(press))
     throw std::invalid_argument("The press position must be finite");
   vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
@@ -281,6 +287,14 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
     if (sticky.gradientDirection)
       record.gradientDirection = ToPoint(*sticky.gradientDirection);
   }
+  if (settings.autoSmooth) // sec. 4.15.1, alg. 4.18: only the area's vertices, all in the step already
+  {
+    const meshseg::AutoSmoothingResult smoothing =
+      meshseg::SmoothSharpVertices(mesh->GetMutableMesh(), drag->frame.vertices, settings.smoothing, this->Smoother);
+    if (!smoothing.moved.empty())
+      this->VerticesMoved(mesh, smoothing.moved);
+    result.smoothingPasses = smoothing.passes;
+  }
   step.after.reserve(step.vertices.size());
   for (int v : step.vertices)
     step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
@@ -298,6 +312,7 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
   record.attenuation = meshseg::AttenuationName(settings.attenuation);
   record.kernelSize = settings.kernelSize;
   record.stickyEdges = settings.stickyEdges;
+  record.autoSmooth = settings.autoSmooth;
   record.label = "Deform (" + record.method + ", k=" + Format("%g", settings.kernelSize) + " mm) at " +
     meshseg::SliceOrientationName(normal) + " slice " + std::to_string(drag->index);
   if (this->Recording)
@@ -475,6 +490,7 @@ std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord&
     settings.method = meshseg::DeformationMethodFromName(record.method);
     settings.attenuation = meshseg::AttenuationFromName(record.attenuation);
     settings.stickyEdges = record.stickyEdges;
+    settings.autoSmooth = record.autoSmooth;
     return this->Deform(record.sliceAxis, record.sliceIndex, vec(record.press, "press position"),
                         vec(record.release, "release position"), settings)
       .label;
@@ -488,11 +504,130 @@ std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord&
   throw std::invalid_argument("Unknown operation type '" + record.type + "'");
 }
 
+void vtkSlicerMeshSegmentationLogic::PushPositions(vtkMRMLMeshNode* mesh, const std::string& label,
+                                                   std::vector<int> vertices, std::vector<Vec3> before)
+{
+  meshseg::UndoStep step;
+  step.meshID = mesh->GetID();
+  step.record.label = label;
+  step.record.meshID = mesh->GetID();
+  step.vertices = std::move(vertices);
+  step.before = std::move(before);
+  step.after.reserve(step.vertices.size());
+  for (int v : step.vertices)
+    step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
+  this->History.Push(std::move(step));
+}
+
+vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Smooth(
+  meshseg::SmoothingMethod method, int iterations, const std::vector<int>& vertices)
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  if (this->Drag)
+    throw std::logic_error("Smoothing cannot start during a drag");
+  const std::vector<Vec3> all = Positions(mesh->GetMesh());
+  OptimisationResult result;
+  result.verticesBefore = result.verticesAfter = mesh->GetMesh().n_vertices();
+  result.facesBefore = result.facesAfter = mesh->GetMesh().n_faces();
+  std::vector<int> moved = this->Smoother.Smooth(mesh->GetMutableMesh(), method, iterations, vertices);
+  if (moved.empty())
+    return result; // nothing free to move (only border vertices): not an operation
+  this->VerticesMoved(mesh, moved);
+  std::vector<Vec3> before;
+  before.reserve(moved.size());
+  for (int v : moved)
+    before.push_back(all[v]);
+  result.moved = static_cast<int>(moved.size());
+  result.label = std::string("Smooth (") + meshseg::SmoothingMethodName(method) + ", " + std::to_string(iterations) +
+    (iterations == 1 ? " iteration" : " iterations") + (vertices.empty() ? ")" : ", " + std::to_string(moved.size()) + " vertices)");
+  this->PushPositions(mesh, result.label, std::move(moved), std::move(before));
+  return result;
+}
+
+vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::ChangeTopology(
+  const std::string& label, const std::function<int(SurfaceMesh&)>& apply)
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  if (this->Drag)
+    throw std::logic_error("The mesh cannot change during a drag");
+  auto before = std::make_shared<const SurfaceMesh>(mesh->GetMesh());
+  [[maybe_unused]] const bool closed = meshseg::CheckSurfaceMesh(*before).closed;
+  SurfaceMesh changed = *before;
+  OptimisationResult result;
+  result.steps = apply(changed); // throws on bad arguments before the node changes
+  MESHSEG_DEBUG_CHECK_MESH(changed, closed);
+  result.verticesBefore = before->n_vertices();
+  result.facesBefore = before->n_faces();
+  result.verticesAfter = changed.n_vertices();
+  result.facesAfter = changed.n_faces();
+  if (result.facesAfter == result.facesBefore && result.verticesAfter == result.verticesBefore)
+    return result; // nothing changed: not an operation
+  auto after = std::make_shared<const SurfaceMesh>(changed);
+  mesh->SetMesh(std::move(changed));
+  result.label = label + " (" + std::to_string(result.facesBefore) + " -> " + std::to_string(result.facesAfter) +
+    " triangles)";
+  meshseg::UndoStep step;
+  step.meshID = mesh->GetID();
+  step.record.label = result.label;
+  step.record.meshID = mesh->GetID();
+  step.meshBefore = std::move(before);
+  step.meshAfter = std::move(after);
+  this->History.Push(std::move(step));
+  this->RecomputeEdgesIfNeeded();
+  return result;
+}
+
+vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Subdivide(
+  const std::vector<int>& faces, bool uniform)
+{
+  if (uniform && !faces.empty())
+    throw std::invalid_argument("Subdivide: a uniform step takes no faces");
+  const std::string label = uniform ? "Subdivide (sqrt(3), uniform)"
+    : faces.empty() ? "Subdivide (sqrt(3), sharp edges)" : "Subdivide (sqrt(3), " + std::to_string(faces.size()) + " marked faces)";
+  return this->ChangeTopology(label, [&](SurfaceMesh& m) {
+    if (uniform)
+      return meshseg::SubdivideSqrt3Uniform(m).steps;
+    if (faces.empty())
+      return meshseg::SubdivideSqrt3WholeMesh(m).steps;
+    return meshseg::SubdivideSqrt3Adaptive(m, meshseg::EdgesOfFaces(m, faces)).steps;
+  });
+}
+
+vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Decimate(double threshold)
+{
+  return this->ChangeTopology(Format("Decimate (threshold %g)", threshold),
+                              [&](SurfaceMesh& m) { return meshseg::DecimateMesh(m, threshold).rounds; });
+}
+
+vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Interpolate(
+  int vertex, const std::vector<int>& samplingVertices)
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  if (this->Drag)
+    throw std::logic_error("Interpolation cannot start during a drag");
+  meshseg::InterpolationResult interpolation =
+    meshseg::InterpolateVertex(mesh->GetMutableMesh(), vertex, samplingVertices, this->AreaFinder);
+  this->VerticesMoved(mesh, interpolation.moved);
+  OptimisationResult result;
+  result.verticesBefore = result.verticesAfter = mesh->GetMesh().n_vertices();
+  result.facesBefore = result.facesAfter = mesh->GetMesh().n_faces();
+  result.moved = static_cast<int>(interpolation.moved.size());
+  result.label = "Interpolate vertex " + std::to_string(vertex) + " from " + std::to_string(samplingVertices.size()) +
+    " sampling vertices";
+  this->PushPositions(mesh, result.label, std::move(interpolation.moved), std::move(interpolation.before));
+  return result;
+}
+
 void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool forward)
 {
   vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
   if (!mesh)
     throw std::logic_error("The mesh of '" + step.record.label + "' is no longer in the scene");
+  if (step.ChangesTopology())
+  {
+    mesh->SetMesh(forward ? *step.meshAfter : *step.meshBefore);
+    return;
+  }
   const auto& positions = forward ? step.after : step.before;
   SurfaceMesh& m = mesh->GetMutableMesh();
   for (int v : step.vertices)

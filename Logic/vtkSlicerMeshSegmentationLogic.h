@@ -7,11 +7,14 @@
 // The active mesh is edited on the active volume: slice (axis, index) is the plane through the
 // voxel centres of that slice, its normal the volume's direction along the axis.
 
+#include "MeshSegDecimation.h"
 #include "MeshSegDeformation.h"
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegOperation.h"
 #include "MeshSegSliceCut.h"
+#include "MeshSegSmoothing.h"
+#include "MeshSegSqrt3Subdivision.h"
 #include "MeshSegUndoHistory.h"
 
 #include <vtkObject.h>
@@ -61,10 +64,12 @@ public:
     std::string label;
     Vec3 centre;                  ///< the deformation centre at the press
     int snapped = 0;              ///< vertices Sticky Edges moved onto an edge
+    int smoothingPasses = 0;      ///< automatic smoothing passes (sec. 4.15.1)
     bool edgesRecomputed = false; ///< the mesh outgrew the edge box (sec. 4.15.1)
   };
   /// With settings.stickyEdges, EndDrag runs Sticky Edges (computing the edges first when the
-  /// volume has none yet); the snaps belong to the same undo step.
+  /// volume has none yet); with settings.autoSmooth it then smooths the area's vertices whose
+  /// curvature exceeds the threshold (sec. 4.15.1). Both belong to the same undo step.
   void BeginDrag(int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings);
   int UpdateDrag(const Vec3& release);
   DeformResult EndDrag();
@@ -85,6 +90,25 @@ public:
   /// press and current positions; viewNormal is the axis for a rotation whose vectors are parallel.
   std::string TransformFromMouse(const std::string& mode, const Vec3& press, const Vec3& current,
                                  const Vec3& viewNormal = Vec3(0, 0, 1));
+
+  /// Mesh optimisation (sec. 4.9 to 4.12, 4.15.3, 5.4.5); each is one undo step on the active
+  /// mesh and returns its label. Arguments are checked before anything changes.
+  struct OptimisationResult
+  {
+    std::string label;
+    size_t verticesBefore = 0, verticesAfter = 0, facesBefore = 0, facesAfter = 0;
+    int moved = 0;  ///< vertices that moved (smoothing, interpolation)
+    int steps = 0;  ///< subdivision steps or decimation rounds
+  };
+  /// Smooth the given vertices, or the whole mesh when empty (sec. 4.12).
+  OptimisationResult Smooth(meshseg::SmoothingMethod method, int iterations, const std::vector<int>& vertices = {});
+  /// Adaptive sqrt(3) subdivision of the marked faces (sec. 4.10.2, feature edges kept), or with
+  /// no faces the whole-mesh criterion of sec. 4.15.3; with uniform, one step of sec. 4.10.1.
+  OptimisationResult Subdivide(const std::vector<int>& faces = {}, bool uniform = false);
+  /// Decimation after Hussain et al. (sec. 4.11).
+  OptimisationResult Decimate(double threshold = meshseg::DefaultDecimationThreshold);
+  /// Interpolation between slices (sec. 4.9).
+  OptimisationResult Interpolate(int vertex, const std::vector<int>& samplingVertices);
 
   struct EdgeResult
   {
@@ -141,6 +165,11 @@ private:
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
   /// Apply a whole-mesh transformation as one undo step.
   std::string TransformMesh(meshseg::OperationRecord record, const std::function<void(meshseg::SurfaceMesh&)>& apply);
+  /// Apply a topology-changing operation to the active mesh as one undo step (whole mesh kept).
+  OptimisationResult ChangeTopology(const std::string& label, const std::function<int(meshseg::SurfaceMesh&)>& apply);
+  /// Record moved vertices (with their positions before) as one undo step.
+  void PushPositions(vtkMRMLMeshNode* mesh, const std::string& label, std::vector<int> vertices,
+                     std::vector<Vec3> before);
   void Restore(const meshseg::UndoStep& step, bool forward);
   /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in.
   bool RecomputeEdgesIfNeeded();
@@ -150,6 +179,7 @@ private:
   std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis
   std::unique_ptr<DragState> Drag;
   meshseg::DeformationAreaFinder AreaFinder;
+  meshseg::MeshSmoother Smoother;
   meshseg::UndoHistory History;
   bool Recording = false;
   meshseg::EdgeDetectionSettings EdgeSettings;

@@ -7,6 +7,7 @@
 #include "MeshSegFileUtilities.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegOperation.h"
+#include "MeshSegQualityMetrics.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegVolumeIO.h"
@@ -268,6 +269,54 @@ void Edges(const std::vector<std::string>& args)
             << result.box[3] << " k " << result.box[4] << "-" << result.box[5] << ", " << result.seconds << " s)\n";
 }
 
+/// `metrics MESH [--json]`: the quality figures of sec. 6.2.3.
+void Metrics(const std::vector<std::string>& args)
+{
+  std::vector<std::string> files;
+  bool json = false;
+  for (const auto& arg : args)
+  {
+    if (arg == "--json")
+      json = true;
+    else if (arg == "--reference" || arg == "--labelmap" || arg == "--reference-labelmap")
+      throw std::runtime_error(arg + ": the comparison figures are not in this version; only the quality figures are");
+    else if (!arg.empty() && arg[0] == '-')
+      throw UsageError("unexpected option '" + arg + "'");
+    else
+      files.push_back(arg);
+  }
+  if (files.size() != 1)
+    throw UsageError("metrics takes one MESH");
+  meshseg::RequireExistingPath(files[0]);
+  const meshseg::MeshQuality q = meshseg::MeasureQuality(meshseg::ReadSurfaceMesh(files[0]));
+  const std::pair<const char*, const meshseg::Summary*> figures[] = { { "smoothness", &q.smoothness },
+                                                                      { "gaussian_curvature", &q.gaussianCurvature },
+                                                                      { "mean_curvature", &q.meanCurvature },
+                                                                      { "min_angle_deg", &q.minAngleDegrees } };
+  std::cout << std::setprecision(9);
+  if (json)
+  {
+    std::cout << "{\"quality\": {";
+    for (size_t i = 0; i < std::size(figures); ++i)
+    {
+      const meshseg::Summary& s = *figures[i].second;
+      std::cout << (i ? ", " : "") << "\"" << figures[i].first << "\": {\"median\": " << s.median << ", \"mean\": " << s.mean
+                << ", \"p95\": " << s.p95 << ", \"max\": " << s.max << "}";
+    }
+    std::cout << "}}\n";
+    return;
+  }
+  const char* units[] = { "mm", "1/mm^2", "1/mm", "degrees" };
+  std::cout << "mesh: " << files[0] << "\n" << std::left << std::setw(22) << "figure" << std::setw(14) << "median"
+            << std::setw(14) << "mean" << std::setw(14) << "p95" << std::setw(14) << "max" << "unit\n";
+  for (size_t i = 0; i < std::size(figures); ++i)
+  {
+    const meshseg::Summary& s = *figures[i].second;
+    std::cout << std::setw(22) << figures[i].first << std::setw(14) << s.median << std::setw(14) << s.mean << std::setw(14)
+              << s.p95 << std::setw(14) << s.max << units[i] << "\n";
+  }
+}
+
 std::map<std::string, Subcommand> Subcommands()
 {
   std::map<std::string, Subcommand> commands;
@@ -319,6 +368,12 @@ std::map<std::string, Subcommand> Subcommands()
                         "  --canny-upper T1 --canny-lower T2  (Canny; automatic when left out)\n"
                         "  --edge-preserving          (curvature anisotropic diffusion first)",
                         Edges };
+  commands["metrics"] = { "metrics MESH [--json]",
+                          "The mesh-quality figures of the thesis' evaluation (sec. 6.2.3): smoothness (distance\n"
+                          "of each vertex to its one-ring centroid, mm), Gaussian and mean curvature (Meyer et al.,\n"
+                          "signed, 1/mm^2 and 1/mm) and triangle quality (smallest angle, degrees), each as median,\n"
+                          "mean, 95th percentile and maximum. --json prints one JSON object.",
+                          Metrics };
   commands["replay"] = { "replay OPS.json --volume V [V ...] --mesh MESH --out OUT",
                          "Apply recorded operations (the JSON list Logic.stop_recording returns) in order to MESH\n"
                          "on each volume: deformations as the same drags in the same slices, transformations\n"

@@ -4,6 +4,7 @@
 
 #include "MeshSegErrors.h"
 #include "MeshSegMeshIO.h"
+#include "MeshSegQualityMetrics.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegVolumeIO.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -127,22 +128,15 @@ meshseg::Vec3 ToVec3(const Vector3& v) { return meshseg::Vec3(v[0], v[1], v[2]);
 Vector3 FromVec3(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
 
 meshseg::DeformationSettings Settings(double kernelSize, const std::string& method, const std::string& attenuation,
-                                     bool stickyEdges)
+                                     bool stickyEdges, bool autoSmooth)
 {
   meshseg::DeformationSettings settings;
   settings.stickyEdges = stickyEdges;
+  settings.autoSmooth = autoSmooth;
   settings.kernelSize = kernelSize;
   settings.method = meshseg::DeformationMethodFromName(method);
   settings.attenuation = meshseg::AttenuationFromName(attenuation);
   return settings;
-}
-
-/// Automatic smoothing comes with mesh optimisation; until then asking for it is an error rather
-/// than a silent no-op.
-void RefuseUnbuilt(const py::object& autoSmooth)
-{
-  if (!autoSmooth.is_none() && autoSmooth.cast<bool>())
-    throw py::value_error("auto_smooth: automatic smoothing is not in this version yet");
 }
 
 py::dict DeformResultToDict(const vtkSlicerMeshSegmentationLogic::DeformResult& result)
@@ -152,7 +146,41 @@ py::dict DeformResultToDict(const vtkSlicerMeshSegmentationLogic::DeformResult& 
   d["label"] = result.label;
   d["centre"] = FromVec3(result.centre);
   d["snapped"] = result.snapped;
+  d["smoothing_passes"] = result.smoothingPasses;
   d["edges_recomputed"] = result.edgesRecomputed;
+  return d;
+}
+
+py::dict OptimisationResultToDict(const vtkSlicerMeshSegmentationLogic::OptimisationResult& result)
+{
+  py::dict d;
+  d["label"] = result.label;
+  d["vertices_before"] = result.verticesBefore;
+  d["vertices_after"] = result.verticesAfter;
+  d["faces_before"] = result.facesBefore;
+  d["faces_after"] = result.facesAfter;
+  d["moved"] = result.moved;
+  d["steps"] = result.steps;
+  return d;
+}
+
+py::dict SummaryToDict(const meshseg::Summary& s)
+{
+  py::dict d;
+  d["median"] = s.median;
+  d["mean"] = s.mean;
+  d["p95"] = s.p95;
+  d["max"] = s.max;
+  return d;
+}
+
+py::dict QualityToDict(const meshseg::MeshQuality& q)
+{
+  py::dict d;
+  d["smoothness"] = SummaryToDict(q.smoothness);
+  d["gaussian_curvature"] = SummaryToDict(q.gaussianCurvature);
+  d["mean_curvature"] = SummaryToDict(q.meanCurvature);
+  d["min_angle_deg"] = SummaryToDict(q.minAngleDegrees);
   return d;
 }
 
@@ -316,6 +344,15 @@ PYBIND11_MODULE(meshseg, m)
       return scene;
     }, py::arg("path"), "A new scene read from a scene file.");
 
+  py::module_ metrics = m.def_submodule("metrics", "Mesh quality figures (sec. 6.2.3).");
+  metrics.def("quality", [](vtkMRMLMeshNode* mesh) {
+    if (!mesh)
+      throw py::value_error("quality: no mesh");
+    return QualityToDict(meshseg::MeasureQuality(mesh->GetMesh()));
+  }, py::arg("mesh"),
+     "dict: smoothness (mm), gaussian_curvature (1/mm^2), mean_curvature (1/mm), min_angle_deg; each a\n"
+     "dict(median=, mean=, p95=, max=). Curvatures after Meyer et al., signed; border vertices left out.");
+
   using Logic = vtkSlicerMeshSegmentationLogic;
   py::class_<Logic, Holder<Logic>>(m, "Logic", "Applies the thesis' operations to a scene; owns undo and redo.")
     .def(py::init([](vtkMeshSegScene* scene) {
@@ -348,20 +385,20 @@ PYBIND11_MODULE(meshseg, m)
       return polylines;
     }, py::arg("axis"), py::arg("index"), "Ordered polylines of the cut, (K, 3) arrays; closed ones repeat no point.")
     .def("deform", [](Logic& l, int axis, int index, const Vector3& press, const Vector3& release, double kernelSize,
-                      const std::string& method, const std::string& attenuation, bool stickyEdges, py::object autoSmooth) {
-      RefuseUnbuilt(autoSmooth);
-      return DeformResultToDict(
-        l.Deform(axis, index, ToVec3(press), ToVec3(release), Settings(kernelSize, method, attenuation, stickyEdges)));
+                      const std::string& method, const std::string& attenuation, bool stickyEdges, bool autoSmooth) {
+      return DeformResultToDict(l.Deform(axis, index, ToVec3(press), ToVec3(release),
+                                         Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth)));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("release"), py::arg("kernel_size"),
        py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true,
-       py::arg("auto_smooth") = py::none(),
+       py::arg("auto_smooth") = true,
        "One deformation: the cut point nearest to press is the centre, dropped at release (sec. 4.7, 5.4.3);\n"
-       "then Sticky Edges (sec. 4.8; the edges are detected first if the volume has none yet).")
+       "then Sticky Edges (sec. 4.8; the edges are detected first if the volume has none yet) and the\n"
+       "automatic smoothing of the area's vertices whose curvature normal exceeds 0.3 /mm (sec. 4.15.1).")
     .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, double kernelSize, const std::string& method,
-                          const std::string& attenuation, bool stickyEdges) {
-      l.BeginDrag(axis, index, ToVec3(press), Settings(kernelSize, method, attenuation, stickyEdges));
+                          const std::string& attenuation, bool stickyEdges, bool autoSmooth) {
+      l.BeginDrag(axis, index, ToVec3(press), Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("kernel_size"), py::arg("method") = "simple",
-       py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true)
+       py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true, py::arg("auto_smooth") = true)
     .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); }, py::arg("release"))
     .def("end_drag", [](Logic& l) { return DeformResultToDict(l.EndDrag()); })
     .def("detect_edges", [](Logic& l, const std::string& method, int kernelSize, double sigma, double zeroCrossing,
@@ -387,6 +424,28 @@ PYBIND11_MODULE(meshseg, m)
        py::arg("edge_preserving") = false,
        "Edges of the active volume around the active mesh (sec. 4.3-4.5); bbox = (i0, i1, j0, j1, k0, k1).")
     .def("cancel_drag", &Logic::CancelDrag)
+    .def("smooth", [](Logic& l, const std::string& method, int iterations, std::optional<std::vector<int>> vertices) {
+      if (vertices && vertices->empty())
+        throw py::value_error("smooth: the vertex list is empty (pass None for the whole mesh)");
+      return OptimisationResultToDict(
+        l.Smooth(meshseg::SmoothingMethodFromName(method), iterations, vertices ? *vertices : std::vector<int>()));
+    }, py::arg("method") = "recursive_umbrella", py::arg("iterations") = 1, py::arg("vertices") = py::none(),
+       "Smooth the vertices, or the whole mesh (sec. 4.12): 'recursive_umbrella', 'umbrella' or 'barycentre'.")
+    .def("subdivide", [](Logic& l, std::optional<std::vector<int>> faces, bool uniform) {
+      if (faces && faces->empty())
+        throw py::value_error("subdivide: the face list is empty (pass None for the whole-mesh criterion)");
+      return OptimisationResultToDict(l.Subdivide(faces ? *faces : std::vector<int>(), uniform));
+    }, py::arg("faces") = py::none(), py::arg("uniform") = false,
+       "Adaptive sqrt(3) subdivision of the marked faces and their neighbours (sec. 4.10.2); None: the\n"
+       "whole-mesh criterion (edges sharper than 40 degrees, at most 5 steps, sec. 4.15.3);\n"
+       "uniform=True: one uniform step (sec. 4.10.1). Old vertices keep their indices.")
+    .def("decimate", [](Logic& l, double threshold) { return OptimisationResultToDict(l.Decimate(threshold)); },
+         py::arg("threshold") = meshseg::DefaultDecimationThreshold,
+         "Decimation after Hussain et al. (sec. 4.11); threshold on the visual importance. Indices change.")
+    .def("interpolate", [](Logic& l, int vertex, const std::vector<int>& sampling) {
+      return OptimisationResultToDict(l.Interpolate(vertex, sampling));
+    }, py::arg("vertex"), py::arg("sampling_vertices"),
+       "Move the vertex towards its sampling vertices' weighted mean (sec. 4.9, eq. 4.11-4.13).")
     .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
     .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {
       return l.Rotate(ToVec3(axis), angle, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);

@@ -17,9 +17,24 @@
 //                                      (the 434 MB float volume included)
 //   BM_StickyEdges/20480               the Sticky Edges step after one drag (k = 10 mm) of a 20480-
 //                                      triangle sphere onto a ball's boundary
+//   BM_PostDrop/20480                  what runs after that release: Sticky Edges and the automatic
+//                                      smoothing of the area (sec. 4.15.1); counter passes
+//   BM_Sqrt3Uniform/<triangles>        one uniform sqrt(3) step (sec. 4.10.1) of an icosphere
+//   BM_Sqrt3Uniform_OpenMesh/<t>       OpenMesh's Sqrt3T, one step, on the same mesh
+//   BM_Decimate/10242                  our decimation (sec. 4.11) of the 10242-vertex sphere
+//   BM_Decimate_OpenMesh/10242         OpenMesh's DecimaterT with ModQuadricT to the same face count
+//   BM_Decimate_vtkQuadric/10242       vtkQuadricDecimation to the same face count; all three report
+//                                      faces and hausdorff_mm (to the input, vertex-to-surface both ways)
+//   BM_SmoothRecursiveUmbrella/<t>     10 iterations of the recursive umbrella (eq. 4.27) on the
+//                                      whole sphere
+//   BM_Smooth_OpenMeshJacobiLaplace/<t> 10 iterations of OpenMesh's JacobiLaplaceSmootherT, C1 (the
+//                                      bi-Laplacian, like the recursive umbrella), tangential and normal
+//   BM_Smooth_vtkWindowedSinc/<t>      vtkWindowedSincPolyDataFilter, 10 iterations
 //
 // Compare ratios of medians: run with --benchmark_repetitions=9 --benchmark_report_aggregates_only.
 
+#include "MeshSegAutoSmoothing.h"
+#include "MeshSegDecimation.h"
 #include "MeshSegEdgeClassification.h"
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegEdgesTestUtilities.h"
@@ -29,18 +44,27 @@
 #include "MeshSegPolyDataConversion.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegSliceCut.h"
+#include "MeshSegSmoothing.h"
+#include "MeshSegSqrt3Subdivision.h"
+#include "MeshSegSurfaceDistance.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
 #include <benchmark/benchmark.h>
 #include <itkImage.h>
 #include <vtkCutter.h>
 #include <vtkNew.h>
 #include <vtkPlane.h>
 #include <vtkPolyData.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkStripper.h>
+#include <vtkWindowedSincPolyDataFilter.h>
 
 #include <cmath>
 #include <fstream>
@@ -256,38 +280,203 @@ void Edges(benchmark::State& state, const std::string& method, bool whole)
 void BM_EdgesLoG(benchmark::State& state, bool whole) { Edges(state, "log", whole); }
 void BM_EdgesCanny(benchmark::State& state, bool whole) { Edges(state, "canny", whole); }
 
+/// The 64^3 ball phantom of the Sticky Edges tests (a 15 mm ball) and a 12 mm sphere dragged
+/// onto its boundary (k = 10 mm): the mesh as pressed, the drag's frame and where it is dropped.
+struct DropScene
+{
+  explicit DropScene(int64_t triangles)
+  {
+    const FloatImage3Pointer image = meshseg::testing::MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0);
+    volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    volume->SetImage(image);
+    scene->AddNode(volume);
+    vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, LevelFor(triangles));
+    logic->SetScene(scene);
+    logic->SetActive(mesh, volume);
+    logic->DetectEdges(EdgeDetectionSettings());
+    const SliceCut cut = logic->CutSlice(2, 32);
+    DeformationSettings settings;
+    settings.kernelSize = 10.0;
+    frame = PrepareDeformation(mesh->GetMesh(), cut.points[cut.FindNearest(Vec3(12.0, 0.0, 0.5))], Vec3(0, 0, 1),
+                               settings, finder);
+    pressed = mesh->GetMesh();
+  }
+  /// The mesh as dropped, normals up to date.
+  SurfaceMesh Dropped() const
+  {
+    SurfaceMesh dragged = pressed;
+    ApplyDeformation(frame, drop - frame.centre, dragged);
+    dragged.update_normals();
+    return dragged;
+  }
+  vtkNew<vtkMeshSegScene> scene;
+  vtkSmartPointer<vtkMRMLVolumeNode> volume;
+  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+  DeformationAreaFinder finder;
+  DeformationFrame frame;
+  SurfaceMesh pressed;
+  const Vec3 drop{ std::sqrt(224.75), 0.0, 0.5 };
+};
+
 void BM_StickyEdges(benchmark::State& state)
 {
-  // The 64^3 ball phantom of the Sticky Edges tests (a 15 mm ball); a 12 mm sphere is dragged onto it.
-  vtkNew<vtkMeshSegScene> scene;
-  const FloatImage3Pointer image = meshseg::testing::MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0);
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
-  volume->SetImage(image);
-  scene->AddNode(volume);
-  vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, LevelFor(state.range(0)));
-  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
-  logic->SetScene(scene);
-  logic->SetActive(mesh, volume);
-  logic->DetectEdges(EdgeDetectionSettings());
-  const SliceCut cut = logic->CutSlice(2, 32);
-  DeformationSettings settings;
-  settings.kernelSize = 10.0;
-  DeformationAreaFinder finder;
-  const DeformationFrame frame =
-    PrepareDeformation(mesh->GetMesh(), cut.points[cut.FindNearest(Vec3(12.0, 0.0, 0.5))], Vec3(0, 0, 1), settings, finder);
-  const Vec3 drop(std::sqrt(224.75), 0.0, 0.5);
-  const SurfaceMesh pressed = mesh->GetMesh();
+  DropScene drop(state.range(0));
   size_t snapped = 0;
   for (auto _ : state)
   {
     state.PauseTiming();
-    SurfaceMesh dragged = pressed;
-    ApplyDeformation(frame, drop - frame.centre, dragged);
-    dragged.update_normals();
+    SurfaceMesh dragged = drop.Dropped();
     state.ResumeTiming();
-    snapped = ApplyStickyEdges(dragged, frame, drop, *logic->GetEdgeMap(), *volume, finder).snapped.size();
+    snapped = ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume, drop.finder)
+                .snapped.size();
   }
   state.counters["snapped"] = static_cast<double>(snapped);
+}
+
+void BM_PostDrop(benchmark::State& state)
+{
+  DropScene drop(state.range(0));
+  MeshSmoother smoother;
+  int passes = 0;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    SurfaceMesh dragged = drop.Dropped();
+    state.ResumeTiming();
+    ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume, drop.finder);
+    passes = SmoothSharpVertices(dragged, drop.frame.vertices, AutoSmoothingSettings(), smoother).passes;
+  }
+  state.counters["passes"] = passes;
+}
+
+void BM_Sqrt3Uniform(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    SurfaceMesh mesh = Sphere(state.range(0));
+    state.ResumeTiming();
+    SubdivideSqrt3Uniform(mesh);
+    benchmark::DoNotOptimize(mesh.n_faces());
+  }
+}
+
+void BM_Sqrt3Uniform_OpenMesh(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    SurfaceMesh mesh = Sphere(state.range(0));
+    state.ResumeTiming();
+    OpenMesh::Subdivider::Uniform::Sqrt3T<SurfaceMesh> sqrt3;
+    sqrt3.attach(mesh);
+    sqrt3(1);
+    sqrt3.detach();
+    benchmark::DoNotOptimize(mesh.n_faces());
+  }
+}
+
+/// The face count our decimation reaches on the sphere: the target of the baselines.
+size_t DecimatedFaceCount(int64_t triangles)
+{
+  SurfaceMesh mesh = Sphere(triangles);
+  DecimateMesh(mesh);
+  return mesh.n_faces();
+}
+
+void ReportDecimation(benchmark::State& state, const SurfaceMesh& result)
+{
+  state.counters["faces"] = static_cast<double>(result.n_faces());
+  state.counters["hausdorff_mm"] = MeasureSurfaceDistance(result, Sphere(20480)).hausdorff;
+}
+
+void BM_Decimate(benchmark::State& state)
+{
+  SurfaceMesh mesh;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    mesh = Sphere(20480);
+    state.ResumeTiming();
+    DecimateMesh(mesh);
+  }
+  ReportDecimation(state, mesh);
+}
+
+void BM_Decimate_OpenMesh(benchmark::State& state)
+{
+  const size_t target = DecimatedFaceCount(20480);
+  SurfaceMesh mesh;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    mesh = Sphere(20480);
+    state.ResumeTiming();
+    OpenMesh::Decimater::DecimaterT<SurfaceMesh> decimater(mesh);
+    OpenMesh::Decimater::ModQuadricT<SurfaceMesh>::Handle quadric;
+    decimater.add(quadric);
+    decimater.initialize();
+    decimater.decimate_to_faces(0, target);
+    mesh.garbage_collection();
+  }
+  ReportDecimation(state, mesh);
+}
+
+void BM_Decimate_vtkQuadric(benchmark::State& state)
+{
+  const size_t target = DecimatedFaceCount(20480);
+  const vtkSmartPointer<vtkPolyData> input = SurfaceMeshToPolyData(Sphere(20480));
+  vtkSmartPointer<vtkPolyData> output;
+  for (auto _ : state)
+  {
+    vtkNew<vtkQuadricDecimation> decimation;
+    decimation->SetInputData(input);
+    decimation->SetTargetReduction(1.0 - double(target) / input->GetNumberOfPolys());
+    decimation->Update();
+    output = decimation->GetOutput();
+  }
+  ReportDecimation(state, PolyDataToSurfaceMesh(output, "vtkQuadricDecimation"));
+}
+
+constexpr int SmoothingIterations = 10;
+
+void BM_SmoothRecursiveUmbrella(benchmark::State& state)
+{
+  MeshSmoother smoother;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    SurfaceMesh mesh = Sphere(state.range(0));
+    state.ResumeTiming();
+    smoother.Smooth(mesh, SmoothingMethod::RecursiveUmbrella, SmoothingIterations);
+  }
+}
+
+void BM_Smooth_OpenMeshJacobiLaplace(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    SurfaceMesh mesh = Sphere(state.range(0));
+    state.ResumeTiming();
+    OpenMesh::Smoother::JacobiLaplaceSmootherT<SurfaceMesh> smoother(mesh);
+    smoother.initialize(OpenMesh::Smoother::SmootherT<SurfaceMesh>::Tangential_and_Normal,
+                        OpenMesh::Smoother::SmootherT<SurfaceMesh>::C1);
+    smoother.smooth(SmoothingIterations);
+  }
+}
+
+void BM_Smooth_vtkWindowedSinc(benchmark::State& state)
+{
+  const vtkSmartPointer<vtkPolyData> input = SurfaceMeshToPolyData(Sphere(state.range(0)));
+  for (auto _ : state)
+  {
+    vtkNew<vtkWindowedSincPolyDataFilter> smoother;
+    smoother->SetInputData(input);
+    smoother->SetNumberOfIterations(SmoothingIterations);
+    smoother->Update();
+    benchmark::DoNotOptimize(smoother->GetOutput()->GetNumberOfPoints());
+  }
 }
 
 void Sizes(benchmark::internal::Benchmark* b)
@@ -310,5 +499,21 @@ BENCHMARK_CAPTURE(BM_EdgesLoG, whole, true)->Unit(benchmark::kMillisecond)->Iter
 BENCHMARK_CAPTURE(BM_EdgesCanny, eighth, false)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK_CAPTURE(BM_EdgesCanny, whole, true)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_StickyEdges)->Arg(20480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PostDrop)->Arg(20480)->Unit(benchmark::kMicrosecond);
+
+void OptimisationSizes(benchmark::internal::Benchmark* b)
+{
+  for (int64_t triangles : { 20480, 81920, 327680 })
+    b->Arg(triangles);
+  b->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_Sqrt3Uniform)->Apply(OptimisationSizes);
+BENCHMARK(BM_Sqrt3Uniform_OpenMesh)->Apply(OptimisationSizes);
+BENCHMARK(BM_Decimate)->Arg(10242)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Decimate_OpenMesh)->Arg(10242)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Decimate_vtkQuadric)->Arg(10242)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothRecursiveUmbrella)->Apply(OptimisationSizes);
+BENCHMARK(BM_Smooth_OpenMeshJacobiLaplace)->Apply(OptimisationSizes);
+BENCHMARK(BM_Smooth_vtkWindowedSinc)->Apply(OptimisationSizes);
 
 BENCHMARK_MAIN();

@@ -24,13 +24,19 @@ meshseg_add_test_executable(MeshSegMRMLTests
 
 meshseg_add_test_executable(MeshSegLogicTests
   SOURCES
+    MeshSegCurvatureTest.cxx
+    MeshSegDecimationTest.cxx
     MeshSegDeformationTest.cxx
     MeshSegEdgesTest.cxx
     MeshSegIcosphereTest.cxx
+    MeshSegInterpolationTest.cxx
     MeshSegPhantomsTest.cxx
+    MeshSegQualityMetricsTest.cxx
     MeshSegSceneLoadingTest.cxx
     MeshSegSelfIntersectionTest.cxx
     MeshSegSliceCutTest.cxx
+    MeshSegSmoothingTest.cxx
+    MeshSegSqrt3SubdivisionTest.cxx
     MeshSegStickyEdgesTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx
   LIBRARIES MeshSegLogic ${ITK_LIBRARIES})

@@ -95,3 +95,82 @@ inline SurfaceMesh MakeTestCube(double size = 10.0)
 }
 
 } // namespace meshseg::testing
+
+#include <map>
+
+namespace meshseg::testing {
+
+/// A closed cube of side \p size centred at the origin whose faces are n x n grids of squares,
+/// each cut into two triangles; outward orientation.
+inline SurfaceMesh MakeGridCube(int n, double size)
+{
+  std::map<std::array<int, 3>, int64_t> index;
+  std::vector<std::array<double, 3>> points;
+  auto vertex = [&](std::array<int, 3> lattice) {
+    auto [it, added] = index.emplace(lattice, static_cast<int64_t>(points.size()));
+    if (added)
+      points.push_back({ (lattice[0] / double(n) - 0.5) * size, (lattice[1] / double(n) - 0.5) * size,
+                         (lattice[2] / double(n) - 0.5) * size });
+    return it->second;
+  };
+  std::vector<std::array<int64_t, 3>> triangles;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side)
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+        {
+          auto at = [&](int da, int db) {
+            std::array<int, 3> l{};
+            l[axis] = side * n;
+            l[(axis + 1) % 3] = a + da;
+            l[(axis + 2) % 3] = b + db;
+            return vertex(l);
+          };
+          const int64_t p00 = at(0, 0), p10 = at(1, 0), p11 = at(1, 1), p01 = at(0, 1);
+          // (axis+1, axis+2) is right-handed about +axis: counter-clockwise seen from outside on side 1.
+          if (side == 1)
+          {
+            triangles.push_back({ p00, p10, p11 });
+            triangles.push_back({ p00, p11, p01 });
+          }
+          else
+          {
+            triangles.push_back({ p00, p11, p10 });
+            triangles.push_back({ p00, p01, p11 });
+          }
+        }
+  return BuildSurfaceMesh(points, triangles, "grid cube");
+}
+
+/// An open flat square grid in the z = 0 plane: n x n squares of side h, each cut into two
+/// right isosceles triangles (normals +z).
+inline SurfaceMesh MakeFlatGrid(int n, double h)
+{
+  std::vector<std::array<double, 3>> points;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      points.push_back({ i * h, j * h, 0.0 });
+  std::vector<std::array<int64_t, 3>> triangles;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const int64_t p = j * (n + 1) + i;
+      triangles.push_back({ p, p + 1, p + n + 2 });
+      triangles.push_back({ p, p + n + 2, p + n + 1 });
+    }
+  return BuildSurfaceMesh(points, triangles, "flat grid");
+}
+
+/// A regular tetrahedron centred at the origin with vertices at distance \p r from it.
+inline SurfaceMesh MakeRegularTetrahedron(double r)
+{
+  const double s = r / std::sqrt(3.0);
+  const std::vector<std::array<double, 3>> points{ { s, s, s }, { s, -s, -s }, { -s, s, -s }, { -s, -s, s } };
+  const std::vector<std::array<int64_t, 3>> triangles{ { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } };
+  SurfaceMesh mesh = BuildSurfaceMesh(points, triangles, "tetrahedron");
+  if (EnclosedVolume(mesh) < 0.0)
+    throw std::logic_error("MakeRegularTetrahedron: inward orientation");
+  return mesh;
+}
+
+} // namespace meshseg::testing

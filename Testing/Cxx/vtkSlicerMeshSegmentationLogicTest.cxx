@@ -2,6 +2,7 @@
 // the errors that leave everything unchanged.
 #include "MeshSegLogicTestUtilities.h"
 #include "MeshSegOperation.h"
+#include "MeshSegMeshInvariants.h"
 #include "MeshSegTransforms.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 
@@ -222,4 +223,125 @@ TEST(vtkSlicerMeshSegmentationLogic, ActiveItemOfASequenceGetsTheMeshAndOthersAC
   EXPECT_NE(sequence->GetMesh(0), f.mesh);
   EXPECT_EQ(f.logic->GetActiveVolume(), sequence->GetVolume(1));
   EXPECT_THROW(f.logic->SetActive(f.mesh, sequence, 3), std::out_of_range);
+}
+
+namespace {
+
+/// Every vertex position and every face, to compare meshes bit for bit.
+struct MeshSnapshot
+{
+  std::vector<OpenMesh::Vec3d> points;
+  std::vector<std::array<int, 3>> faces;
+  explicit MeshSnapshot(const SurfaceMesh& mesh)
+  {
+    for (const auto vh : mesh.vertices())
+      points.push_back(mesh.point(vh));
+    for (const auto fh : mesh.faces())
+    {
+      std::array<int, 3> f{};
+      int i = 0;
+      for (const auto vh : mesh.fv_range(fh))
+        f[i++] = vh.idx();
+      faces.push_back(f);
+    }
+  }
+  bool operator==(const MeshSnapshot& other) const { return points == other.points && faces == other.faces; }
+};
+
+} // namespace
+
+TEST(vtkSlicerMeshSegmentationLogic, OptimisationOperationsAreLabelledUndoSteps)
+{
+  LogicFixture f(3, 20.0);
+  std::vector<MeshSnapshot> states{ MeshSnapshot(f.mesh->GetMesh()) };
+  const auto smoothed = f.logic->Smooth(SmoothingMethod::Barycentre, 2, { 0, 1, 2, 3 });
+  EXPECT_EQ(smoothed.moved, 4);
+  states.emplace_back(f.mesh->GetMesh());
+  const auto subdivided = f.logic->Subdivide({ 10, 11 });
+  EXPECT_GT(subdivided.facesAfter, subdivided.facesBefore);
+  EXPECT_EQ(f.mesh->GetMesh().n_faces(), subdivided.facesAfter);
+  states.emplace_back(f.mesh->GetMesh());
+  const auto uniform = f.logic->Subdivide({}, true);
+  EXPECT_EQ(uniform.facesAfter, 3 * uniform.facesBefore);
+  states.emplace_back(f.mesh->GetMesh());
+  const auto decimated = f.logic->Decimate(0.01);
+  EXPECT_LT(decimated.verticesAfter, decimated.verticesBefore);
+  states.emplace_back(f.mesh->GetMesh());
+  const auto interpolated = f.logic->Interpolate(5, { 0, 1, 2 });
+  EXPECT_GT(interpolated.moved, 0);
+  states.emplace_back(f.mesh->GetMesh());
+  f.logic->Smooth(SmoothingMethod::RecursiveUmbrella, 1);
+  states.emplace_back(f.mesh->GetMesh());
+
+  const auto labels = f.logic->GetHistoryLabels();
+  ASSERT_EQ(labels.size(), 6u);
+  EXPECT_EQ(labels[0], "Smooth (barycentre, 2 iterations, 4 vertices)");
+  EXPECT_EQ(labels[1], "Subdivide (sqrt(3), 2 marked faces) (1280 -> " + std::to_string(subdivided.facesAfter) + " triangles)");
+  EXPECT_EQ(labels[2].rfind("Subdivide (sqrt(3), uniform)", 0), 0u);
+  EXPECT_EQ(labels[3].rfind("Decimate (threshold 0.01)", 0), 0u);
+  EXPECT_EQ(labels[4], "Interpolate vertex 5 from 3 sampling vertices");
+  EXPECT_EQ(labels[5], "Smooth (recursive_umbrella, 1 iteration)");
+  for (int i = 5; i >= 0; --i)
+  {
+    f.logic->Undo();
+    EXPECT_TRUE(MeshSnapshot(f.mesh->GetMesh()) == states[i]) << "undo to state " << i;
+  }
+  for (int i = 1; i <= 6; ++i)
+  {
+    f.logic->Redo();
+    EXPECT_TRUE(MeshSnapshot(f.mesh->GetMesh()) == states[i]) << "redo to state " << i;
+  }
+  EXPECT_TRUE(MeshInvariantViolation(f.mesh->GetMesh(), true).empty());
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, BadOptimisationArgumentsChangeNothing)
+{
+  LogicFixture f(3, 20.0);
+  const MeshSnapshot before(f.mesh->GetMesh());
+  EXPECT_THROW(f.logic->Smooth(SmoothingMethod::Umbrella, 0), std::out_of_range);
+  EXPECT_THROW(f.logic->Smooth(SmoothingMethod::Umbrella, 1, { 99999 }), std::out_of_range);
+  EXPECT_THROW(f.logic->Subdivide({ 0, 5000 }), std::out_of_range);
+  EXPECT_THROW(f.logic->Subdivide({ 1 }, true), std::invalid_argument);
+  EXPECT_THROW(f.logic->Decimate(0.0), std::invalid_argument);
+  EXPECT_THROW(f.logic->Interpolate(3, { 4 }), std::invalid_argument);
+  EXPECT_THROW(f.logic->Interpolate(3, { 3, 4 }), std::invalid_argument);
+  DeformationSettings settings;
+  settings.kernelSize = 10.0;
+  f.logic->BeginDrag(2, 32, Vec3(20.0, 0.0, 0.5), settings);
+  EXPECT_THROW(f.logic->Smooth(SmoothingMethod::Umbrella, 1), std::logic_error);
+  EXPECT_THROW(f.logic->Decimate(), std::logic_error);
+  f.logic->CancelDrag();
+  EXPECT_TRUE(MeshSnapshot(f.mesh->GetMesh()) == before);
+  EXPECT_FALSE(f.logic->CanUndo());
+  settings.autoSmooth = true;
+  settings.smoothing.curvatureThreshold = -1.0;
+  EXPECT_THROW(f.logic->BeginDrag(2, 32, Vec3(20.0, 0.0, 0.5), settings), std::invalid_argument);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, AutomaticSmoothingRemovesTheSpikeOfASmallKernelDrag)
+{
+  // A 10 mm sphere of 20480 triangles (edges of 0.37 mm), pulled 2 mm out with k = 1 mm: a spike.
+  double height[2];
+  int passes[2];
+  for (int smooth = 0; smooth < 2; ++smooth)
+  {
+    LogicFixture f(5, 10.0);
+    const MeshSnapshot before(f.mesh->GetMesh());
+    DeformationSettings settings;
+    settings.kernelSize = 1.0;
+    settings.autoSmooth = smooth == 1;
+    const auto result = f.logic->Deform(2, 32, Vec3(10.0, 0.0, 0.5), Vec3(12.0, 0.0, 0.5), settings);
+    passes[smooth] = result.smoothingPasses;
+    height[smooth] = 0.0;
+    for (const auto vh : f.mesh->GetMesh().vertices())
+      height[smooth] = std::max(height[smooth], f.mesh->GetMesh().point(vh).norm() - 10.0);
+    ASSERT_EQ(f.logic->GetHistoryLabels().size(), 1u) << "the smoothing is part of the deformation's step";
+    f.logic->Undo();
+    EXPECT_TRUE(MeshSnapshot(f.mesh->GetMesh()) == before);
+  }
+  EXPECT_EQ(passes[0], 0);
+  EXPECT_GE(passes[1], 1);
+  EXPECT_LE(passes[1], 10);
+  EXPECT_GT(height[0], 1.5);
+  EXPECT_LT(height[1], 0.5 * height[0]) << "without smoothing " << height[0] << " mm, with " << height[1];
 }

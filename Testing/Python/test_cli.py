@@ -17,7 +17,7 @@ def run(*args):
 def test_help_for_every_subcommand():
     top = run("--help")
     assert top.returncode == 0
-    for sub in ("info", "demo-data", "convert", "replay", "edges"):
+    for sub in ("info", "demo-data", "convert", "replay", "edges", "metrics"):
         assert sub in top.stdout
         r = run(sub, "--help")
         assert r.returncode == 0 and r.stdout.startswith("usage: meshseg " + sub)
@@ -125,3 +125,15 @@ def test_edges_writes_an_edge_map(tmp_path, demo):
     r = run("edges", str(demo / "mr_brain.nrrd"), "--mesh", str(demo / "mr_brain_tumour.vtk"), "--sigma", "-1",
             "--out", str(out))
     assert r.returncode == 1 and "sigma" in r.stderr
+
+
+def test_metrics_prints_the_quality_figures(demo):
+    r = run("metrics", str(demo / "mr_brain_start_sphere.obj"), "--json")
+    assert r.returncode == 0, r.stderr
+    quality = json.loads(r.stdout)["quality"]
+    assert set(quality) == {"smoothness", "gaussian_curvature", "mean_curvature", "min_angle_deg"}
+    assert quality["min_angle_deg"]["max"] <= 60.0 + 1e-9
+    r = run("metrics", str(demo / "mr_brain_start_sphere.obj"))
+    assert r.returncode == 0 and "mean_curvature" in r.stdout and "1/mm" in r.stdout
+    r = run("metrics", str(demo / "mr_brain_start_sphere.obj"), "--reference", str(demo / "mr_brain_tumour.vtk"))
+    assert r.returncode == 1 and "not in this version" in r.stderr

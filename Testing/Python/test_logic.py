@@ -78,8 +78,18 @@ def test_bad_parameters_raise_and_change_nothing(setup):
         logic.deform(2, 27, (40, 0, 7), (45, 0, 7), kernel_size=5.0)
     with pytest.raises(ValueError, match="method"):
         logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, method="magic")
-    with pytest.raises(ValueError, match="auto_smooth"):
-        logic.deform(2, 27, (9, 36, 7), (12, 36, 7), kernel_size=5.0, auto_smooth=True)
+    with pytest.raises(ValueError, match="iterations"):
+        logic.smooth(iterations=0)
+    with pytest.raises(ValueError, match="smoothing method"):
+        logic.smooth(method="taubin")
+    with pytest.raises(ValueError, match="out of range"):
+        logic.subdivide(faces=[10 ** 6])
+    with pytest.raises(ValueError, match="empty"):
+        logic.subdivide(faces=[])
+    with pytest.raises(ValueError, match="threshold"):
+        logic.decimate(threshold=0.0)
+    with pytest.raises(ValueError, match="two"):
+        logic.interpolate(0, [1])
     with pytest.raises(ValueError):
         logic.scale(-1.0)
     np.testing.assert_array_equal(mesh.vertices, before)
@@ -140,3 +150,61 @@ def test_edge_map_is_saved_with_the_scene(setup, tmp_path):
     again = meshseg.Scene.load(str(tmp_path / "s.mseg"))
     assert again.import_warnings == []
     assert len(again.nodes_by_class("vtkMRMLEdgeMapNode")) == 1
+
+
+def test_deform_smooths_automatically_and_reports_the_passes(demo):
+    scene = meshseg.Scene()
+    vol = scene.add_volume_from_file(str(demo / "mr_brain.nrrd"))
+    heights = {}
+    for auto in (False, True):
+        # A fine 10 mm sphere pulled 2 mm out with a 1 mm kernel: a spike.
+        mesh = scene.add_icosphere(center=(0.0, 36.0, 8.0), radius=10.0, subdivisions=5)
+        logic = meshseg.Logic(scene)
+        logic.set_active(mesh, vol)
+        result = logic.deform(2, 27, (10.0, 36.0, 7.0), (12.0, 36.0, 7.0), kernel_size=1.0, sticky_edges=False,
+                              auto_smooth=auto)
+        assert (result["smoothing_passes"] > 0) == auto
+        assert result["smoothing_passes"] <= 10
+        heights[auto] = np.max(np.linalg.norm(mesh.vertices - (0.0, 36.0, 8.0), axis=1)) - 10.0
+        assert len(logic.history()) == 1
+    assert heights[True] < 0.5 * heights[False]
+
+
+def test_optimisation_operations_undo_and_redo(setup):
+    scene, vol, mesh, logic = setup
+    start_vertices, start_faces = mesh.vertices, mesh.faces
+    r = logic.smooth()
+    assert r["moved"] == mesh.n_vertices and r["label"] == "Smooth (recursive_umbrella, 1 iteration)"
+    smoothed = mesh.vertices
+    fan = [int(f) for f in np.flatnonzero((mesh.faces == 7).any(axis=1))]  # the triangles around vertex 7
+    r = logic.subdivide(faces=fan)
+    assert r["faces_after"] > r["faces_before"] == 5120 and mesh.n_faces == r["faces_after"]
+    # Old vertices keep their indices; only vertex 7, all of whose triangles were split, moves (eq. 4.15).
+    unchanged = np.all(mesh.vertices[:len(smoothed)] == smoothed, axis=1)
+    assert np.flatnonzero(~unchanged).tolist() == [7]
+    r = logic.subdivide(uniform=True)
+    assert r["faces_after"] == 3 * r["faces_before"]
+    r = logic.decimate()
+    assert r["vertices_after"] < r["vertices_before"] and r["steps"] > 0
+    r = logic.interpolate(0, [1, 2, 3])
+    assert r["moved"] >= 1
+    assert mesh.check()["closed"] and mesh.check()["manifold"]
+    assert len(logic.history()) == 5
+    for _ in range(5):
+        logic.undo()
+    np.testing.assert_array_equal(mesh.vertices, start_vertices)
+    np.testing.assert_array_equal(mesh.faces, start_faces)
+    logic.redo()
+    assert not np.array_equal(mesh.vertices, start_vertices)
+
+
+def test_quality_metrics_of_a_sphere(setup):
+    scene, vol, mesh, logic = setup
+    q = meshseg.metrics.quality(mesh)
+    assert set(q) == {"smoothness", "gaussian_curvature", "mean_curvature", "min_angle_deg"}
+    for figure in q.values():
+        assert set(figure) == {"median", "mean", "p95", "max"}
+        assert figure["median"] <= figure["p95"] <= figure["max"]
+    assert q["mean_curvature"]["median"] == pytest.approx(1 / 9.0, rel=0.03)
+    assert q["gaussian_curvature"]["median"] == pytest.approx(1 / 81.0, rel=0.03)
+    assert 40.0 < q["min_angle_deg"]["median"] <= 60.0

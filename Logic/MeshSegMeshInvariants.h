@@ -1,0 +1,23 @@
+#pragma once
+// What every mesh operation keeps (issue "mesh optimisation"): the mesh stays manifold (every
+// vertex one fan of faces, no two edges joining the same two vertices), finite, and closed if it
+// was. Topology-changing operations assert it in debug builds; the tests check it in every build.
+
+#include "MeshSegLogicExport.h"
+#include "MeshSegSurfaceMesh.h"
+
+#include <cassert>
+#include <string>
+
+namespace meshseg {
+
+/// Empty when the invariants hold, otherwise what is broken.
+MESHSEGLOGIC_EXPORT std::string MeshInvariantViolation(const SurfaceMesh& mesh, bool mustBeClosed);
+
+} // namespace meshseg
+
+#ifdef NDEBUG
+#define MESHSEG_DEBUG_CHECK_MESH(mesh, mustBeClosed) ((void)0)
+#else
+#define MESHSEG_DEBUG_CHECK_MESH(mesh, mustBeClosed) assert(meshseg::MeshInvariantViolation(mesh, mustBeClosed).empty())
+#endif
