@@ -29,6 +29,10 @@ add_library(MeshSegLogic
   MeshSegUndoHistory.cxx
   vtkSlicerMeshSegmentationLogic.cxx
 )
+# -O3 in RelWithDebInfo too: the algorithms run on OpenMesh's small vector types, whose loops GCC
+# unrolls only at -O3. Measured: Sticky Edges 5.1 -> 4.5 ms, the post-drop step 12.6 -> 7.0 ms
+# (docs/performance.md); no result changes (no fast-math, no FMA contraction on x86-64).
+target_compile_options(MeshSegLogic PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
 generate_export_header(MeshSegLogic EXPORT_FILE_NAME MeshSegLogicExport.h EXPORT_MACRO_NAME MESHSEGLOGIC_EXPORT)
 target_include_directories(MeshSegLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(MeshSegLogic

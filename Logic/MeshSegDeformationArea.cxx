@@ -45,6 +45,7 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const int* seeds, in
   }
   auto known = [&](int v) { return this->Stamp[v] == this->Current; };
 
+  const OpenMesh::Vec3d* points = mesh.points();
   auto& heap = this->Heap;
   const std::greater<std::pair<double, int>> later;
   heap.clear();
@@ -64,11 +65,20 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const int* seeds, in
     if (distance > this->Distance[v])
       continue; // an outdated heap entry
     area.push_back({ v, distance });
-    const auto p = mesh.point(SurfaceMesh::VertexHandle(v));
-    for (const auto wh : mesh.vv_range(SurfaceMesh::VertexHandle(v)))
+    const OpenMesh::Vec3d& p = points[v];
+    // The one-ring by plain halfedge steps and scalar arithmetic: OpenMesh's circulators check
+    // every handle and its vector operations stay loops at -O2 (together 2x here).
+    const auto first = mesh.halfedge_handle(SurfaceMesh::VertexHandle(v));
+    if (!first.is_valid())
+      continue;
+    auto h = first;
+    do
     {
-      const int w = wh.idx();
-      const double candidate = distance + (mesh.point(wh) - p).norm();
+      const int w = mesh.to_vertex_handle(h).idx();
+      h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+      const OpenMesh::Vec3d& q = points[w];
+      const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      const double candidate = distance + std::sqrt(dx * dx + dy * dy + dz * dz);
       if (candidate >= kernelSize)
         continue;
       if (!known(w) || candidate < this->Distance[w])
@@ -78,7 +88,7 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const int* seeds, in
         heap.emplace_back(candidate, w);
         std::push_heap(heap.begin(), heap.end(), later);
       }
-    }
+    } while (h != first);
   }
 }
 

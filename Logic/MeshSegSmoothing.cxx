@@ -95,61 +95,84 @@ std::vector<int> MeshSmoother::Smooth(SurfaceMesh& mesh, SmoothingMethod method,
   const bool recursive = method == SmoothingMethod::RecursiveUmbrella;
   this->Gather(mesh, vertices, recursive);
   const size_t local = this->Local.size(), free = this->FreeCount;
-  const OpenMesh::Vec3d* points = mesh.points();
+  using Vec3 = OpenMesh::Vec3d;
+  if (free == 0)
+    return {};
+  // Plain arrays in the loops below (the mesh's accessors look the point property up per call,
+  // and member vectors may alias each other for the compiler).
+  Vec3* points = &mesh.point(SurfaceMesh::VertexHandle(0));
   this->Umbrella.resize(local);
   this->NewPosition.resize(free);
+  this->InverseValence.resize(local);
+  const int* start = this->NeighbourStart.data();
+  const int* neighbours = this->Neighbours.data();
+  const int* neighbourLocal = this->NeighbourLocal.data();
+  const int* vertex = this->Local.data();
+  double* inverseValence = this->InverseValence.data();
+  for (size_t i = 0; i < local; ++i)
+    inverseValence[i] = 1.0 / (start[i + 1] - start[i]);
   if (recursive)
   {
     // Eq. 4.28: the diagonal element depends on the valences only.
     this->Diagonal.resize(free);
     for (size_t i = 0; i < free; ++i)
     {
-      const int begin = this->NeighbourStart[i], end = this->NeighbourStart[i + 1];
       double sum = 0.0;
-      for (int k = begin; k < end; ++k)
-      {
-        const int j = this->NeighbourLocal[k];
-        sum += 1.0 / (this->NeighbourStart[j + 1] - this->NeighbourStart[j]);
-      }
-      this->Diagonal[i] = 1.0 + sum / (end - begin);
+      for (int k = start[i]; k < start[i + 1]; ++k)
+        sum += inverseValence[neighbourLocal[k]];
+      this->Diagonal[i] = 1.0 / (1.0 + sum * inverseValence[i]); // kept as 1/d
     }
   }
+  Vec3* umbrella = this->Umbrella.data();
+  Vec3* next = this->NewPosition.data();
+  const double* inverseDiagonal = this->Diagonal.data();
   const size_t umbrellaCount = recursive ? local : free;
   for (int iteration = 0; iteration < iterations; ++iteration)
   {
     for (size_t i = 0; i < umbrellaCount; ++i) // eq. 4.23 with w = 1/n
     {
-      const int begin = this->NeighbourStart[i], end = this->NeighbourStart[i + 1];
-      OpenMesh::Vec3d centroid(0, 0, 0);
-      for (int k = begin; k < end; ++k)
-        centroid += points[this->Neighbours[k]];
-      this->Umbrella[i] = centroid / double(end - begin) - points[this->Local[i]];
-    }
-    for (size_t i = 0; i < free; ++i)
-    {
-      const OpenMesh::Vec3d& p = points[this->Local[i]];
-      switch (method)
+      double x = 0.0, y = 0.0, z = 0.0; // plain scalars: OpenMesh's vector loops stay loops at -O2
+      for (int k = start[i]; k < start[i + 1]; ++k)
       {
-        case SmoothingMethod::Umbrella: // eq. 4.25
-          this->NewPosition[i] = p + this->Umbrella[i];
-          break;
-        case SmoothingMethod::Barycentre: // eq. 4.29, 4.30
-          this->NewPosition[i] = p + this->Umbrella[i] * BarycentreSmoothingWeight;
-          break;
-        case SmoothingMethod::RecursiveUmbrella: // eq. 4.26, 4.27
-        {
-          const int begin = this->NeighbourStart[i], end = this->NeighbourStart[i + 1];
-          OpenMesh::Vec3d mean(0, 0, 0);
-          for (int k = begin; k < end; ++k)
-            mean += this->Umbrella[this->NeighbourLocal[k]];
-          const OpenMesh::Vec3d squared = mean / double(end - begin) - this->Umbrella[i];
-          this->NewPosition[i] = p - squared / this->Diagonal[i];
-          break;
-        }
+        const Vec3& q = points[neighbours[k]];
+        x += q[0];
+        y += q[1];
+        z += q[2];
       }
+      const Vec3& p = points[vertex[i]];
+      const double w = inverseValence[i];
+      umbrella[i] = Vec3(x * w - p[0], y * w - p[1], z * w - p[2]);
+    }
+    switch (method)
+    {
+      case SmoothingMethod::Umbrella: // eq. 4.25
+        for (size_t i = 0; i < free; ++i)
+          next[i] = points[vertex[i]] + umbrella[i];
+        break;
+      case SmoothingMethod::Barycentre: // eq. 4.29, 4.30
+        for (size_t i = 0; i < free; ++i)
+          next[i] = points[vertex[i]] + umbrella[i] * BarycentreSmoothingWeight;
+        break;
+      case SmoothingMethod::RecursiveUmbrella: // eq. 4.26, 4.27
+        for (size_t i = 0; i < free; ++i)
+        {
+          double x = 0.0, y = 0.0, z = 0.0;
+          for (int k = start[i]; k < start[i + 1]; ++k)
+          {
+            const Vec3& u = umbrella[neighbourLocal[k]];
+            x += u[0];
+            y += u[1];
+            z += u[2];
+          }
+          const double w = inverseValence[i], d = inverseDiagonal[i];
+          const Vec3& p = points[vertex[i]];
+          const Vec3& u = umbrella[i];
+          next[i] = Vec3(p[0] - (x * w - u[0]) * d, p[1] - (y * w - u[1]) * d, p[2] - (z * w - u[2]) * d);
+        }
+        break;
     }
     for (size_t i = 0; i < free; ++i)
-      mesh.set_point(SurfaceMesh::VertexHandle(this->Local[i]), this->NewPosition[i]);
+      points[vertex[i]] = next[i];
   }
   return std::vector<int>(this->Local.begin(), this->Local.begin() + free);
 }

@@ -58,7 +58,8 @@ private:
   std::vector<int> LocalIndex;
   uint32_t Current = 0;
   std::vector<OpenMesh::Vec3d> Umbrella, NewPosition;
-  std::vector<double> Diagonal;
+  std::vector<double> Diagonal;       // 1/d of eq. 4.28
+  std::vector<double> InverseValence;
 };
 
 /// One-shot convenience over MeshSmoother.

@@ -13,20 +13,32 @@ using Vec3 = OpenMesh::Vec3d;
 using EH = SurfaceMesh::EdgeHandle;
 using FH = SurfaceMesh::FaceHandle;
 using VH = SurfaceMesh::VertexHandle;
+using HH = SurfaceMesh::HalfedgeHandle;
 
 const char* const CounterName = "meshseg.sqrt3_counter";
 
-OpenMesh::EPropHandleT<int> CounterProperty(SurfaceMesh& mesh)
+/// The kept-edge counters of step 3, an edge property of the mesh added at the first write (a
+/// mesh without border or feature edges never gets one).
+class EdgeCounters
 {
-  OpenMesh::EPropHandleT<int> counter;
-  if (!mesh.get_property_handle(counter, CounterName))
+public:
+  explicit EdgeCounters(SurfaceMesh& mesh) : Mesh(mesh) { this->Present = mesh.get_property_handle(this->Handle, CounterName); }
+  int Get(EH eh) const { return this->Present ? this->Mesh.property(this->Handle, eh) : 0; }
+  void Set(EH eh, int value)
   {
-    mesh.add_property(counter, CounterName);
-    for (const auto eh : mesh.edges())
-      mesh.property(counter, eh) = 0;
+    if (!this->Present)
+    {
+      this->Mesh.add_property(this->Handle, CounterName); // new values are 0
+      this->Present = true;
+    }
+    this->Mesh.property(this->Handle, eh) = value;
   }
-  return counter;
-}
+
+private:
+  SurfaceMesh& Mesh;
+  OpenMesh::EPropHandleT<int> Handle;
+  bool Present = false;
+};
 
 Vec3 UnitFaceNormal(const SurfaceMesh& mesh, FH fh)
 {
@@ -37,6 +49,58 @@ Vec3 UnitFaceNormal(const SurfaceMesh& mesh, FH fh)
   const Vec3 n = (b - a) % (c - a);
   const double length = n.norm();
   return length > 0.0 ? n / length : n;
+}
+
+// Triangle-specialised connectivity updates for the two operations of every step. OpenMesh's
+// general split(FaceHandle, VertexHandle) and flip(EdgeHandle) do the same with a handle check at
+// each step; these made the uniform step faster than OpenMesh's Sqrt3T instead of level with it
+// (docs/performance.md).
+
+/// Make halfedges x -> y -> z -> x the boundary of face f.
+void LinkTriangle(SurfaceMesh& mesh, FH f, HH x, HH y, HH z)
+{
+  mesh.set_next_halfedge_handle(x, y);
+  mesh.set_next_halfedge_handle(y, z);
+  mesh.set_next_halfedge_handle(z, x);
+  mesh.set_face_handle(x, f);
+  mesh.set_face_handle(y, f);
+  mesh.set_face_handle(z, f);
+  mesh.set_halfedge_handle(f, x);
+}
+
+/// The 1-to-3 split of triangle fh at the new vertex centre: (a, b, c) becomes (a, b, centre),
+/// (b, c, centre) and (c, a, centre); fh stays the first.
+void SplitTriangle(SurfaceMesh& mesh, FH fh, VH centre)
+{
+  const HH h0 = mesh.halfedge_handle(fh), h1 = mesh.next_halfedge_handle(h0), h2 = mesh.next_halfedge_handle(h1);
+  const VH a = mesh.from_vertex_handle(h0), b = mesh.to_vertex_handle(h0), c = mesh.to_vertex_handle(h1);
+  const HH toA = mesh.new_edge(centre, a), fromA = mesh.opposite_halfedge_handle(toA); // centre -> a, a -> centre
+  const HH toB = mesh.new_edge(centre, b), fromB = mesh.opposite_halfedge_handle(toB);
+  const HH toC = mesh.new_edge(centre, c), fromC = mesh.opposite_halfedge_handle(toC);
+  const FH f1 = mesh.new_face(), f2 = mesh.new_face();
+  LinkTriangle(mesh, fh, h0, fromB, toA);
+  LinkTriangle(mesh, f1, h1, fromC, toB);
+  LinkTriangle(mesh, f2, h2, fromA, toC);
+  mesh.set_halfedge_handle(centre, toA);
+}
+
+/// Turn the inner edge between triangles (a, b, c0) and (b, a, c1) into the edge (c0, c1).
+void FlipEdge(SurfaceMesh& mesh, EH eh)
+{
+  const HH h = mesh.halfedge_handle(eh, 0), o = mesh.halfedge_handle(eh, 1); // a -> b, b -> a
+  const HH hn = mesh.next_halfedge_handle(h), hp = mesh.next_halfedge_handle(hn); // b -> c0, c0 -> a
+  const HH on = mesh.next_halfedge_handle(o), op = mesh.next_halfedge_handle(on); // a -> c1, c1 -> b
+  const VH a = mesh.to_vertex_handle(o), b = mesh.to_vertex_handle(h);
+  const VH c0 = mesh.to_vertex_handle(hn), c1 = mesh.to_vertex_handle(on);
+  const FH f0 = mesh.face_handle(h), f1 = mesh.face_handle(o);
+  if (mesh.halfedge_handle(a) == h)
+    mesh.set_halfedge_handle(a, on);
+  if (mesh.halfedge_handle(b) == o)
+    mesh.set_halfedge_handle(b, hn);
+  mesh.set_vertex_handle(h, c0); // now c1 -> c0
+  mesh.set_vertex_handle(o, c1); // now c0 -> c1
+  LinkTriangle(mesh, f0, h, hp, on); // (c1, c0, a)
+  LinkTriangle(mesh, f1, o, op, hn); // (c0, c1, b)
 }
 
 /// The angle between the normals of the edge's two triangles (radians); 0 for a border edge.
@@ -70,7 +134,7 @@ SubdivisionResult Step(SurfaceMesh& mesh, const std::vector<int>* edges, double 
 {
   SubdivisionResult result;
   result.steps = 1;
-  const auto counter = CounterProperty(mesh);
+  EdgeCounters counter(mesh);
   const size_t vertexCount = mesh.n_vertices(), edgeCount = mesh.n_edges(), faceCount = mesh.n_faces();
   const bool keepFeatures = featureAngle > 0.0 && featureAngle < M_PI;
 
@@ -115,11 +179,14 @@ SubdivisionResult Step(SurfaceMesh& mesh, const std::vector<int>* edges, double 
       continue;
     Vec3 sum(0, 0, 0);
     size_t valence = 0;
-    for (const auto wh : mesh.vv_range(vh))
+    const auto first = mesh.halfedge_handle(vh);
+    auto h = first;
+    do // the one-ring by plain halfedge steps (the circulators check every handle)
     {
-      sum += mesh.point(wh);
+      sum += mesh.point(mesh.to_vertex_handle(h));
       ++valence;
-    }
+      h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+    } while (h != first);
     weights.Ensure(valence);
     relaxed.emplace_back(vh.idx(), mesh.point(vh) * weights.own[valence] + sum * weights.neighbour[valence]);
   }
@@ -128,7 +195,7 @@ SubdivisionResult Step(SurfaceMesh& mesh, const std::vector<int>* edges, double 
   // kept edge split at its thirds two vertices, four edges and two faces.
   const size_t splits = edges ? static_cast<size_t>(std::count(splitFace.begin(), splitFace.end(), 1)) : faceCount;
   size_t thirds = 0;
-  auto dueForThirds = [&](int e) { return kept[e] && mesh.property(counter, EH(e)) % 2 == 1; };
+  auto dueForThirds = [&](int e) { return kept[e] && counter.Get(EH(e)) % 2 == 1; };
   if (edges)
     thirds = static_cast<size_t>(std::count_if(edges->begin(), edges->end(), dueForThirds));
   else
@@ -145,7 +212,7 @@ SubdivisionResult Step(SurfaceMesh& mesh, const std::vector<int>* edges, double 
     const Vec3& b = mesh.point(*++it);
     const Vec3& c = mesh.point(*++it);
     const VH centre = mesh.add_vertex((a + b + c) / 3.0);
-    mesh.split(fh, centre);
+    SplitTriangle(mesh, fh, centre);
     ++result.splitFaces;
   }
 
@@ -160,12 +227,12 @@ SubdivisionResult Step(SurfaceMesh& mesh, const std::vector<int>* edges, double 
       const VH c1 = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.halfedge_handle(eh, 1)));
       if (!mesh.find_halfedge(c0, c1).is_valid())
       {
-        mesh.flip(eh);
+        FlipEdge(mesh, eh);
         ++result.flippedEdges;
       }
       return;
     }
-    const int count = mesh.property(counter, eh);
+    const int count = counter.Get(eh);
     if (dueForThirds(e))
     {
       const auto h = mesh.halfedge_handle(eh, 0);
@@ -181,12 +248,12 @@ SubdivisionResult Step(SurfaceMesh& mesh, const std::vector<int>* edges, double 
         {
           const auto part = mesh.find_halfedge(mid, end);
           if (part.is_valid())
-            mesh.property(counter, mesh.edge_handle(part)) = count + 1;
+            counter.Set(mesh.edge_handle(part), count + 1);
         }
-      mesh.property(counter, mesh.edge_handle(mesh.find_halfedge(nearI, nearJ))) = count + 1;
+      counter.Set(mesh.edge_handle(mesh.find_halfedge(nearI, nearJ)), count + 1);
       ++result.splitEdges;
     }
-    mesh.property(counter, eh) = count + 1;
+    counter.Set(eh, count + 1);
   };
   if (edges)
     for (int e : *edges)
@@ -263,11 +330,11 @@ SubdivisionResult SubdivideSqrt3WholeMesh(SurfaceMesh& mesh, double dihedralAngl
   std::vector<int> edges;
   for (int step = 0; step < maxSteps; ++step)
   {
-    const auto counter = CounterProperty(mesh);
+    const EdgeCounters counter(mesh);
     edges.clear();
     for (const auto eh : mesh.edges())
     {
-      const bool due = mesh.is_boundary(eh) ? mesh.property(counter, eh) % 2 == 1 : DihedralAngle(mesh, eh) > threshold;
+      const bool due = mesh.is_boundary(eh) ? counter.Get(eh) % 2 == 1 : DihedralAngle(mesh, eh) > threshold;
       if (due)
         edges.push_back(eh.idx());
     }
@@ -280,10 +347,7 @@ SubdivisionResult SubdivideSqrt3WholeMesh(SurfaceMesh& mesh, double dihedralAngl
 
 int Sqrt3EdgeCounter(const SurfaceMesh& mesh, SurfaceMesh::EdgeHandle edge)
 {
-  OpenMesh::EPropHandleT<int> counter;
-  if (!mesh.get_property_handle(counter, CounterName))
-    return 0;
-  return mesh.property(counter, edge);
+  return EdgeCounters(const_cast<SurfaceMesh&>(mesh)).Get(edge); // reads only
 }
 
 } // namespace meshseg

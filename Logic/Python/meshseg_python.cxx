@@ -438,7 +438,9 @@ PYBIND11_MODULE(meshseg, m)
     }, py::arg("faces") = py::none(), py::arg("uniform") = false,
        "Adaptive sqrt(3) subdivision of the marked faces and their neighbours (sec. 4.10.2); None: the\n"
        "whole-mesh criterion (edges sharper than 40 degrees, at most 5 steps, sec. 4.15.3);\n"
-       "uniform=True: one uniform step (sec. 4.10.1). Old vertices keep their indices.")
+       "uniform=True: one uniform step (sec. 4.10.1). Old vertices keep their indices.\n"
+       "Returns dict(label, vertices_before, vertices_after, faces_before, faces_after, moved, steps);\n"
+       "when nothing changed the label is empty and no undo step is made (as for every optimisation).")
     .def("decimate", [](Logic& l, double threshold) { return OptimisationResultToDict(l.Decimate(threshold)); },
          py::arg("threshold") = meshseg::DefaultDecimationThreshold,
          "Decimation after Hussain et al. (sec. 4.11); threshold on the visual importance. Indices change.")

@@ -32,6 +32,8 @@
 //   BM_Smooth_vtkWindowedSinc/<t>      vtkWindowedSincPolyDataFilter, 10 iterations
 //
 // Compare ratios of medians: run with --benchmark_repetitions=9 --benchmark_report_aggregates_only.
+// main() keeps freed memory in the process (see there), so a row does not depend on the rows
+// before it.
 
 #include "MeshSegAutoSmoothing.h"
 #include "MeshSegDecimation.h"
@@ -68,6 +70,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <malloc.h>
 #include <map>
 #include <memory>
 #include <random>
@@ -263,6 +267,7 @@ void Edges(benchmark::State& state, const std::string& method, bool whole)
                                            : std::array<int64_t, 6>{ 128, 383, 128, 383, 103, 309 };
   EdgeDetectionSettings settings;
   settings.method = method;
+  malloc_trim(0); // give back what earlier rows freed (main keeps freed memory), so the peak is this row's
   ResetPeakMemory();
   size_t edges = 0, classes = 0;
   for (auto _ : state)
@@ -516,4 +521,18 @@ BENCHMARK(BM_SmoothRecursiveUmbrella)->Apply(OptimisationSizes);
 BENCHMARK(BM_Smooth_OpenMeshJacobiLaplace)->Apply(OptimisationSizes);
 BENCHMARK(BM_Smooth_vtkWindowedSinc)->Apply(OptimisationSizes);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+  // Keep freed memory in the process (no mmap for large blocks, no trimming of the heap). With
+  // glibc's defaults, whether a benchmark's fresh arrays page-fault depends on what ran before it
+  // in the same process, which swung the comparisons below by a factor of two either way
+  // (docs/performance.md). Both sides of every comparison run under the same setting.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
