@@ -1,7 +1,7 @@
 #pragma once
-// What every mesh operation keeps (issue "mesh optimisation"): the mesh stays manifold (every
-// vertex one fan of faces, no two edges joining the same two vertices), finite, and closed if it
-// was. Topology-changing operations assert it in debug builds; the tests check it in every build.
+// What every mesh operation keeps: a consistent halfedge structure (linked halfedges, triangles,
+// outgoing halfedges that leave their vertex), a manifold mesh (every vertex one fan of faces, no
+// two edges joining the same two vertices), finite coordinates, and no hole if it had none. Topology-changing operations assert it in debug builds; the tests check it in every build.
 
 #include "MeshSegLogicExport.h"
 #include "MeshSegSurfaceMesh.h"

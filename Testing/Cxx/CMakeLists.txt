@@ -30,6 +30,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegEdgesTest.cxx
     MeshSegIcosphereTest.cxx
     MeshSegInterpolationTest.cxx
+    MeshSegMeshInvariantsTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegQualityMetricsTest.cxx
     MeshSegSceneLoadingTest.cxx

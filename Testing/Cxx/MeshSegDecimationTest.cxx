@@ -75,3 +75,28 @@ TEST(MeshSegDecimation, BadThreshold)
   EXPECT_THROW(DecimateMesh(mesh, NAN), std::invalid_argument);
   EXPECT_EQ(mesh.n_vertices(), 162u);
 }
+
+TEST(MeshSegDecimation, AnOpenSheetKeepsItsBorderAndArea)
+{
+  const SurfaceMesh before = MakeFlatGrid(10, 1.0);
+  SurfaceMesh mesh = before;
+  DecimateMesh(mesh);
+  EXPECT_LT(mesh.n_vertices(), before.n_vertices() / 2);
+  EXPECT_TRUE(MeshInvariantViolation(mesh, false).empty());
+  size_t border = 0;
+  double area = 0.0;
+  for (const auto eh : mesh.edges())
+    border += mesh.is_boundary(eh);
+  for (const auto fh : mesh.faces())
+  {
+    auto it = mesh.cfv_iter(fh);
+    const auto a = mesh.point(*it), b = mesh.point(*++it), c = mesh.point(*++it);
+    const auto n = (b - a) % (c - a);
+    EXPECT_GT(n[2], 0.0) << "no face turned over";
+    area += 0.5 * n.norm();
+  }
+  EXPECT_EQ(border, 40u) << "the border vertices stay, and so does the outline";
+  EXPECT_NEAR(area, 100.0, 1e-9) << "no hole";
+  for (const auto vh : mesh.vertices())
+    EXPECT_EQ(mesh.point(vh)[2], 0.0);
+}
