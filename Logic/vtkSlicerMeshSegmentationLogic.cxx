@@ -564,8 +564,8 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
     return result; // nothing changed: not an operation
   auto after = std::make_shared<const SurfaceMesh>(changed);
   mesh->SetMesh(std::move(changed));
-  result.label = label + " (" + std::to_string(result.facesBefore) + " -> " + std::to_string(result.facesAfter) +
-    " triangles)";
+  result.label = label + ": " + std::to_string(result.facesBefore) + " -> " + std::to_string(result.facesAfter) +
+    " triangles";
   meshseg::UndoStep step;
   step.meshID = mesh->GetID();
   step.record.label = result.label;

@@ -276,7 +276,7 @@ TEST(vtkSlicerMeshSegmentationLogic, OptimisationOperationsAreLabelledUndoSteps)
   const auto labels = f.logic->GetHistoryLabels();
   ASSERT_EQ(labels.size(), 6u);
   EXPECT_EQ(labels[0], "Smooth (barycentre, 2 iterations, 4 vertices)");
-  EXPECT_EQ(labels[1], "Subdivide (sqrt(3), 2 marked faces) (1280 -> " + std::to_string(subdivided.facesAfter) + " triangles)");
+  EXPECT_EQ(labels[1], "Subdivide (sqrt(3), 2 marked faces): 1280 -> " + std::to_string(subdivided.facesAfter) + " triangles");
   EXPECT_EQ(labels[2].rfind("Subdivide (sqrt(3), uniform)", 0), 0u);
   EXPECT_EQ(labels[3].rfind("Decimate (threshold 0.01)", 0), 0u);
   EXPECT_EQ(labels[4], "Interpolate vertex 5 from 3 sampling vertices");
