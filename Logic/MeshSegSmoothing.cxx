@@ -87,7 +87,7 @@ void MeshSmoother::Gather(const SurfaceMesh& mesh, const std::vector<int>& verti
 }
 
 std::vector<int> MeshSmoother::Smooth(SurfaceMesh& mesh, SmoothingMethod method, int iterations,
-                                      const std::vector<int>& vertices)
+                                      const std::vector<int>& vertices, std::vector<OpenMesh::Vec3d>* before)
 {
   if (iterations < 1 || iterations > MaxSmoothingIterations)
     throw std::out_of_range("Smoothing: iterations must be in [1, " + std::to_string(MaxSmoothingIterations) +
@@ -101,6 +101,12 @@ std::vector<int> MeshSmoother::Smooth(SurfaceMesh& mesh, SmoothingMethod method,
   // Plain arrays in the loops below (the mesh's accessors look the point property up per call,
   // and member vectors may alias each other for the compiler).
   Vec3* points = &mesh.point(SurfaceMesh::VertexHandle(0));
+  if (before)
+  {
+    before->resize(free);
+    for (size_t i = 0; i < free; ++i)
+      (*before)[i] = points[this->Local[i]];
+  }
   this->Umbrella.resize(local);
   this->NewPosition.resize(free);
   this->InverseValence.resize(local);

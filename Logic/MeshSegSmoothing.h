@@ -43,9 +43,10 @@ constexpr int MaxSmoothingIterations = 100000;
 class MESHSEGLOGIC_EXPORT MeshSmoother
 {
 public:
-  /// Smooth; returns the vertices that were free to move (the set minus border vertices).
+  /// Smooth; returns the vertices that were free to move (the set minus border vertices) and,
+  /// when \p before is given, their positions before, in the same order.
   std::vector<int> Smooth(SurfaceMesh& mesh, SmoothingMethod method, int iterations,
-                          const std::vector<int>& vertices = {});
+                          const std::vector<int>& vertices = {}, std::vector<OpenMesh::Vec3d>* before = nullptr);
 
 private:
   void Gather(const SurfaceMesh& mesh, const std::vector<int>& vertices, bool withNeighbours);

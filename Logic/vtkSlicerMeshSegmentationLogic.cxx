@@ -525,18 +525,14 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
   vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
   if (this->Drag)
     throw std::logic_error("Smoothing cannot start during a drag");
-  const std::vector<Vec3> all = Positions(mesh->GetMesh());
   OptimisationResult result;
   result.verticesBefore = result.verticesAfter = mesh->GetMesh().n_vertices();
   result.facesBefore = result.facesAfter = mesh->GetMesh().n_faces();
-  std::vector<int> moved = this->Smoother.Smooth(mesh->GetMutableMesh(), method, iterations, vertices);
+  std::vector<Vec3> before;
+  std::vector<int> moved = this->Smoother.Smooth(mesh->GetMutableMesh(), method, iterations, vertices, &before);
   if (moved.empty())
     return result; // nothing free to move (only border vertices): not an operation
   this->VerticesMoved(mesh, moved);
-  std::vector<Vec3> before;
-  before.reserve(moved.size());
-  for (int v : moved)
-    before.push_back(all[v]);
   result.moved = static_cast<int>(moved.size());
   result.label = std::string("Smooth (") + meshseg::SmoothingMethodName(method) + ", " + std::to_string(iterations) +
     (iterations == 1 ? " iteration" : " iterations") + (vertices.empty() ? ")" : ", " + std::to_string(moved.size()) + " vertices)");
