@@ -265,14 +265,14 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
 
   const meshseg::DeformationSettings& settings = drag->frame.settings;
   OperationRecord& record = step.record;
+  bool releaseMoved = false;
   if (settings.stickyEdges)
   {
     if (!this->GetEdgeMap())
       this->DetectEdges(this->EdgeSettings);
     meshseg::StickyEdgesResult sticky = meshseg::ApplyStickyEdges(
       mesh->GetMutableMesh(), drag->frame, drag->release, *this->GetEdgeMap(), *this->GetActiveVolume(), this->AreaFinder);
-    if (!sticky.moved.empty())
-      this->VerticesMoved(mesh, sticky.moved);
+    releaseMoved = releaseMoved || !sticky.moved.empty();
     // Vertices outside the area that the snaps moved join the step with their press positions.
     std::vector<char> inStep(mesh->GetMesh().n_vertices(), 0);
     for (int v : step.vertices)
@@ -291,10 +291,11 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
   {
     const meshseg::AutoSmoothingResult smoothing =
       meshseg::SmoothSharpVertices(mesh->GetMutableMesh(), drag->frame.vertices, settings.smoothing, this->Smoother);
-    if (!smoothing.moved.empty())
-      this->VerticesMoved(mesh, smoothing.moved);
+    releaseMoved = releaseMoved || !smoothing.moved.empty();
     result.smoothingPasses = smoothing.passes;
   }
+  if (releaseMoved) // one update of normals and cut indices for both: the smoothing needs neither
+    this->VerticesMoved(mesh, step.vertices);
   step.after.reserve(step.vertices.size());
   for (int v : step.vertices)
     step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
