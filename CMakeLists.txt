@@ -27,7 +27,7 @@ find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
-  FiltersCore FiltersGeneral IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
+  FiltersCore FiltersGeneral ImagingStencil IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
 find_package(ITK 5 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOGDCM ITKImageGrid ITKSmoothing ITKImageFeature ITKAnisotropicSmoothing)
 include(${ITK_USE_FILE})

@@ -1,6 +1,7 @@
 # Logic: the thesis' algorithms as free functions over meshes and images, and the functions that
 # apply them to scene nodes. No Qt.
 add_library(MeshSegLogic
+  MeshSegAreaRefinement.cxx
   MeshSegAttenuation.cxx
   MeshSegAutoSmoothing.cxx
   MeshSegCurvature.cxx
@@ -12,8 +13,10 @@ add_library(MeshSegLogic
   MeshSegEdgeClassification.cxx
   MeshSegEdgeDetection.cxx
   MeshSegIcosphere.cxx
+  MeshSegLabelmap.cxx
   MeshSegInterpolation.cxx
   MeshSegMeshInvariants.cxx
+  MeshSegMeshTransaction.cxx
   MeshSegNoiseEstimate.cxx
   MeshSegOperation.cxx
   MeshSegPhantoms.cxx
@@ -37,7 +40,7 @@ generate_export_header(MeshSegLogic EXPORT_FILE_NAME MeshSegLogicExport.h EXPORT
 target_include_directories(MeshSegLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(MeshSegLogic
   PUBLIC MeshSegMRML
-  PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
+  PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral VTK::ImagingStencil VTK::CommonDataModel nlohmann_json::nlohmann_json)
 
 add_subdirectory(CLI)
 if(MESHSEG_BUILD_PYTHON)

@@ -32,4 +32,11 @@ double AttenuationWeight(Attenuation attenuation, double distance, double kernel
   return 2.0 * u * u * u - 3.0 * u * u + 1.0; // eq. 4.8
 }
 
+double InjectiveStepLength(Attenuation attenuation, double kernelSize)
+{
+  if (attenuation == Attenuation::Gauss)
+    return kernelSize / 3.0 * std::sqrt(std::exp(1.0));
+  return kernelSize / 1.5;
+}
+
 } // namespace meshseg

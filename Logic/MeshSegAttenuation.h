@@ -27,4 +27,10 @@ MESHSEGLOGIC_EXPORT const char* AttenuationName(Attenuation attenuation);
 /// The weight of eq. 4.5 or 4.7 for distance >= 0 and kernel size > 0.
 MESHSEGLOGIC_EXPORT double AttenuationWeight(Attenuation attenuation, double distance, double kernelSize);
 
+/// The longest step |d| for which the space map x -> x + d w(|x - c|) is injective: 1 / max|w'|.
+/// Its Jacobian I + d (grad w)^T has determinant 1 + d . grad w, positive while |d| max|w'| < 1.
+/// Gaussian: max|w'| = e^(-1/2) / sigma at x = sigma, so sigma sqrt(e) = 0.5496 k; cubic:
+/// max|w'| = 1.5 / k at x = k / 2, so 2k / 3 (von Funck, Theisel and Seidel 2006).
+MESHSEGLOGIC_EXPORT double InjectiveStepLength(Attenuation attenuation, double kernelSize);
+
 } // namespace meshseg

@@ -1,5 +1,6 @@
 #include "MeshSegDeformation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,6 +46,42 @@ const char* DeformationMethodName(DeformationMethod method)
   return method == DeformationMethod::Simple ? "simple" : "normals";
 }
 
+void CollectAreaEdges(const SurfaceMesh& mesh, DeformationFrame& frame)
+{
+  const size_t n = frame.vertices.size();
+  std::vector<std::pair<int, int>> order(n);
+  for (size_t i = 0; i < n; ++i)
+    order[i] = { frame.vertices[i], static_cast<int>(i) };
+  std::sort(order.begin(), order.end());
+  frame.edges.clear();
+  for (size_t i = 0; i < n; ++i)
+    for (const auto w : mesh.vv_range(SurfaceMesh::VertexHandle(frame.vertices[i])))
+    {
+      if (w.idx() <= frame.vertices[i])
+        continue; // each edge once, from its lower vertex index
+      const auto found = std::lower_bound(order.begin(), order.end(), std::make_pair(w.idx(), -1));
+      if (found != order.end() && found->first == w.idx())
+        frame.edges.emplace_back(static_cast<int>(i), found->second);
+    }
+}
+
+int DeformationSubSteps(const DeformationSettings& settings, double length, double fieldSlope)
+{
+  if (!(length > 0.0))
+    return 0;
+  const double slope = 1.0 / InjectiveStepLength(settings.attenuation, settings.kernelSize) + fieldSlope;
+  return static_cast<int>(std::min(128.0, std::ceil(length * slope / 0.75)));
+}
+
+namespace {
+/// 1 for normals within 60 degrees of the centre's, 0 at 90 and beyond, a smoothstep between.
+double NormalFade(double alignment)
+{
+  const double x = std::clamp(alignment / 0.5, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+} // namespace
+
 DeformationFrame PrepareDeformation(const SurfaceMesh& mesh, const CutPoint& centre, const Vec3& sliceNormal,
                                     const DeformationSettings& settings, DeformationAreaFinder& finder)
 {
@@ -56,58 +93,128 @@ DeformationFrame PrepareDeformation(const SurfaceMesh& mesh, const CutPoint& cen
   frame.centreEdge = centre.edge;
   frame.sliceNormal = sliceNormal;
   const auto h = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(centre.edge), 0);
-  frame.centreNormal = mesh.normal(mesh.from_vertex_handle(h)) + mesh.normal(mesh.to_vertex_handle(h));
+  const int ends[2] = { mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx() };
+  const Vec3 a = mesh.point(SurfaceMesh::VertexHandle(ends[0])), b = mesh.point(SurfaceMesh::VertexHandle(ends[1]));
+  const double edgeLength2 = (b - a).sqrnorm();
+  frame.centreT = edgeLength2 > 0.0 ? std::clamp(((centre.position - a) | (b - a)) / edgeLength2, 0.0, 1.0) : 0.0;
+  frame.centreNormal = mesh.normal(SurfaceMesh::VertexHandle(ends[0])) + mesh.normal(SurfaceMesh::VertexHandle(ends[1]));
   const double length = frame.centreNormal.norm();
   frame.centreNormal = length > 0.0 ? frame.centreNormal / length : Vec3(0, 0, 0);
 
-  const std::vector<AreaVertex> area = finder.Find(mesh, centre.edge, settings.kernelSize);
-  frame.vertices.reserve(area.size());
-  frame.weights.reserve(area.size());
-  frame.positions.reserve(area.size());
-  frame.normals.reserve(area.size());
-  for (const AreaVertex& a : area)
+  const std::vector<AreaVertex> area = finder.Find(mesh, centre.edge, centre.position, settings.kernelSize);
+  const size_t n = area.size();
+  frame.vertices.reserve(n);
+  frame.distances.reserve(n);
+  frame.positions.reserve(n);
+  frame.normals.reserve(n);
+  frame.motions.reserve(n);
+  frame.fades.reserve(n);
+  const bool normals = settings.method == DeformationMethod::Normals;
+  for (const AreaVertex& av : area)
   {
-    const SurfaceMesh::VertexHandle vh(a.vertex);
-    frame.vertices.push_back(a.vertex);
-    frame.weights.push_back(AttenuationWeight(settings.attenuation, a.distance, settings.kernelSize));
-    frame.positions.push_back(mesh.point(vh));
-    frame.normals.push_back(mesh.normal(vh));
+    const SurfaceMesh::VertexHandle vh(av.vertex);
+    const Vec3 p = mesh.point(vh), nv = mesh.normal(vh);
+    if (av.vertex == ends[0] || av.vertex == ends[1])
+      frame.centreEnds[av.vertex == ends[0] ? 0 : 1] = static_cast<int>(frame.vertices.size());
+    frame.vertices.push_back(av.vertex);
+    frame.distances.push_back(av.distance);
+    frame.positions.push_back(p);
+    frame.normals.push_back(nv);
+    VertexMotion motion = VertexMotion::Stays;
+    if ((nv | frame.centreNormal) > 0.0) // within 90 degrees of the centre's normal (sec. 4.7.1)
+      motion = normals && !NormalRaysCross(frame.centre, frame.centreNormal, p, nv, sliceNormal) ? VertexMotion::Normals
+                                                                                                 : VertexMotion::Simple;
+    frame.motions.push_back(motion);
+    frame.fades.push_back(motion == VertexMotion::Stays ? 0.0 : NormalFade(nv | frame.centreNormal));
+  }
+  CollectAreaEdges(mesh, frame);
+  std::vector<double> spans;
+  spans.reserve(frame.edges.size());
+  for (const auto& [a, b] : frame.edges)
+    spans.push_back((frame.positions[a] - frame.positions[b]).norm());
+  if (!spans.empty())
+  {
+    std::nth_element(spans.begin(), spans.begin() + spans.size() / 2, spans.end());
+    frame.medianEdgeLength = spans[spans.size() / 2];
   }
   return frame;
 }
 
 int ApplyDeformation(const DeformationFrame& frame, const Vec3& d, SurfaceMesh& mesh)
 {
+  const size_t n = frame.vertices.size();
+  auto point = [&](size_t i) -> OpenMesh::Vec3d& { return mesh.point(SurfaceMesh::VertexHandle(frame.vertices[i])); };
+  for (size_t i = 0; i < n; ++i)
+    point(i) = frame.positions[i];
+  const double length = d.norm();
+  if (!(length > 0.0))
+    return 0;
+  const Vec3 direction = d / length;
+
+  // Eq. 4.3: the direction each Normals vertex moves in, |d| (n_v . n_c) R n_v / |d|; R turns by
+  // the angle from the centre's normal to d, measured in the slice plane (the same for every step).
   const Vec3& nc = frame.centreNormal;
   const Vec3& u = frame.sliceNormal;
-  // Eq. 4.3's rotation: the angle from the centre's normal to d, measured in the slice plane.
-  bool useNormals = frame.settings.method == DeformationMethod::Normals;
-  double angle = 0.0;
-  const double length = d.norm();
-  if (useNormals)
+  const Vec3 inPlaneNormal = nc - u * (u | nc), inPlaneVector = d - u * (u | d);
+  const bool rotate = inPlaneNormal.norm() > 1e-9 && inPlaneVector.norm() > 1e-9;
+  const double angle = rotate ? std::atan2(((inPlaneNormal % inPlaneVector) | u), inPlaneNormal | inPlaneVector) : 0.0;
+  std::vector<Vec3> directions(n, direction);
+  for (size_t i = 0; i < n; ++i)
+    if (frame.motions[i] == VertexMotion::Normals && rotate)
+      directions[i] = Rotate(frame.normals[i], u, angle) * (frame.normals[i] | nc);
+  // The slope of the unit field f = fade x direction along the area's edges (1/mm).
+  double fieldSlope = 0.0;
+  for (const auto& [a, b] : frame.edges)
   {
-    const Vec3 a = nc - u * (u | nc), b = d - u * (u | d);
-    useNormals = a.norm() > 1e-9 && b.norm() > 1e-9;
-    if (useNormals)
-      angle = std::atan2(((a % b) | u), a | b);
+    const double change = (directions[a] * frame.fades[a] - directions[b] * frame.fades[b]).norm();
+    const double span = (frame.positions[a] - frame.positions[b]).norm();
+    if (change > 0.0 && span > 0.0)
+      fieldSlope = std::max(fieldSlope, change / span);
+  }
+  const int steps = DeformationSubSteps(frame.settings, length, fieldSlope);
+  const Vec3 step = d / steps;
+  const double stepLength = length / steps;
+
+  const double k = frame.settings.kernelSize;
+  const Attenuation attenuation = frame.settings.attenuation;
+  std::vector<double> weights(n);
+  Vec3 centre = frame.centre;
+  for (int s = 0; s < steps; ++s)
+  {
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (frame.motions[i] == VertexMotion::Stays)
+      {
+        weights[i] = 0.0;
+        continue;
+      }
+      const double euclidean = (point(i) - centre).norm();
+      weights[i] = frame.fades[i] * AttenuationWeight(attenuation, std::max(frame.distances[i], euclidean), k);
+    }
+    // The centre is the point (1 - t) a + t b of its edge; it moves by the same blend of the ends'
+    // motions. The residual makes it move by exactly one step.
+    Vec3 centreMotion(0, 0, 0);
+    double centreWeight = 0.0;
+    for (int e = 0; e < 2; ++e)
+    {
+      const int i = frame.centreEnds[e];
+      const double blend = e == 0 ? 1.0 - frame.centreT : frame.centreT;
+      if (i < 0)
+        continue;
+      centreMotion += directions[i] * (stepLength * weights[i] * blend);
+      centreWeight += weights[i] * blend;
+    }
+    if (!(centreWeight > 0.0))
+      break; // the centre's edge does not move: neither does anything else
+    const Vec3 residual = (step - centreMotion) / centreWeight;
+    for (size_t i = 0; i < n; ++i)
+      if (weights[i] > 0.0)
+        point(i) += (directions[i] * stepLength + residual) * weights[i];
+    centre += step;
   }
   int moved = 0;
-  for (size_t i = 0; i < frame.vertices.size(); ++i)
-  {
-    const Vec3& v = frame.positions[i];
-    const Vec3& nv = frame.normals[i];
-    const double alignment = nv | nc; // omega_in of eq. 4.4
-    Vec3 position = v;
-    if (alignment > 0.0) // within 90 degrees of the centre's normal (sec. 4.7.1)
-    {
-      if (useNormals && !NormalRaysCross(frame.centre, nc, v, nv, u))
-        position = v + Rotate(nv, u, angle) * (length * frame.weights[i] * alignment); // eq. 4.3
-      else
-        position = v + d * frame.weights[i]; // alg. 4.7
-    }
-    mesh.set_point(SurfaceMesh::VertexHandle(frame.vertices[i]), position);
-    moved += position != v;
-  }
+  for (size_t i = 0; i < n; ++i)
+    moved += point(i) != frame.positions[i];
   return moved;
 }
 

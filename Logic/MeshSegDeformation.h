@@ -7,14 +7,33 @@
 // vector d computed from the press state, so that moves never accumulate error, and a drag
 // ending at d equals a one-shot deformation by d.
 //
-// - Simple (4.7.1, alg. 4.7): v' = v + w(dist) d, for vertices whose initial normal is within 90
-//   degrees of the centre's normal; the others stay (the thin process of figure 4.7).
-// - Normals (4.7.2, eq. 4.3, 4.4, alg. 4.8): v' = v + |d| w(dist) (n_v . n_c) R n_v, where R turns
+// - Simple (4.7.1, alg. 4.7): v' = v + w d, for vertices whose initial normal is within 90
+//   degrees of the centre's normal; the others stay (the thin process of figure 4.7). Beyond the
+//   thesis, the cut at 90 degrees is made continuous: a vertex whose normal is 60 to 90 degrees
+//   from the centre's gets w times a smoothstep that falls from 1 to 0 (a hard cut tears the
+//   surface along the 90 degree line when the area reaches round a small structure).
+// - Normals (4.7.2, eq. 4.3, 4.4, alg. 4.8): v' = v + |d| w (n_v . n_c) R n_v, where R turns
 //   by the angle from the centre's normal to d about the slice normal u (measured in the slice
 //   plane). A vertex whose normal ray crosses the centre's in front of the surface (a concave
 //   configuration, figure 4.8) falls back to the simple method; the 90 degree suppression holds.
+//   Alg. 4.8 moves the centre by d first: the vertices then also receive the residual
+//   d - (what eq. 4.3 gives the centre) with the simple method's weights, so that the centre
+//   (a point of its edge) lands exactly on the drop point, as with the simple method.
 // Vertex normals are the mean of the adjacent face normals; the centre's normal is the mean of
 // the normals of the two vertices of its edge.
+//
+// Fold-free drags (beyond the thesis): the weight of eq. 4.5/4.7 is taken at
+// max(edge-path distance at the press, Euclidean distance to the moving centre), and d is applied
+// as a path of equal sub-steps from the centre to the drop point, the centre advancing with every
+// step. A step by s moves a vertex by s w(x) f(x), f the unit field of the method (the direction
+// times the normal fade above); it is injective while s (L_w + L_f) < 1, L_w = 1 /
+// InjectiveStepLength the attenuation's steepest slope and L_f the largest change of f per mm
+// along the area's edges. Each step is kept to 0.75 of that bound (at most 128 steps), so a drag
+// of any length does not fold the area over itself: a composition of injective maps stays
+// injective (von Funck, Theisel and Seidel, "Vector field based shape deformations", 2006). A
+// drag within one step is the thesis' formula. The geodesic area can still push a wall through
+// a part of the surface that is near in space but far along it: the logic's self-intersection
+// guard catches that.
 
 #include "MeshSegAttenuation.h"
 #include "MeshSegAutoSmoothing.h"
@@ -42,9 +61,18 @@ struct DeformationSettings
   double kernelSize = 20.0; ///< k, mm
   DeformationMethod method = DeformationMethod::Simple;
   Attenuation attenuation = Attenuation::Gauss;
-  bool stickyEdges = false; ///< run Sticky Edges at the release (sec. 4.8); used by the logic
-  bool autoSmooth = false;  ///< then smooth the area's sharp vertices (sec. 4.15.1); used by the logic
+  bool stickyEdges = true; ///< run Sticky Edges at the release (sec. 4.8); used by the logic
+  bool autoSmooth = true;  ///< then smooth the area's sharp vertices (sec. 4.15.1); used by the logic
+  bool keepResolution = false; ///< then refine the area's stretched triangles (MeshSegAreaRefinement.h; off: docs/deformation.md)
   AutoSmoothingSettings smoothing;
+};
+
+/// How an area vertex moves (decided at the press).
+enum class VertexMotion : unsigned char
+{
+  Stays,   ///< its normal is more than 90 degrees from the centre's (sec. 4.7.1)
+  Simple,  ///< alg. 4.7, or the concave fallback of alg. 4.8
+  Normals, ///< eq. 4.3
 };
 
 /// What a drag needs from the mesh as it was at the press.
@@ -53,13 +81,25 @@ struct DeformationFrame
   DeformationSettings settings;
   Vec3 centre;       ///< the deformation centre (a cut point)
   int centreEdge = -1;
+  int centreEnds[2] = { -1, -1 }; ///< the centre edge's vertices as indices into `vertices` (-1: not in the area)
+  double centreT = 0.0;           ///< centre = (1 - t) end 0 + t end 1
   Vec3 centreNormal; ///< unit
   Vec3 sliceNormal;  ///< unit, the rotation axis u of eq. 4.3
-  std::vector<int> vertices;    ///< the deformation area
-  std::vector<double> weights;  ///< attenuation weight of each area vertex
-  std::vector<Vec3> positions;  ///< positions at the press
-  std::vector<Vec3> normals;    ///< vertex normals at the press
+  std::vector<int> vertices;          ///< the deformation area, nearest first
+  std::vector<double> distances;      ///< edge-path distance of each from the centre, mm
+  std::vector<Vec3> positions;        ///< positions at the press
+  std::vector<Vec3> normals;          ///< vertex normals at the press
+  std::vector<VertexMotion> motions;  ///< how each moves
+  std::vector<double> fades;          ///< the normal fade of each, in [0, 1]
+  std::vector<std::pair<int, int>> edges; ///< mesh edges between area vertices (indices into `vertices`)
+  double medianEdgeLength = 0.0;      ///< of those edges at the press, mm
 };
+
+/// Fill frame.edges with the mesh edges between the frame's vertices.
+MESHSEGLOGIC_EXPORT void CollectAreaEdges(const SurfaceMesh& mesh, DeformationFrame& frame);
+
+/// The number of sub-steps a drag by d takes: \p length = |d|, \p fieldSlope = L_f (1/mm).
+MESHSEGLOGIC_EXPORT int DeformationSubSteps(const DeformationSettings& settings, double length, double fieldSlope);
 
 /// \pre the mesh's vertex normals are up to date. Throws std::invalid_argument for k <= 0 or a
 /// centre that is not on a mesh edge.
@@ -67,8 +107,9 @@ MESHSEGLOGIC_EXPORT DeformationFrame PrepareDeformation(const SurfaceMesh& mesh,
                                                         const Vec3& sliceNormal, const DeformationSettings& settings,
                                                         DeformationAreaFinder& finder);
 
-/// Write the positions of the area's vertices for deformation vector d (mm). Returns how many
-/// vertices are away from their press position. Normals are not updated.
+/// Write the positions of the area's vertices for deformation vector d (mm): the centre moves
+/// exactly by d. Returns how many vertices are away from their press position. Normals are not
+/// updated.
 MESHSEGLOGIC_EXPORT int ApplyDeformation(const DeformationFrame& frame, const Vec3& deformationVector, SurfaceMesh& mesh);
 
 /// The simple deformation (alg. 4.7) centred on a vertex, used by Sticky Edges (sec. 4.8) and the

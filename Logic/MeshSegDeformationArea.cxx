@@ -8,12 +8,15 @@
 
 namespace meshseg {
 
-std::vector<AreaVertex> DeformationAreaFinder::Find(const SurfaceMesh& mesh, int centreEdge, double kernelSize)
+std::vector<AreaVertex> DeformationAreaFinder::Find(const SurfaceMesh& mesh, int centreEdge, const Vec3& centre,
+                                                    double kernelSize)
 {
   if (centreEdge < 0 || centreEdge >= static_cast<int>(mesh.n_edges()))
     throw std::invalid_argument("The centre edge " + std::to_string(centreEdge) + " is not an edge of the mesh");
   const auto h = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(centreEdge), 0);
-  const int seeds[2] = { mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx() };
+  const auto a = mesh.from_vertex_handle(h), b = mesh.to_vertex_handle(h);
+  const AreaVertex seeds[2] = { { a.idx(), (mesh.point(a) - centre).norm() },
+                                { b.idx(), (mesh.point(b) - centre).norm() } };
   std::vector<AreaVertex> area;
   this->Search(mesh, seeds, 2, kernelSize, area);
   return area;
@@ -24,11 +27,12 @@ void DeformationAreaFinder::FindAroundVertex(const SurfaceMesh& mesh, int vertex
 {
   if (vertex < 0 || vertex >= static_cast<int>(mesh.n_vertices()))
     throw std::invalid_argument("Vertex " + std::to_string(vertex) + " is not a vertex of the mesh");
-  this->Search(mesh, &vertex, 1, kernelSize, area);
+  const AreaVertex seed{ vertex, 0.0 };
+  this->Search(mesh, &seed, 1, kernelSize, area);
 }
 
-void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const int* seeds, int seedCount, double kernelSize,
-                                   std::vector<AreaVertex>& area)
+void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const AreaVertex* seeds, int seedCount,
+                                   double kernelSize, std::vector<AreaVertex>& area)
 {
   if (!(kernelSize > 0.0) || !std::isfinite(kernelSize))
     throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(kernelSize));
@@ -52,9 +56,12 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const int* seeds, in
   area.clear();
   for (int s = 0; s < seedCount; ++s)
   {
-    this->Stamp[seeds[s]] = this->Current;
-    this->Distance[seeds[s]] = 0.0;
-    heap.emplace_back(0.0, seeds[s]);
+    const AreaVertex& seed = seeds[s];
+    if (seed.distance >= kernelSize || (known(seed.vertex) && this->Distance[seed.vertex] <= seed.distance))
+      continue;
+    this->Stamp[seed.vertex] = this->Current;
+    this->Distance[seed.vertex] = seed.distance;
+    heap.emplace_back(seed.distance, seed.vertex);
     std::push_heap(heap.begin(), heap.end(), later);
   }
   while (!heap.empty())

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -25,6 +26,13 @@ void GetPoint(const Json& json, const char* key, std::optional<OperationRecord::
 
 } // namespace
 
+const std::vector<std::string>& OperationTypes()
+{
+  static const std::vector<std::string> types{ "deform", "translate", "rotate", "scale",
+                                               "smooth", "subdivide", "decimate", "interpolate" };
+  return types;
+}
+
 std::string OperationToJson(const OperationRecord& r)
 {
   Json json;
@@ -45,6 +53,7 @@ std::string OperationToJson(const OperationRecord& r)
     json["kernel_size"] = r.kernelSize;
     json["sticky_edges"] = r.stickyEdges;
     json["auto_smooth"] = r.autoSmooth;
+    json["keep_resolution"] = r.keepResolution;
     PutPoint(json, "gradient_direction", r.gradientDirection);
   }
   PutPoint(json, "vector", r.vector);
@@ -54,6 +63,24 @@ std::string OperationToJson(const OperationRecord& r)
   if (r.type == "scale")
     json["factor"] = r.factor;
   PutPoint(json, "center", r.center);
+  if (r.type == "smooth")
+  {
+    json["smoothing"] = r.smoothing;
+    json["iterations"] = r.iterations;
+    json["vertices"] = r.vertices;
+  }
+  if (r.type == "subdivide")
+  {
+    json["faces"] = r.faces;
+    json["uniform"] = r.uniform;
+  }
+  if (r.type == "decimate")
+    json["threshold"] = r.threshold;
+  if (r.type == "interpolate")
+  {
+    json["vertex"] = r.vertex;
+    json["vertices"] = r.vertices;
+  }
   return json.dump();
 }
 
@@ -64,7 +91,8 @@ OperationRecord OperationFromJson(const std::string& text)
     const Json json = Json::parse(text);
     OperationRecord r;
     r.type = json.at("type").get<std::string>();
-    if (r.type != "deform" && r.type != "translate" && r.type != "rotate" && r.type != "scale")
+    const auto& types = OperationTypes();
+    if (std::find(types.begin(), types.end(), r.type) == types.end())
       throw std::invalid_argument("unknown operation type '" + r.type + "'");
     r.label = json.value("label", "");
     r.meshID = json.value("mesh", "");
@@ -77,12 +105,20 @@ OperationRecord OperationFromJson(const std::string& text)
     r.kernelSize = json.value("kernel_size", 0.0);
     r.stickyEdges = json.value("sticky_edges", false);
     r.autoSmooth = json.value("auto_smooth", false);
+    r.keepResolution = json.value("keep_resolution", false);
     GetPoint(json, "gradient_direction", r.gradientDirection);
     GetPoint(json, "vector", r.vector);
     GetPoint(json, "axis", r.axis);
     r.angleDegrees = json.value("angle_degrees", 0.0);
     r.factor = json.value("factor", 1.0);
     GetPoint(json, "center", r.center);
+    r.smoothing = json.value("smoothing", "");
+    r.iterations = json.value("iterations", 0);
+    r.vertices = json.value("vertices", std::vector<int>());
+    r.faces = json.value("faces", std::vector<int>());
+    r.uniform = json.value("uniform", false);
+    r.threshold = json.value("threshold", 0.0);
+    r.vertex = json.value("vertex", -1);
     return r;
   }
   catch (const Json::exception& error)

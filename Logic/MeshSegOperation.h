@@ -5,7 +5,9 @@
 // Recorded for every operation: its type, the view (slice axis and index) it was made in, the
 // press and release positions. Deformations add kernel size, attenuation, method and, when there
 // is one, the gradient direction of the edge at the drop; transformations made from numbers add
-// their numbers (vector, axis and angle, factor, centre).
+// their numbers (vector, axis and angle, factor, centre). Beyond sec. 4.15.2, the mesh
+// optimisations are recorded too (smoothing, subdivision, decimation, interpolation, with their
+// parameters), so that a replay does everything the user did.
 
 #include "MeshSegLogicExport.h"
 
@@ -19,7 +21,7 @@ namespace meshseg {
 struct OperationRecord
 {
   using Point = std::array<double, 3>;
-  std::string type;          ///< "deform", "translate", "rotate" or "scale"
+  std::string type; ///< "deform", "translate", "rotate", "scale", "smooth", "subdivide", "decimate", "interpolate"
   std::string label;         ///< e.g. "Deform (simple, k=20 mm) at axial slice 41"
   std::string meshID;        ///< the mesh node it changed
   int sliceAxis = -1;        ///< 0, 1, 2 (I, J, K); -1 when not made in a slice view
@@ -31,6 +33,7 @@ struct OperationRecord
   double kernelSize = 0.0;   ///< mm
   bool stickyEdges = false;
   bool autoSmooth = false;
+  bool keepResolution = false;
   std::optional<Point> gradientDirection;
   // Transformations from numbers
   std::optional<Point> vector; ///< translation
@@ -38,7 +41,18 @@ struct OperationRecord
   double angleDegrees = 0.0;
   double factor = 1.0;
   std::optional<Point> center;
+  // Optimisations
+  std::string smoothing;      ///< smooth: "umbrella", "recursive_umbrella" or "barycentre"
+  int iterations = 0;         ///< smooth
+  std::vector<int> vertices;  ///< smooth: the vertex set (empty: all); interpolate: the sampling vertices
+  std::vector<int> faces;     ///< subdivide: the marked faces (empty: the whole-mesh criterion)
+  bool uniform = false;       ///< subdivide: one uniform step
+  double threshold = 0.0;     ///< decimate
+  int vertex = -1;            ///< interpolate
 };
+
+/// Every operation type a record can have.
+MESHSEGLOGIC_EXPORT const std::vector<std::string>& OperationTypes();
 
 MESHSEGLOGIC_EXPORT std::string OperationToJson(const OperationRecord& record);
 /// Throws std::invalid_argument for text that is not an operation.

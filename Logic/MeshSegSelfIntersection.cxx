@@ -1,104 +1,259 @@
 #include "MeshSegSelfIntersection.h"
 
-#include <vtkIntersectionPolyDataFilter.h>
-
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <unordered_map>
-#include <vector>
+#include <numeric>
 
 namespace meshseg {
 
-size_t CountSelfIntersections(const SurfaceMesh& mesh)
+namespace {
+
+bool BoxesOverlap(const std::array<double, 6>& a, const std::array<double, 6>& b)
+{
+  return a[0] <= b[3] && b[0] <= a[3] && a[1] <= b[4] && b[1] <= a[4] && a[2] <= b[5] && b[2] <= a[5];
+}
+
+using P = OpenMesh::Vec3d;
+
+/// Six times the signed volume of tetrahedron (a, b, c, d).
+double Orient(const P& a, const P& b, const P& c, const P& d)
+{
+  return ((b - a) % (c - a)) | (d - a);
+}
+
+/// Does segment pq properly cross triangle abc? Every orientation must be clear of zero by more
+/// than \p eps (a relative rounding bound): a configuration that only touches within rounding (a
+/// vertex on the other triangle's plane, or on the line of one of its edges) is not a crossing.
+/// Midpoint splits make such configurations exactly, and inclusive tests then disagree with
+/// themselves from one rounding to the next.
+bool SegmentCrossesTriangle(const P& p, const P& q, const P& a, const P& b, const P& c, double eps)
+{
+  const double dp = Orient(a, b, c, p), dq = Orient(a, b, c, q);
+  if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps)))
+    return false;
+  const double s1 = Orient(p, q, a, b), s2 = Orient(p, q, b, c), s3 = Orient(p, q, c, a);
+  return (s1 > eps && s2 > eps && s3 > eps) || (s1 < -eps && s2 < -eps && s3 < -eps);
+}
+
+/// Do two coplanar triangles overlap with some area? Tested in the plane of the normal's dominant
+/// axis: an edge of one properly crosses an edge of the other, or a corner lies inside the other.
+bool CoplanarTrianglesOverlap(const P t[3], const P u[3], const P& normal, double eps)
+{
+  int drop = 0;
+  for (int d = 1; d < 3; ++d)
+    if (std::abs(normal[d]) > std::abs(normal[drop]))
+      drop = d;
+  const int x = (drop + 1) % 3, y = (drop + 2) % 3;
+  auto cross = [&](const P& o, const P& a, const P& b) { return (a[x] - o[x]) * (b[y] - o[y]) - (a[y] - o[y]) * (b[x] - o[x]); };
+  auto segmentsCross = [&](const P& a, const P& b, const P& c, const P& d) {
+    const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+    return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+  };
+  auto inside = [&](const P& p, const P tri[3]) {
+    const double a = cross(tri[0], tri[1], p), b = cross(tri[1], tri[2], p), c = cross(tri[2], tri[0], p);
+    return (a > eps && b > eps && c > eps) || (a < -eps && b < -eps && c < -eps);
+  };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (segmentsCross(t[i], t[(i + 1) % 3], u[j], u[(j + 1) % 3]))
+        return true;
+  for (int i = 0; i < 3; ++i)
+    if (inside(t[i], u) || inside(u[i], t))
+      return true;
+  return false;
+}
+
+bool ShareVertex(const std::array<int, 3>& a, const std::array<int, 3>& b)
+{
+  for (int u : a)
+    for (int v : b)
+      if (u == v)
+        return true;
+  return false;
+}
+
+} // namespace
+
+bool TrianglesIntersect(const OpenMesh::Vec3d t[3], const OpenMesh::Vec3d u[3])
+{
+  const P normal = (t[1] - t[0]) % (t[2] - t[0]);
+  double scale = 0.0;
+  for (int i = 0; i < 3; ++i)
+    scale = std::max({ scale, (t[i] - t[(i + 1) % 3]).norm(), (u[i] - u[(i + 1) % 3]).norm() });
+  const double eps = 1e-12 * scale * scale * scale; // volumes: relative to the size cubed
+  bool coplanar = true;
+  for (int i = 0; i < 3; ++i)
+    coplanar = coplanar && std::abs(Orient(t[0], t[1], t[2], u[i])) <= eps;
+  if (coplanar)
+    return normal.sqrnorm() > 0.0 && CoplanarTrianglesOverlap(t, u, normal, 1e-12 * scale * scale);
+  for (int i = 0; i < 3; ++i)
+    if (SegmentCrossesTriangle(t[i], t[(i + 1) % 3], u[0], u[1], u[2], eps) ||
+        SegmentCrossesTriangle(u[i], u[(i + 1) % 3], t[0], t[1], t[2], eps))
+      return true;
+  return false;
+}
+
+size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::vector<int>& changedFaces, size_t limit)
 {
   const size_t faceCount = mesh.n_faces();
-  if (faceCount < 2)
+  if (faceCount < 2 || changedFaces.empty() || limit == 0)
     return 0;
-  std::vector<std::array<int, 3>> corners(faceCount);
-  std::vector<std::array<double, 6>> boxes(faceCount);
-  double edgeSum = 0.0;
-  for (const auto fh : mesh.faces())
+  if (this->Changed.size() != faceCount)
   {
-    int k = 0;
-    auto& box = boxes[fh.idx()];
+    this->Changed.assign(faceCount, 0);
+    this->Tested.assign(faceCount, 0);
+    this->Stamp = 0;
+  }
+  if (++this->Stamp == 0)
+  {
+    std::fill(this->Changed.begin(), this->Changed.end(), 0);
+    std::fill(this->Tested.begin(), this->Tested.end(), 0);
+    this->Stamp = 1;
+  }
+  const uint32_t changedStamp = this->Stamp;
+
+  // Corners and boxes of every face, by plain halfedge steps.
+  this->Corners.resize(faceCount);
+  this->Boxes.resize(faceCount);
+  const OpenMesh::Vec3d* points = mesh.points();
+  for (size_t f = 0; f < faceCount; ++f)
+  {
+    auto h = mesh.halfedge_handle(SurfaceMesh::FaceHandle(static_cast<int>(f)));
+    auto& corners = this->Corners[f];
+    auto& box = this->Boxes[f];
     box = { INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY };
-    for (const auto vh : mesh.fv_range(fh))
+    for (int c = 0; c < 3; ++c, h = mesh.next_halfedge_handle(h))
     {
-      corners[fh.idx()][k++] = vh.idx();
-      const auto& p = mesh.point(vh);
+      corners[c] = mesh.to_vertex_handle(h).idx();
+      const auto& p = points[corners[c]];
       for (int d = 0; d < 3; ++d)
       {
         box[d] = std::min(box[d], p[d]);
         box[d + 3] = std::max(box[d + 3], p[d]);
       }
     }
-    edgeSum += (box[3] - box[0]) + (box[4] - box[1]) + (box[5] - box[2]);
   }
-  const double cell = std::max(edgeSum / faceCount, 1e-9);
-  std::array<double, 3> lower{ INFINITY, INFINITY, INFINITY };
-  for (const auto& box : boxes)
-    for (int d = 0; d < 3; ++d)
-      lower[d] = std::min(lower[d], box[d]);
 
-  auto key = [](long long i, long long j, long long k) {
-    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
-  };
-  std::unordered_map<long long, std::vector<int>> grid;
-  for (size_t f = 0; f < faceCount; ++f)
+  // The region: the changed faces' box; the cell: their mean extent.
+  std::array<double, 6> region = { INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY };
+  double extentSum = 0.0;
+  for (int f : changedFaces)
   {
-    const auto& box = boxes[f];
-    std::array<long long, 6> range;
+    this->Changed[f] = changedStamp;
+    const auto& box = this->Boxes[f];
     for (int d = 0; d < 3; ++d)
     {
-      range[d] = static_cast<long long>(std::floor((box[d] - lower[d]) / cell));
-      range[d + 3] = static_cast<long long>(std::floor((box[d + 3] - lower[d]) / cell));
+      region[d] = std::min(region[d], box[d]);
+      region[d + 3] = std::max(region[d + 3], box[d + 3]);
+      extentSum += box[d + 3] - box[d];
     }
-    for (long long i = range[0]; i <= range[3]; ++i)
-      for (long long j = range[1]; j <= range[4]; ++j)
-        for (long long k = range[2]; k <= range[5]; ++k)
-          grid[key(i, j, k)].push_back(static_cast<int>(f));
   }
+  if (!std::isfinite(extentSum))
+    return 0; // non-finite coordinates are refused elsewhere; nothing here is comparable
+  this->Members.clear();
+  for (size_t f = 0; f < faceCount; ++f)
+    if (this->Changed[f] == changedStamp || BoxesOverlap(this->Boxes[f], region))
+      this->Members.push_back(static_cast<int>(f));
 
-  std::vector<std::pair<int, int>> candidates;
-  for (const auto& [cellKey, faces] : grid)
-    for (size_t a = 0; a < faces.size(); ++a)
-      for (size_t b = a + 1; b < faces.size(); ++b)
-      {
-        const int f = std::min(faces[a], faces[b]), g = std::max(faces[a], faces[b]);
-        const auto& bf = boxes[f];
-        const auto& bg = boxes[g];
-        if (bf[0] > bg[3] || bg[0] > bf[3] || bf[1] > bg[4] || bg[1] > bf[4] || bf[2] > bg[5] || bg[2] > bf[5])
-          continue;
-        bool sharesVertex = false;
-        for (int u : corners[f])
-          for (int v : corners[g])
-            sharesVertex = sharesVertex || u == v;
-        if (!sharesVertex)
-          candidates.emplace_back(f, g);
-      }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  double cell = std::max(extentSum / (3.0 * changedFaces.size()), 1e-9);
+  std::array<long long, 3> cells;
+  for (;;) // at most about four cells per member face
+  {
+    double total = 1.0;
+    for (int d = 0; d < 3; ++d)
+      total *= std::max(1.0, std::ceil((region[d + 3] - region[d]) / cell));
+    if (total <= 4.0 * static_cast<double>(this->Members.size()) + 64.0)
+      break;
+    cell *= 1.5;
+  }
+  for (int d = 0; d < 3; ++d)
+    cells[d] = std::max(1LL, static_cast<long long>(std::ceil((region[d + 3] - region[d]) / cell)));
+  auto range = [&](const std::array<double, 6>& box, std::array<long long, 6>& r) {
+    for (int d = 0; d < 3; ++d)
+    {
+      r[d] = std::clamp(static_cast<long long>(std::floor((box[d] - region[d]) / cell)), 0LL, cells[d] - 1);
+      r[d + 3] = std::clamp(static_cast<long long>(std::floor((box[d + 3] - region[d]) / cell)), 0LL, cells[d] - 1);
+    }
+  };
+  auto forEachCell = [&](const std::array<long long, 6>& r, auto&& visit) {
+    for (long long k = r[2]; k <= r[5]; ++k)
+      for (long long j = r[1]; j <= r[4]; ++j)
+        for (long long i = r[0]; i <= r[3]; ++i)
+          visit(static_cast<size_t>((k * cells[1] + j) * cells[0] + i));
+  };
+  // Compressed rows: count, prefix sum, fill.
+  const size_t cellCount = static_cast<size_t>(cells[0] * cells[1] * cells[2]);
+  this->CellStart.assign(cellCount + 1, 0);
+  std::array<long long, 6> r;
+  for (int f : this->Members)
+  {
+    range(this->Boxes[f], r);
+    forEachCell(r, [&](size_t c) { ++this->CellStart[c + 1]; });
+  }
+  std::partial_sum(this->CellStart.begin(), this->CellStart.end(), this->CellStart.begin());
+  this->CellFaces.resize(this->CellStart.back());
+  std::vector<int> fill(this->CellStart.begin(), this->CellStart.end() - 1);
+  for (int f : this->Members)
+  {
+    range(this->Boxes[f], r);
+    forEachCell(r, [&](size_t c) { this->CellFaces[fill[c]++] = f; });
+  }
 
   size_t intersections = 0;
-  for (const auto& [f, g] : candidates)
+  for (int f : changedFaces)
   {
-    std::array<std::array<double, 3>, 6> p;
-    for (int c = 0; c < 3; ++c)
-    {
-      const auto& a = mesh.point(SurfaceMesh::VertexHandle(corners[f][c]));
-      const auto& b = mesh.point(SurfaceMesh::VertexHandle(corners[g][c]));
-      p[c] = { a[0], a[1], a[2] };
-      p[c + 3] = { b[0], b[1], b[2] };
-    }
-    int coplanar = 0;
-    double pt1[3], pt2[3], surfaceId[2];
-    if (vtkIntersectionPolyDataFilter::TriangleTriangleIntersection(p[0].data(), p[1].data(), p[2].data(), p[3].data(),
-                                                                    p[4].data(), p[5].data(), coplanar, pt1, pt2,
-                                                                    surfaceId, 1e-9))
-      ++intersections;
+    const uint32_t testedStamp = static_cast<uint32_t>(f) + 1;
+    range(this->Boxes[f], r);
+    bool done = false;
+    forEachCell(r, [&](size_t c) {
+      for (int i = this->CellStart[c]; i < this->CellStart[c + 1] && !done; ++i)
+      {
+        const int g = this->CellFaces[i];
+        if (g == f || (this->Changed[g] == changedStamp && g < f) || this->Tested[g] == testedStamp)
+          continue; // itself, a pair of changed faces counted from its smaller face, or seen already
+        this->Tested[g] = testedStamp;
+        if (!BoxesOverlap(this->Boxes[f], this->Boxes[g]) || ShareVertex(this->Corners[f], this->Corners[g]))
+          continue;
+        const P t[3] = { points[this->Corners[f][0]], points[this->Corners[f][1]], points[this->Corners[f][2]] };
+        const P u[3] = { points[this->Corners[g][0]], points[this->Corners[g][1]], points[this->Corners[g][2]] };
+        if (TrianglesIntersect(t, u))
+          done = ++intersections >= limit;
+      }
+    });
+    if (done)
+      break;
   }
+  // Tested stamps are face indices + 1: clear them so that the next call starts clean.
+  for (int f : this->Members)
+    this->Tested[f] = 0;
   return intersections;
+}
+
+size_t SelfIntersectionFinder::CountAll(const SurfaceMesh& mesh)
+{
+  std::vector<int> all(mesh.n_faces());
+  std::iota(all.begin(), all.end(), 0);
+  return this->CountChanged(mesh, all);
+}
+
+size_t CountSelfIntersections(const SurfaceMesh& mesh)
+{
+  SelfIntersectionFinder finder;
+  return finder.CountAll(mesh);
+}
+
+std::vector<int> FacesAroundVertices(const SurfaceMesh& mesh, const std::vector<int>& vertices)
+{
+  std::vector<char> seen(mesh.n_faces(), 0);
+  std::vector<int> faces;
+  for (int v : vertices)
+    for (const auto fh : mesh.vf_range(SurfaceMesh::VertexHandle(v)))
+      if (!seen[fh.idx()])
+      {
+        seen[fh.idx()] = 1;
+        faces.push_back(fh.idx());
+      }
+  return faces;
 }
 
 } // namespace meshseg

@@ -1,18 +1,54 @@
 #pragma once
-// Self-intersections of a triangle mesh, for `meshseg info` and mesh checks.
-// In:  a triangle mesh.
-// Out: the number of pairs of triangles that share no vertex and intersect (touching counts).
+// Self-intersections of a triangle mesh: for `meshseg info`, `metrics.self_intersections`, the
+// mesh checks and the logic's self-intersection guard.
+// In:  a triangle mesh, and optionally the faces that changed.
+// Out: the number of pairs of triangles that share no vertex and intersect, of the whole mesh or
+//      of the pairs with at least one changed face. Intersect means cross or overlap beyond
+//      rounding; a pair that only touches within rounding is not counted (see TrianglesIntersect).
 // Pairs that share a vertex or an edge are not tested, so a fold between neighbouring triangles
-// is not reported. Candidate pairs come from a uniform grid over the triangles' bounding boxes;
-// each candidate is tested exactly (vtkIntersectionPolyDataFilter::TriangleTriangleIntersection).
+// is not reported. Candidate pairs come from a uniform grid over the bounding box of the changed
+// faces, holding them and the faces that reach into that box (so the cost follows the changed
+// region, not the mesh); each candidate is tested by TrianglesIntersect. (VTK 9.1's
+// vtkIntersectionPolyDataFilter::TriangleTriangleIntersection was used first: it writes past its
+// arrays for some degenerate configurations, which corrupted the caller's stack.)
 
 #include "MeshSegLogicExport.h"
 #include "MeshSegSurfaceMesh.h"
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 namespace meshseg {
 
+class MESHSEGLOGIC_EXPORT SelfIntersectionFinder
+{
+public:
+  /// Intersecting pairs with at least one face in \p changedFaces, each pair once; stops
+  /// counting at \p limit.
+  size_t CountChanged(const SurfaceMesh& mesh, const std::vector<int>& changedFaces,
+                      size_t limit = std::numeric_limits<size_t>::max());
+  /// Intersecting pairs of the whole mesh.
+  size_t CountAll(const SurfaceMesh& mesh);
+
+private:
+  std::vector<std::array<int, 3>> Corners;
+  std::vector<std::array<double, 6>> Boxes;
+  std::vector<uint32_t> Changed, Tested; // stamps per face
+  uint32_t Stamp = 0;
+  std::vector<int> Members, CellStart, CellFaces;
+};
+
 MESHSEGLOGIC_EXPORT size_t CountSelfIntersections(const SurfaceMesh& mesh);
+
+/// Do triangles t and u intersect? Not coplanar: an edge of one properly crosses the other
+/// (signs of tetrahedron volumes clear of zero by a relative 1e-12); coplanar within rounding:
+/// they overlap with some area. Touching within rounding is not an intersection.
+MESHSEGLOGIC_EXPORT bool TrianglesIntersect(const OpenMesh::Vec3d t[3], const OpenMesh::Vec3d u[3]);
+
+/// The faces with at least one corner in \p vertices, each once.
+MESHSEGLOGIC_EXPORT std::vector<int> FacesAroundVertices(const SurfaceMesh& mesh, const std::vector<int>& vertices);
 
 } // namespace meshseg

@@ -124,7 +124,7 @@ private:
 
 StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& frame, const Vec3& dropped,
                                    const vtkMRMLEdgeMapNode& edges, const vtkMRMLVolumeNode& volume,
-                                   DeformationAreaFinder& finder, double u)
+                                   double u)
 {
   StickyEdgesResult result;
   const EdgeLookup lookup(edges, volume);
@@ -161,47 +161,90 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
   const auto g = vtkMRMLEdgeMapNode::DecodeDirection(centreEdge->direction);
   result.gradientDirection = Vec3(g[0], g[1], g[2]);
 
-  // 2. Snap the area's vertices, nearest to the centre first.
-  std::vector<char> touched(mesh.n_vertices(), 0);
-  auto remember = [&](int v) {
-    if (!touched[v])
-    {
-      touched[v] = 1;
-      result.moved.push_back(v);
-      result.before.push_back(mesh.point(SurfaceMesh::VertexHandle(v)));
-    }
-  };
+  // 2. Each area vertex's snap along its own motion, to an edge voxel of the centre's class whose
+  // gradient (signed as at the centre) agrees with the vertex' normal.
   const uint32_t centreClass = centreEdge->edgeClass;
-  std::vector<AreaVertex> around;
-  auto sameClass = [&](const vtkMRMLEdgeMapNode::EdgeVoxel& e) { return e.edgeClass == centreClass; };
-  for (size_t i = 0; i < frame.vertices.size(); ++i)
+  const double sign = (result.gradientDirection.value() | frame.centreNormal) >= 0.0 ? 1.0 : -1.0;
+  const double agreement = std::cos(45.0 * M_PI / 180.0);
+  const double reach = 0.5 * frame.settings.kernelSize;
+  const double centreMotion = (dropped - frame.centre).norm();
+  const size_t n = frame.vertices.size();
+  std::vector<Vec3> snaps(n, Vec3(0, 0, 0));
+  std::vector<double> confidence(n, 0.0);
+  for (size_t i = 0; i < n; ++i)
   {
-    const int v = frame.vertices[i];
-    const SurfaceMesh::VertexHandle vh(v);
+    const SurfaceMesh::VertexHandle vh(frame.vertices[i]);
     const Vec3 p = mesh.point(vh);
     const Vec3 motion = p - frame.positions[i];
-    const double length = motion.norm();
-    if (length <= 0.0)
+    // Along the vertex' own motion, as far as the centre moved (at most k / 2): the thesis
+    // searches only as far as the vertex itself moved, which leaves the area's outer vertices,
+    // that moved little, short of the edge the centre was dropped on.
+    const double length = std::min(centreMotion, reach);
+    if (!(motion.norm() > 1e-3 * centreMotion) || !(length > 0.0))
       continue;
-    const Vec3 direction = motion / length;
+    const Vec3 direction = motion / motion.norm();
+    const Vec3 normal = mesh.normal(vh);
+    double fit = 0.0;
+    auto accept = [&](const vtkMRMLEdgeMapNode::EdgeVoxel& e) {
+      if (e.edgeClass != centreClass)
+        return false;
+      const auto g = vtkMRMLEdgeMapNode::DecodeDirection(e.direction);
+      fit = sign * (g[0] * normal[0] + g[1] * normal[1] + g[2] * normal[2]);
+      return fit >= agreement;
+    };
     double forward = 0.0, backward = 0.0;
-    const auto* ahead = lookup.Walk(p, direction, length, sameClass, forward);
-    const auto* behind = lookup.Walk(p, -direction, length, sameClass, backward);
-    const auto* edge = ahead && (!behind || forward <= backward) ? ahead : behind;
+    const auto* ahead = lookup.Walk(p, direction, length, accept, forward);
+    const double aheadFit = fit;
+    const auto* behind = lookup.Walk(p, -direction, length, accept, backward);
+    const bool useAhead = ahead && (!behind || forward <= backward);
+    const auto* edge = useAhead ? ahead : behind;
     if (!edge)
       continue;
-    const Vec3 target = lookup.CentreOf(edge->voxel);
-    const Vec3 move = target - p;
-    const double distance = move.norm();
-    if (distance <= 0.0)
+    // The point of the ray nearest the voxel's centre.
+    const double along = (lookup.CentreOf(edge->voxel) - p) | direction;
+    snaps[i] = direction * along;
+    confidence[i] = useAhead ? aheadFit : fit;
+    result.snapped.emplace_back(frame.vertices[i], edge->voxel);
+  }
+  if (result.snapped.empty())
+    return result;
+
+  // 3. One smooth displacement of the area (Jacobi sweeps), zero on the area's border.
+  std::vector<std::vector<int>> neighbours(n);
+  for (const auto& [a, b] : frame.edges)
+  {
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+  }
+  std::vector<char> border(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    border[i] = neighbours[i].size() < mesh.valence(SurfaceMesh::VertexHandle(frame.vertices[i]));
+  const double lambda = 0.1;
+  std::vector<Vec3> field(snaps), next(n);
+  for (int sweep = 0; sweep < 150; ++sweep)
+  {
+    for (size_t i = 0; i < n; ++i)
     {
-      result.snapped.emplace_back(v, edge->voxel);
-      continue;
+      if (border[i])
+      {
+        next[i] = Vec3(0, 0, 0);
+        continue;
+      }
+      Vec3 sum = snaps[i] * confidence[i];
+      for (int j : neighbours[i])
+        sum += field[j] * lambda;
+      next[i] = sum / (confidence[i] + lambda * neighbours[i].size());
     }
-    // The simple deformation centred on the vertex, kernel twice the distance (sec. 4.8).
-    DeformSimpleAroundVertex(mesh, v, move, 2.0 * distance, finder, around, remember);
-    mesh.set_point(vh, target); // exactly onto the edge, without rounding
-    result.snapped.emplace_back(v, edge->voxel);
+    field.swap(next);
+  }
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (field[i].sqrnorm() == 0.0)
+      continue;
+    const SurfaceMesh::VertexHandle vh(frame.vertices[i]);
+    result.moved.push_back(frame.vertices[i]);
+    result.before.push_back(mesh.point(vh));
+    mesh.set_point(vh, mesh.point(vh) + field[i]);
   }
   return result;
 }

@@ -7,12 +7,21 @@
 //    the first edge voxel e on the way from c' back to the old centre c, provided
 //        delta = (l(Mx) d_x / d_sum + l(My) d_y / d_sum + l(Mz) d_z / d_sum) / u  >  |e - c'|
 //    (d_a = |c'_a - e_a|, d_sum their sum, l(M) the mesh's extent, u = 5). Otherwise nothing snaps.
-// 2. For every vertex of the deformation area, nearest first: along its deformation vector (from
-//    its press position to where it is now), forwards or backwards and within the vector's length,
-//    the nearest edge voxel of that class (the voxels along the ray, sampled at a quarter of the
-//    smallest spacing). The vertex moves there by the simple deformation centred on it, with
-//    kernel 2 x that distance (its neighbours follow with the Gaussian weights; vertices facing
-//    away, more than 90 degrees, stay). Later vertices see where earlier snaps moved them.
+// 2. For every vertex of the deformation area: along its deformation vector (from its press
+//    position to where it is now), forwards or backwards and within the centre's drag length (at
+//    most k / 2; the thesis: the vertex' own vector's length, which leaves the outer vertices
+//    short of the edge), the nearest edge voxel of that class (the voxels along the ray, sampled at a quarter
+//    of the smallest spacing) whose gradient agrees with the surface there: the gradient, signed
+//    as at the centre's edge, within 45 degrees of the vertex' normal. (Beyond the thesis: on
+//    real images the class alone lets vertices snap to the edges of neighbouring structures and
+//    to noise, which made results worse; measured in docs/edges.md.) The snap target is the point
+//    of the ray nearest the voxel's centre, so that the vertex moves along its own motion.
+// 3. Beyond the thesis, the snaps are combined into one smooth displacement D of the area instead
+//    of one small simple deformation per vertex (whose overlaps fold the surface): D minimises
+//        sum over snapped i of c_i |D_i - s_i|^2  +  lambda sum over area edges |D_u - D_v|^2
+//    with D = 0 on the area's border (s_i the snap, c_i = |g . n_i| its confidence, lambda = 0.1),
+//    by 150 Jacobi sweeps. An isolated snap is damped by its neighbours; a run of agreeing snaps
+//    moves the outline onto the edge.
 
 #include "MeshSegDeformation.h"
 #include "MeshSegLogicExport.h"
@@ -38,7 +47,6 @@ struct StickyEdgesResult
 /// dropped. Vertex normals are not updated.
 MESHSEGLOGIC_EXPORT StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& frame,
                                                        const Vec3& droppedCentre, const vtkMRMLEdgeMapNode& edges,
-                                                       const vtkMRMLVolumeNode& volume, DeformationAreaFinder& finder,
-                                                       double u = 5.0);
+                                                       const vtkMRMLVolumeNode& volume, double u = 5.0);
 
 } // namespace meshseg

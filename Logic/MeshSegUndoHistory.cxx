@@ -65,6 +65,22 @@ void UndoHistory::Clear()
   this->MemoryUsed = 0;
 }
 
+void UndoHistory::DropMesh(const std::string& meshID)
+{
+  auto drop = [&](auto& steps) {
+    for (auto it = steps.begin(); it != steps.end();)
+      if (it->meshID == meshID)
+      {
+        this->MemoryUsed -= it->Bytes();
+        it = steps.erase(it);
+      }
+      else
+        ++it;
+  };
+  drop(this->Done);
+  drop(this->Undone);
+}
+
 void UndoHistory::SetMemoryLimit(size_t bytes)
 {
   this->MemoryLimit = bytes;

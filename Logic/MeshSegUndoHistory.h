@@ -38,9 +38,14 @@ public:
   const UndoStep& Undo();
   /// The step to redo, moved back to the undo list (throws std::logic_error when there is none).
   const UndoStep& Redo();
+  /// The step Undo() would take, and the one Redo() would (\pre CanUndo(), CanRedo()).
+  const UndoStep& LastStep() const { return this->Done.back(); }
+  const UndoStep& NextStep() const { return this->Undone.back(); }
   /// Labels of the undoable steps, oldest first.
   std::vector<std::string> Labels() const;
   void Clear();
+  /// Drop every step of one mesh (its history no longer applies: it was changed outside).
+  void DropMesh(const std::string& meshID);
 
   /// Default 256 MiB. A single step larger than the limit is still kept (the newest one).
   void SetMemoryLimit(size_t bytes);

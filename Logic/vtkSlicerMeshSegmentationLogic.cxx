@@ -1,5 +1,6 @@
 #include "vtkSlicerMeshSegmentationLogic.h"
 
+#include "MeshSegAreaRefinement.h"
 #include "MeshSegEdgeBox.h"
 #include "MeshSegEdgeClassification.h"
 #include "MeshSegInterpolation.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numeric>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkSlicerMeshSegmentationLogic);
@@ -43,6 +45,7 @@ struct vtkSlicerMeshSegmentationLogic::DragState
   Vec3 press;
   Vec3 release;
   meshseg::DeformationFrame frame;
+  std::unique_ptr<meshseg::MeshTransaction> transaction; // the drag is an operation in progress
 };
 
 namespace {
@@ -182,6 +185,116 @@ meshseg::SliceCut vtkSlicerMeshSegmentationLogic::CutSlice(int axis, int index)
   return this->CutterFor(axis, plane).Cut(plane.offset);
 }
 
+vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::RequireEditableMesh(const char* what) const
+{
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  if (this->Drag)
+    throw std::logic_error(std::string(what) + " cannot start during a drag; end or cancel the drag first");
+  if (mesh->IsLocked())
+    throw std::logic_error(std::string(what) + ": the mesh is in use (" + mesh->GetLockReason() + ")");
+  return mesh;
+}
+
+void vtkSlicerMeshSegmentationLogic::Stage(const char* name) const
+{
+  if (this->StageCallback)
+    this->StageCallback(name);
+}
+
+void vtkSlicerMeshSegmentationLogic::RememberVersion(vtkMRMLMeshNode* mesh)
+{
+  this->KnownVersions[mesh->GetID()] = { mesh->GetTopologyVersion(), mesh->GetPointsVersion() };
+}
+
+void vtkSlicerMeshSegmentationLogic::CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const
+{
+  const auto known = this->KnownVersions.find(mesh->GetID());
+  if (known != this->KnownVersions.end() &&
+      known->second != std::make_pair(mesh->GetTopologyVersion(), mesh->GetPointsVersion()))
+    throw std::logic_error("The mesh '" + mesh->GetName() +
+                           "' was changed outside the logic since its last operation; its undo history no longer applies");
+}
+
+meshseg::IntersectionGuardResult vtkSlicerMeshSegmentationLogic::GuardChange(SurfaceMesh& mesh,
+                                                                            const std::vector<int>& vertices,
+                                                                            const std::vector<Vec3>& before)
+{
+  if (!this->GuardOn || vertices.empty())
+    return {};
+  this->Stage("guard");
+  return meshseg::GuardMovedVertices(mesh, vertices, before, this->IntersectionFinder);
+}
+
+void vtkSlicerMeshSegmentationLogic::Commit(vtkMRMLMeshNode* mesh, meshseg::MeshTransaction& transaction,
+                                            OperationRecord record)
+{
+  record.meshID = mesh->GetID();
+  meshseg::UndoStep step = transaction.MakeStep();
+  step.meshID = mesh->GetID();
+  step.record = record;
+  if (transaction.ChangesTopology())
+    mesh->SetMesh(transaction.Result());
+  else
+    this->VerticesMoved(mesh, transaction.Moved()); // the one event
+  this->RememberVersion(mesh);
+  if (this->Recording)
+    this->Recorded.push_back(record);
+  this->History.Push(std::move(step));
+}
+
+vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Run(
+  OperationRecord record, const std::function<void(meshseg::MeshTransaction&, meshseg::OperationRecord&)>& compute,
+  bool guard)
+{
+  vtkMRMLMeshNode* mesh = this->RequireEditableMesh(record.type.c_str());
+  try
+  {
+    this->CheckUnchangedOutside(mesh);
+  }
+  catch (const std::logic_error&)
+  {
+    this->History.DropMesh(mesh->GetID()); // its older steps would restore a mixed state
+  }
+  SurfaceMesh& m = mesh->GetMutableMesh();
+  meshseg::MeshTransaction transaction(m);
+  OptimisationResult result;
+  result.verticesBefore = m.n_vertices();
+  result.facesBefore = m.n_faces();
+  try
+  {
+    this->Stage(record.type.c_str());
+    compute(transaction, record);
+    result.label = record.label;
+    if (transaction.Empty())
+    {
+      transaction.Rollback();
+      result.label.clear();
+      result.verticesAfter = result.verticesBefore;
+      result.facesAfter = result.facesBefore;
+      return result; // nothing changed: not an operation
+    }
+    if (guard && !transaction.ChangesTopology())
+    {
+      const auto guarded = this->GuardChange(m, transaction.Moved(), transaction.Before());
+      result.selfIntersectionsPrevented = guarded.prevented;
+      result.scaledTo = guarded.scaledTo;
+    }
+    this->Stage("verify");
+    transaction.Verify(this->GuardOn ? &this->IntersectionFinder : nullptr);
+    result.verticesAfter = transaction.Result().n_vertices();
+    result.facesAfter = transaction.Result().n_faces();
+    this->Commit(mesh, transaction, record);
+  }
+  catch (...)
+  {
+    transaction.Rollback();
+    mesh->UpdateNormals(transaction.Moved());
+    throw;
+  }
+  this->RecomputeEdgesIfNeeded();
+  return result;
+}
+
 void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& press,
                                                const meshseg::DeformationSettings& settings)
 {
@@ -195,7 +308,7 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
     throw std::invalid_argument("Automatic smoothing needs a positive curvature threshold and at least one pass");
   if (!Finite(press))
     throw std::invalid_argument("The press position must be finite");
-  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  vtkMRMLMeshNode* mesh = this->RequireEditableMesh("A drag");
   const SlicePlane plane = this->PlaneOf(axis, index);
   const Vec3 onPlane = press - plane.normal * ((plane.normal | press) - plane.offset);
   const meshseg::SliceCut cut = this->CutterFor(axis, plane).Cut(plane.offset);
@@ -216,6 +329,17 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   drag->press = onPlane;
   drag->release = cut.points[nearest].position;
   drag->frame = meshseg::PrepareDeformation(mesh->GetMesh(), cut.points[nearest], plane.normal, settings, this->AreaFinder);
+  try
+  {
+    this->CheckUnchangedOutside(mesh);
+  }
+  catch (const std::logic_error&)
+  {
+    this->History.DropMesh(mesh->GetID());
+  }
+  drag->transaction = std::make_unique<meshseg::MeshTransaction>(mesh->GetMutableMesh());
+  drag->transaction->WillMove(drag->frame.vertices);
+  mesh->Lock("a drag in progress");
   this->Drag = std::move(drag);
 }
 
@@ -225,11 +349,12 @@ int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
     throw std::logic_error("UpdateDrag: no drag in progress");
   if (!Finite(release))
     throw std::invalid_argument("The release position must be finite");
-  vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->Drag->meshID));
-  if (!mesh)
-    throw std::logic_error("UpdateDrag: the mesh was removed during the drag");
   const SlicePlane& plane = this->Drag->plane;
-  this->Drag->release = release - plane.normal * ((plane.normal | release) - plane.offset);
+  const Vec3 onPlane = release - plane.normal * ((plane.normal | release) - plane.offset);
+  if (!Finite(onPlane))
+    throw std::invalid_argument("The release position is too far away to be used");
+  vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->Drag->meshID));
+  this->Drag->release = onPlane;
   // The deformation vector points from the centre to where it is dropped (sec. 5.4.3).
   const Vec3 vector = this->Drag->release - this->Drag->frame.centre;
   const int moved = meshseg::ApplyDeformation(this->Drag->frame, vector, mesh->GetMutableMesh());
@@ -250,76 +375,121 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
     throw std::logic_error("EndDrag: no drag in progress");
   std::unique_ptr<DragState> drag = std::move(this->Drag);
   vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(drag->meshID));
-  if (!mesh)
-    throw std::logic_error("EndDrag: the mesh was removed during the drag");
+  mesh->Unlock();
+  meshseg::MeshTransaction& transaction = *drag->transaction;
+  SurfaceMesh& m = mesh->GetMutableMesh();
+  meshseg::DeformationFrame& frame = drag->frame;
+  const meshseg::DeformationSettings& settings = frame.settings;
   DeformResult result;
-  result.centre = drag->frame.centre;
-  meshseg::UndoStep step;
-  step.meshID = drag->meshID;
-  step.vertices = drag->frame.vertices;
-  step.before = drag->frame.positions;
-  for (size_t i = 0; i < step.vertices.size(); ++i)
-    result.moved += mesh->GetMesh().point(SurfaceMesh::VertexHandle(step.vertices[i])) != step.before[i];
+  result.centre = frame.centre;
+  for (size_t i = 0; i < frame.vertices.size(); ++i)
+    result.moved += m.point(SurfaceMesh::VertexHandle(frame.vertices[i])) != frame.positions[i];
   if (result.moved == 0)
+  {
+    this->RememberVersion(mesh);
     return result; // nothing moved: not an operation
-
-  const meshseg::DeformationSettings& settings = drag->frame.settings;
-  OperationRecord& record = step.record;
-  bool releaseMoved = false;
-  if (settings.stickyEdges)
+  }
+  OperationRecord record;
+  try
   {
-    if (!this->GetEdgeMap())
-      this->DetectEdges(this->EdgeSettings);
-    meshseg::StickyEdgesResult sticky = meshseg::ApplyStickyEdges(
-      mesh->GetMutableMesh(), drag->frame, drag->release, *this->GetEdgeMap(), *this->GetActiveVolume(), this->AreaFinder);
-    releaseMoved = releaseMoved || !sticky.moved.empty();
-    // Vertices outside the area that the snaps moved join the step with their press positions.
-    std::vector<char> inStep(mesh->GetMesh().n_vertices(), 0);
-    for (int v : step.vertices)
-      inStep[v] = 1;
-    for (size_t i = 0; i < sticky.moved.size(); ++i)
-      if (!inStep[sticky.moved[i]])
+    Vec3 vector = drag->release - frame.centre;
+    // The drop's stages run on the node's mesh, or on a refined copy of it (a topology change).
+    std::unique_ptr<SurfaceMesh> refined;
+    SurfaceMesh* work = &m;
+    if (settings.keepResolution && frame.medianEdgeLength > 0.0)
+    {
+      this->Stage("refinement");
+      // The area's edge length at the press, but not finer than k / 8: the next area of this size
+      // then holds some hundred vertices, without refining a fine start mesh further and further.
+      auto copy = std::make_unique<SurfaceMesh>(m);
+      result.refinementSplits = meshseg::RefineDeformationArea(
+        *copy, frame, vector, std::max(frame.medianEdgeLength, settings.kernelSize / 8.0));
+      if (result.refinementSplits > 0)
       {
-        step.vertices.push_back(sticky.moved[i]);
-        step.before.push_back(sticky.before[i]);
+        refined = std::move(copy);
+        work = refined.get();
       }
-    result.snapped = static_cast<int>(sticky.snapped.size());
-    if (sticky.gradientDirection)
-      record.gradientDirection = ToPoint(*sticky.gradientDirection);
-  }
-  if (settings.autoSmooth) // sec. 4.15.1, alg. 4.18: only the area's vertices, all in the step already
-  {
-    const meshseg::AutoSmoothingResult smoothing =
-      meshseg::SmoothSharpVertices(mesh->GetMutableMesh(), drag->frame.vertices, settings.smoothing, this->Smoother);
-    releaseMoved = releaseMoved || !smoothing.moved.empty();
-    result.smoothingPasses = smoothing.passes;
-  }
-  if (releaseMoved) // one update of normals and cut indices for both: the smoothing needs neither
-    this->VerticesMoved(mesh, step.vertices);
-  step.after.reserve(step.vertices.size());
-  for (int v : step.vertices)
-    step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
+    }
+    // Normals of the moved region, for the stages that read them; a refined copy is not the
+    // node's mesh, so it is updated whole (once per drop).
+    auto updateNormals = [&](const std::vector<int>& moved) {
+      if (refined)
+        refined->update_normals();
+      else
+        mesh->UpdateNormals(moved);
+    };
+    if (this->GuardOn)
+    {
+      this->Stage("guard");
+      const auto guarded = meshseg::GuardSelfIntersections(
+        *work, frame.vertices, [&](double s) { meshseg::ApplyDeformation(frame, vector * s, *work); },
+        this->IntersectionFinder);
+      result.selfIntersectionsPrevented = guarded.prevented;
+      result.scaledTo = guarded.scaledTo;
+      vector *= guarded.scaledTo;
+    }
+    updateNormals(frame.vertices);
+    if (settings.stickyEdges)
+    {
+      if (!this->GetEdgeMap())
+      {
+        this->Stage("edge detection");
+        this->DetectEdges(this->EdgeSettings);
+      }
+      this->Stage("sticky edges");
+      const meshseg::StickyEdgesResult sticky = meshseg::ApplyStickyEdges(
+        *work, frame, frame.centre + vector, *this->GetEdgeMap(), *this->GetActiveVolume());
+      if (!refined) // a refined drop keeps the whole meshes instead
+        for (size_t i = 0; i < sticky.moved.size(); ++i)
+          transaction.KeepBefore(sticky.moved[i], sticky.before[i]);
+      result.selfIntersectionsPrevented |= this->GuardChange(*work, sticky.moved, sticky.before).prevented;
+      updateNormals(sticky.moved);
+      result.snapped = static_cast<int>(sticky.snapped.size());
+      if (sticky.gradientDirection)
+        record.gradientDirection = ToPoint(*sticky.gradientDirection);
+    }
+    if (settings.autoSmooth) // sec. 4.15.1, alg. 4.18: only the area's vertices, all in the step already
+    {
+      this->Stage("smoothing");
+      std::vector<Vec3> before(frame.vertices.size());
+      for (size_t i = 0; i < before.size(); ++i)
+        before[i] = work->point(SurfaceMesh::VertexHandle(frame.vertices[i]));
+      const meshseg::AutoSmoothingResult smoothing =
+        meshseg::SmoothSharpVertices(*work, frame.vertices, settings.smoothing, this->Smoother);
+      result.smoothingPasses = smoothing.passes;
+      result.selfIntersectionsPrevented |= this->GuardChange(*work, frame.vertices, before).prevented;
+    }
+    if (refined)
+      transaction.ReplaceMesh(std::move(*refined));
+    this->Stage("verify");
+    transaction.Verify(nullptr);
 
-  const vtkMRMLVolumeNode* volume = this->GetActiveVolume();
-  const auto direction = volume->GetDirection();
-  const std::array<double, 3> normal{ direction[0][drag->axis], direction[1][drag->axis], direction[2][drag->axis] };
-  record.type = "deform";
-  record.meshID = drag->meshID;
-  record.sliceAxis = drag->axis;
-  record.sliceIndex = drag->index;
-  record.press = ToPoint(drag->press);
-  record.release = ToPoint(drag->release);
-  record.method = meshseg::DeformationMethodName(settings.method);
-  record.attenuation = meshseg::AttenuationName(settings.attenuation);
-  record.kernelSize = settings.kernelSize;
-  record.stickyEdges = settings.stickyEdges;
-  record.autoSmooth = settings.autoSmooth;
-  record.label = "Deform (" + record.method + ", k=" + Format("%g", settings.kernelSize) + " mm) at " +
-    meshseg::SliceOrientationName(normal) + " slice " + std::to_string(drag->index);
-  if (this->Recording)
-    this->Recorded.push_back(record);
-  result.label = record.label;
-  this->History.Push(std::move(step));
+    const vtkMRMLVolumeNode* volume = this->GetActiveVolume();
+    const auto direction = volume->GetDirection();
+    const std::array<double, 3> normal{ direction[0][drag->axis], direction[1][drag->axis], direction[2][drag->axis] };
+    record.type = "deform";
+    record.sliceAxis = drag->axis;
+    record.sliceIndex = drag->index;
+    record.press = ToPoint(drag->press);
+    record.release = ToPoint(drag->release);
+    record.method = meshseg::DeformationMethodName(settings.method);
+    record.attenuation = meshseg::AttenuationName(settings.attenuation);
+    record.kernelSize = settings.kernelSize;
+    record.stickyEdges = settings.stickyEdges;
+    record.autoSmooth = settings.autoSmooth;
+    record.keepResolution = settings.keepResolution;
+    record.label = "Deform (" + record.method + ", k=" + Format("%g", settings.kernelSize) + " mm) at " +
+      meshseg::SliceOrientationName(normal) + " slice " + std::to_string(drag->index);
+    result.label = record.label;
+    this->Commit(mesh, transaction, record);
+  }
+  catch (...)
+  {
+    transaction.Rollback();
+    this->VerticesMoved(mesh, transaction.Moved()); // the live drag had shown its state
+    this->RememberVersion(mesh);
+    throw;
+  }
   result.edgesRecomputed = this->RecomputeEdgesIfNeeded();
   return result;
 }
@@ -330,11 +500,10 @@ void vtkSlicerMeshSegmentationLogic::CancelDrag()
     return;
   std::unique_ptr<DragState> drag = std::move(this->Drag);
   vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(drag->meshID));
-  if (!mesh)
-    return;
-  for (size_t i = 0; i < drag->frame.vertices.size(); ++i)
-    mesh->GetMutableMesh().set_point(SurfaceMesh::VertexHandle(drag->frame.vertices[i]), drag->frame.positions[i]);
-  this->VerticesMoved(mesh, drag->frame.vertices);
+  mesh->Unlock();
+  drag->transaction->Rollback();
+  this->VerticesMoved(mesh, drag->transaction->Moved());
+  this->RememberVersion(mesh);
 }
 
 vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Deform(
@@ -343,43 +512,33 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Def
   if (!Finite(release))
     throw std::invalid_argument("The release position must be finite");
   this->BeginDrag(axis, index, press, settings);
-  this->UpdateDrag(release);
+  try
+  {
+    this->UpdateDrag(release);
+  }
+  catch (...)
+  {
+    this->CancelDrag();
+    throw;
+  }
   return this->EndDrag();
 }
-
-namespace {
-std::vector<meshseg::Vec3> Positions(const SurfaceMesh& mesh)
-{
-  std::vector<meshseg::Vec3> positions;
-  positions.reserve(mesh.n_vertices());
-  for (const auto vh : mesh.vertices())
-    positions.push_back(mesh.point(vh));
-  return positions;
-}
-} // namespace
 
 std::string vtkSlicerMeshSegmentationLogic::TransformMesh(OperationRecord record,
                                                           const std::function<void(SurfaceMesh&)>& apply)
 {
-  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
-  if (this->Drag)
-    throw std::logic_error("A transformation cannot start during a drag");
-  meshseg::UndoStep step;
-  step.before = Positions(mesh->GetMesh());
-  apply(mesh->GetMutableMesh()); // validates its numbers before it moves anything
-  mesh->PointsModified();
-  step.meshID = mesh->GetID();
-  step.vertices.resize(step.before.size());
-  for (size_t v = 0; v < step.before.size(); ++v)
-    step.vertices[v] = static_cast<int>(v);
-  step.after = Positions(mesh->GetMesh());
-  record.meshID = mesh->GetID();
-  step.record = record;
-  if (this->Recording)
-    this->Recorded.push_back(record);
-  this->History.Push(std::move(step));
-  this->RecomputeEdgesIfNeeded();
-  return record.label;
+  // Rigid motions and uniform scaling cannot make a mesh intersect itself: no guard.
+  return this
+    ->Run(
+      std::move(record),
+      [&](meshseg::MeshTransaction& transaction, OperationRecord&) {
+        std::vector<int> all(transaction.Mesh().n_vertices());
+        std::iota(all.begin(), all.end(), 0);
+        transaction.WillMove(all);
+        apply(transaction.Mesh()); // validates its numbers before it moves anything
+      },
+      false)
+    .label;
 }
 
 namespace {
@@ -492,6 +651,7 @@ std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord&
     settings.attenuation = meshseg::AttenuationFromName(record.attenuation);
     settings.stickyEdges = record.stickyEdges;
     settings.autoSmooth = record.autoSmooth;
+    settings.keepResolution = record.keepResolution;
     return this->Deform(record.sliceAxis, record.sliceIndex, vec(record.press, "press position"),
                         vec(record.release, "release position"), settings)
       .label;
@@ -502,75 +662,37 @@ std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord&
     return this->Rotate(vec(record.axis, "axis"), record.angleDegrees, centre());
   if (record.type == "scale")
     return this->Scale(record.factor, centre());
+  if (record.type == "smooth")
+    return this->Smooth(meshseg::SmoothingMethodFromName(record.smoothing), record.iterations, record.vertices).label;
+  if (record.type == "subdivide")
+    return this->Subdivide(record.faces, record.uniform).label;
+  if (record.type == "decimate")
+    return this->Decimate(record.threshold).label;
+  if (record.type == "interpolate")
+    return this->Interpolate(record.vertex, record.vertices).label;
   throw std::invalid_argument("Unknown operation type '" + record.type + "'");
-}
-
-void vtkSlicerMeshSegmentationLogic::PushPositions(vtkMRMLMeshNode* mesh, const std::string& label,
-                                                   std::vector<int> vertices, std::vector<Vec3> before)
-{
-  meshseg::UndoStep step;
-  step.meshID = mesh->GetID();
-  step.record.label = label;
-  step.record.meshID = mesh->GetID();
-  step.vertices = std::move(vertices);
-  step.before = std::move(before);
-  step.after.reserve(step.vertices.size());
-  for (int v : step.vertices)
-    step.after.push_back(mesh->GetMesh().point(SurfaceMesh::VertexHandle(v)));
-  this->History.Push(std::move(step));
 }
 
 vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Smooth(
   meshseg::SmoothingMethod method, int iterations, const std::vector<int>& vertices)
 {
-  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
-  if (this->Drag)
-    throw std::logic_error("Smoothing cannot start during a drag");
-  OptimisationResult result;
-  result.verticesBefore = result.verticesAfter = mesh->GetMesh().n_vertices();
-  result.facesBefore = result.facesAfter = mesh->GetMesh().n_faces();
-  std::vector<Vec3> before;
-  std::vector<int> moved = this->Smoother.Smooth(mesh->GetMutableMesh(), method, iterations, vertices, &before);
-  if (moved.empty())
-    return result; // nothing free to move (only border vertices): not an operation
-  this->VerticesMoved(mesh, moved);
-  result.moved = static_cast<int>(moved.size());
-  result.label = std::string("Smooth (") + meshseg::SmoothingMethodName(method) + ", " + std::to_string(iterations) +
-    (iterations == 1 ? " iteration" : " iterations") + (vertices.empty() ? ")" : ", " + std::to_string(moved.size()) + " vertices)");
-  this->PushPositions(mesh, result.label, std::move(moved), std::move(before));
-  return result;
-}
-
-vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::ChangeTopology(
-  const std::string& label, const std::function<int(SurfaceMesh&)>& apply)
-{
-  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
-  if (this->Drag)
-    throw std::logic_error("The mesh cannot change during a drag");
-  auto before = std::make_shared<const SurfaceMesh>(mesh->GetMesh());
-  [[maybe_unused]] const bool closed = meshseg::CheckSurfaceMesh(*before).closed;
-  SurfaceMesh changed = *before;
-  OptimisationResult result;
-  result.steps = apply(changed); // throws on bad arguments before the node changes
-  MESHSEG_DEBUG_CHECK_MESH(changed, closed);
-  result.verticesBefore = before->n_vertices();
-  result.facesBefore = before->n_faces();
-  result.verticesAfter = changed.n_vertices();
-  result.facesAfter = changed.n_faces();
-  if (result.facesAfter == result.facesBefore && result.verticesAfter == result.verticesBefore)
-    return result; // nothing changed: not an operation
-  auto after = std::make_shared<const SurfaceMesh>(changed);
-  mesh->SetMesh(std::move(changed));
-  result.label = label + ": " + std::to_string(result.facesBefore) + " -> " + std::to_string(result.facesAfter) +
-    " triangles";
-  meshseg::UndoStep step;
-  step.meshID = mesh->GetID();
-  step.record.label = result.label;
-  step.record.meshID = mesh->GetID();
-  step.meshBefore = std::move(before);
-  step.meshAfter = std::move(after);
-  this->History.Push(std::move(step));
-  this->RecomputeEdgesIfNeeded();
+  OperationRecord record;
+  record.type = "smooth";
+  record.smoothing = meshseg::SmoothingMethodName(method);
+  record.iterations = iterations;
+  record.vertices = vertices;
+  int movedCount = 0;
+  OptimisationResult result = this->Run(record, [&](meshseg::MeshTransaction& transaction, OperationRecord& r) {
+    std::vector<Vec3> before;
+    const std::vector<int> moved = this->Smoother.Smooth(transaction.Mesh(), method, iterations, vertices, &before);
+    for (size_t i = 0; i < moved.size(); ++i)
+      transaction.KeepBefore(moved[i], before[i]);
+    movedCount = static_cast<int>(moved.size());
+    r.label = std::string("Smooth (") + r.smoothing + ", " + std::to_string(iterations) +
+      (iterations == 1 ? " iteration" : " iterations") +
+      (vertices.empty() ? ")" : ", " + std::to_string(moved.size()) + " vertices)");
+  });
+  result.moved = result.label.empty() ? 0 : movedCount;
   return result;
 }
 
@@ -579,81 +701,114 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
 {
   if (uniform && !faces.empty())
     throw std::invalid_argument("Subdivide: a uniform step takes no faces");
+  OperationRecord record;
+  record.type = "subdivide";
+  record.faces = faces;
+  record.uniform = uniform;
   const std::string label = uniform ? "Subdivide (sqrt(3), uniform)"
     : faces.empty() ? "Subdivide (sqrt(3), sharp edges)" : "Subdivide (sqrt(3), " + std::to_string(faces.size()) + " marked faces)";
-  return this->ChangeTopology(label, [&](SurfaceMesh& m) {
-    if (uniform)
-      return meshseg::SubdivideSqrt3Uniform(m).steps;
-    if (faces.empty())
-      return meshseg::SubdivideSqrt3WholeMesh(m).steps;
-    return meshseg::SubdivideSqrt3Adaptive(m, meshseg::EdgesOfFaces(m, faces)).steps;
+  int steps = 0;
+  OptimisationResult result = this->Run(record, [&](meshseg::MeshTransaction& transaction, OperationRecord& r) {
+    SurfaceMesh changed = transaction.Mesh();
+    steps = uniform ? meshseg::SubdivideSqrt3Uniform(changed).steps
+      : faces.empty() ? meshseg::SubdivideSqrt3WholeMesh(changed).steps
+                      : meshseg::SubdivideSqrt3Adaptive(changed, meshseg::EdgesOfFaces(changed, faces)).steps;
+    r.label = label + ": " + std::to_string(transaction.Mesh().n_faces()) + " -> " + std::to_string(changed.n_faces()) +
+      " triangles";
+    transaction.ReplaceMesh(std::move(changed));
   });
+  result.steps = steps;
+  return result;
 }
 
 vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Decimate(double threshold)
 {
-  return this->ChangeTopology(Format("Decimate (threshold %g)", threshold),
-                              [&](SurfaceMesh& m) { return meshseg::DecimateMesh(m, threshold).rounds; });
+  OperationRecord record;
+  record.type = "decimate";
+  record.threshold = threshold;
+  int rounds = 0;
+  OptimisationResult result = this->Run(record, [&](meshseg::MeshTransaction& transaction, OperationRecord& r) {
+    SurfaceMesh changed = transaction.Mesh();
+    rounds = meshseg::DecimateMesh(changed, threshold).rounds;
+    r.label = Format("Decimate (threshold %g)", threshold) + ": " + std::to_string(transaction.Mesh().n_faces()) +
+      " -> " + std::to_string(changed.n_faces()) + " triangles";
+    transaction.ReplaceMesh(std::move(changed));
+  });
+  result.steps = rounds;
+  return result;
 }
 
 vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Interpolate(
   int vertex, const std::vector<int>& samplingVertices)
 {
-  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
-  if (this->Drag)
-    throw std::logic_error("Interpolation cannot start during a drag");
-  meshseg::InterpolationResult interpolation =
-    meshseg::InterpolateVertex(mesh->GetMutableMesh(), vertex, samplingVertices, this->AreaFinder);
-  this->VerticesMoved(mesh, interpolation.moved);
-  OptimisationResult result;
-  result.verticesBefore = result.verticesAfter = mesh->GetMesh().n_vertices();
-  result.facesBefore = result.facesAfter = mesh->GetMesh().n_faces();
-  result.moved = static_cast<int>(interpolation.moved.size());
-  result.label = "Interpolate vertex " + std::to_string(vertex) + " from " + std::to_string(samplingVertices.size()) +
-    " sampling vertices";
-  this->PushPositions(mesh, result.label, std::move(interpolation.moved), std::move(interpolation.before));
+  OperationRecord record;
+  record.type = "interpolate";
+  record.vertex = vertex;
+  record.vertices = samplingVertices;
+  int moved = 0;
+  OptimisationResult result = this->Run(record, [&](meshseg::MeshTransaction& transaction, OperationRecord& r) {
+    const meshseg::InterpolationResult interpolation =
+      meshseg::InterpolateVertex(transaction.Mesh(), vertex, samplingVertices, this->AreaFinder);
+    for (size_t i = 0; i < interpolation.moved.size(); ++i)
+      transaction.KeepBefore(interpolation.moved[i], interpolation.before[i]);
+    moved = static_cast<int>(interpolation.moved.size());
+    r.label = "Interpolate vertex " + std::to_string(vertex) + " from " + std::to_string(samplingVertices.size()) +
+      " sampling vertices";
+  });
+  result.moved = moved;
   return result;
 }
 
 void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool forward)
 {
   vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
-  if (!mesh)
-    throw std::logic_error("The mesh of '" + step.record.label + "' is no longer in the scene");
   if (step.ChangesTopology())
   {
     mesh->SetMesh(forward ? *step.meshAfter : *step.meshBefore);
-    return;
   }
-  const auto& positions = forward ? step.after : step.before;
-  SurfaceMesh& m = mesh->GetMutableMesh();
-  for (int v : step.vertices)
-    if (v >= static_cast<int>(m.n_vertices()))
-      throw std::logic_error("The mesh of '" + step.record.label + "' has changed its vertices since; it cannot be restored");
-  for (size_t i = 0; i < step.vertices.size(); ++i)
-    m.set_point(SurfaceMesh::VertexHandle(step.vertices[i]), positions[i]);
-  if (step.vertices.size() == m.n_vertices())
-    mesh->PointsModified();
   else
+  {
+    const auto& positions = forward ? step.after : step.before;
+    SurfaceMesh& m = mesh->GetMutableMesh();
+    for (size_t i = 0; i < step.vertices.size(); ++i)
+      m.set_point(SurfaceMesh::VertexHandle(step.vertices[i]), positions[i]);
     this->VerticesMoved(mesh, step.vertices);
+  }
+  this->RememberVersion(mesh);
 }
 
 void vtkSlicerMeshSegmentationLogic::Undo()
 {
   if (this->Drag)
-    throw std::logic_error("Undo: a drag is in progress");
+    throw std::logic_error("Undo: a drag is in progress; end or cancel it first");
   if (!this->History.CanUndo())
     throw std::logic_error("Nothing to undo");
+  this->CheckRestorable(this->History.LastStep());
   this->Restore(this->History.Undo(), false);
 }
 
 void vtkSlicerMeshSegmentationLogic::Redo()
 {
   if (this->Drag)
-    throw std::logic_error("Redo: a drag is in progress");
+    throw std::logic_error("Redo: a drag is in progress; end or cancel it first");
   if (!this->History.CanRedo())
     throw std::logic_error("Nothing to redo");
+  this->CheckRestorable(this->History.NextStep());
   this->Restore(this->History.Redo(), true);
+}
+
+void vtkSlicerMeshSegmentationLogic::CheckRestorable(const meshseg::UndoStep& step) const
+{
+  vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
+  if (!mesh)
+    throw std::logic_error("The mesh of '" + step.record.label + "' is no longer in the scene");
+  if (mesh->IsLocked())
+    throw std::logic_error("The mesh of '" + step.record.label + "' is in use (" + mesh->GetLockReason() + ")");
+  this->CheckUnchangedOutside(mesh);
+  if (!step.ChangesTopology())
+    for (int v : step.vertices)
+      if (v >= static_cast<int>(mesh->GetMesh().n_vertices()))
+        throw std::logic_error("The mesh of '" + step.record.label + "' has changed its vertices since; it cannot be restored");
 }
 
 vtkMRMLEdgeMapNode* vtkSlicerMeshSegmentationLogic::GetEdgeMap() const

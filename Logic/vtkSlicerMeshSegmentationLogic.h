@@ -1,8 +1,14 @@
 #pragma once
 // The module's logic facade: applies the thesis' operations to the scene's nodes, records them
-// (sec. 4.15.2) and owns undo/redo. Every mutating call is one labelled undo step, checks all its
-// arguments before it changes anything, and throws std::invalid_argument / std::out_of_range
-// (bad arguments) or std::logic_error (no active mesh, no drag) with a clear message.
+// (sec. 4.15.2) and owns undo/redo. Every mutating call is one labelled undo step and goes
+// through one commit path (Run): check the arguments, compute with the before-state kept
+// (meshseg::MeshTransaction), verify the result (finite; closed and manifold where it was; no new
+// self-intersection: the guard scales a change back until there is none), then commit the mesh,
+// the undo step, the recording and one event together. An exception at any stage (thrown as
+// std::invalid_argument / std::out_of_range for bad arguments, std::logic_error for a wrong
+// state, std::runtime_error for a result that fails the checks) leaves the mesh, the history and
+// the recording as they were. A live drag is an operation in progress: it locks its mesh node,
+// so that other edits of it are refused until the drag ends or is cancelled.
 //
 // The active mesh is edited on the active volume: slice (axis, index) is the plane through the
 // voxel centres of that slice, its normal the volume's direction along the axis.
@@ -12,6 +18,8 @@
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegOperation.h"
+#include "MeshSegMeshTransaction.h"
+#include "MeshSegSelfIntersection.h"
 #include "MeshSegSliceCut.h"
 #include "MeshSegSmoothing.h"
 #include "MeshSegSqrt3Subdivision.h"
@@ -22,6 +30,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,6 +75,9 @@ public:
     int snapped = 0;              ///< vertices Sticky Edges moved onto an edge
     int smoothingPasses = 0;      ///< automatic smoothing passes (sec. 4.15.1)
     bool edgesRecomputed = false; ///< the mesh outgrew the edge box (sec. 4.15.1)
+    bool selfIntersectionsPrevented = false; ///< the guard scaled a stage of the drop back
+    double scaledTo = 1.0;        ///< the fraction of the drag vector kept by the guard
+    int refinementSplits = 0;     ///< edges the resolution keeping split (MeshSegAreaRefinement.h)
   };
   /// With settings.stickyEdges, EndDrag runs Sticky Edges (computing the edges first when the
   /// volume has none yet); with settings.autoSmooth it then smooths the area's vertices whose
@@ -99,6 +111,8 @@ public:
     size_t verticesBefore = 0, verticesAfter = 0, facesBefore = 0, facesAfter = 0;
     int moved = 0;  ///< vertices that moved (smoothing, interpolation)
     int steps = 0;  ///< subdivision steps or decimation rounds
+    bool selfIntersectionsPrevented = false; ///< the guard scaled the change back
+    double scaledTo = 1.0;
   };
   /// Smooth the given vertices, or the whole mesh when empty (sec. 4.12).
   OptimisationResult Smooth(meshseg::SmoothingMethod method, int iterations, const std::vector<int>& vertices = {});
@@ -137,6 +151,16 @@ public:
   std::vector<std::string> GetHistoryLabels() const { return this->History.Labels(); }
   meshseg::UndoHistory& GetUndoHistory() { return this->History; }
 
+  /// The self-intersection guard (on by default): after every operation the changed triangles
+  /// are tested against the rest, and a position change is scaled back until none intersect.
+  void SetSelfIntersectionGuard(bool on) { this->GuardOn = on; }
+  bool GetSelfIntersectionGuard() const { return this->GuardOn; }
+
+  /// Called with a stage's name ("deformation", "edge detection", "sticky edges", "smoothing",
+  /// "guard", "subdivision", ...) before it runs, for progress reports. An exception thrown from it
+  /// (a Cancel) aborts the operation, which then changes nothing.
+  void SetStageCallback(std::function<void(const std::string& stage)> callback) { this->StageCallback = std::move(callback); }
+
   /// Record the operations from now on (sec. 4.15.2, "Prop. Start").
   void StartRecording();
   /// Stop recording and return what was recorded ("Prop. End").
@@ -159,18 +183,30 @@ private:
   struct DragState;
 
   vtkMRMLMeshNode* RequireActiveMesh() const;
+  /// The active mesh, for an operation: refused during a drag or while another owner locks it.
+  vtkMRMLMeshNode* RequireEditableMesh(const char* what) const;
   SlicePlane PlaneOf(int axis, int index) const;
   meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
-  /// Apply a whole-mesh transformation as one undo step.
+  void Stage(const char* name) const;
+  /// The one commit path: \p compute changes the mesh through the transaction (and fills in the
+  /// record's label); then the result is verified, guarded and committed, or everything rolled back.
+  OptimisationResult Run(meshseg::OperationRecord record,
+                         const std::function<void(meshseg::MeshTransaction&, meshseg::OperationRecord&)>& compute,
+                         bool guard = true);
+  /// Commit a verified transaction: node update and one event, undo step, recording.
+  void Commit(vtkMRMLMeshNode* mesh, meshseg::MeshTransaction& transaction, meshseg::OperationRecord record);
+  /// A guarded position change of the transaction's mesh since \p before (Sticky Edges, smoothing).
+  meshseg::IntersectionGuardResult GuardChange(meshseg::SurfaceMesh& mesh, const std::vector<int>& vertices,
+                                               const std::vector<Vec3>& before);
   std::string TransformMesh(meshseg::OperationRecord record, const std::function<void(meshseg::SurfaceMesh&)>& apply);
-  /// Apply a topology-changing operation to the active mesh as one undo step (whole mesh kept).
-  OptimisationResult ChangeTopology(const std::string& label, const std::function<int(meshseg::SurfaceMesh&)>& apply);
-  /// Record moved vertices (with their positions before) as one undo step.
-  void PushPositions(vtkMRMLMeshNode* mesh, const std::string& label, std::vector<int> vertices,
-                     std::vector<Vec3> before);
   void Restore(const meshseg::UndoStep& step, bool forward);
+  /// Throws std::logic_error when the step's mesh is gone, in use, or changed outside the logic.
+  void CheckRestorable(const meshseg::UndoStep& step) const;
+  /// The mesh must be as the logic last left it, or its history no longer applies.
+  void CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const;
+  void RememberVersion(vtkMRMLMeshNode* mesh);
   /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in.
   bool RecomputeEdgesIfNeeded();
 
@@ -180,6 +216,10 @@ private:
   std::unique_ptr<DragState> Drag;
   meshseg::DeformationAreaFinder AreaFinder;
   meshseg::MeshSmoother Smoother;
+  meshseg::SelfIntersectionFinder IntersectionFinder;
+  bool GuardOn = true;
+  std::function<void(const std::string&)> StageCallback;
+  std::map<std::string, std::pair<unsigned long, unsigned long>> KnownVersions; // mesh ID -> (topology, points)
   meshseg::UndoHistory History;
   bool Recording = false;
   meshseg::EdgeDetectionSettings EdgeSettings;

@@ -11,7 +11,9 @@
 #include <vtkXMLDataElement.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkMRMLMeshNode);
 
@@ -20,8 +22,26 @@ vtkMRMLMeshNode::~vtkMRMLMeshNode() = default;
 
 void vtkMRMLMeshNode::SetMesh(meshseg::SurfaceMesh mesh)
 {
+  if (this->IsLocked())
+    throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
   this->Mesh = std::move(mesh);
   this->TopologyModified();
+}
+
+void vtkMRMLMeshNode::SetPoints(const std::vector<meshseg::SurfaceMesh::Point>& points)
+{
+  if (this->IsLocked())
+    throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
+  if (points.size() != this->Mesh.n_vertices())
+    throw std::invalid_argument("SetPoints: " + std::to_string(points.size()) + " positions for " +
+                                std::to_string(this->Mesh.n_vertices()) + " vertices");
+  for (size_t i = 0; i < points.size(); ++i)
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(points[i][d]))
+        throw std::invalid_argument("SetPoints: vertex " + std::to_string(i) + " has a non-finite coordinate");
+  for (const auto vh : this->Mesh.vertices())
+    this->Mesh.set_point(vh, points[vh.idx()]);
+  this->PointsModified();
 }
 
 void vtkMRMLMeshNode::PointsModified()
@@ -33,6 +53,14 @@ void vtkMRMLMeshNode::PointsModified()
 }
 
 void vtkMRMLMeshNode::PointsModified(const std::vector<int>& movedVertices)
+{
+  this->UpdateNormals(movedVertices);
+  ++this->PointsVersion;
+  this->InvokeCustomModifiedEvent(MeshModifiedEvent);
+  this->Modified();
+}
+
+void vtkMRMLMeshNode::UpdateNormals(const std::vector<int>& movedVertices)
 {
   // Each face and vertex is updated once: stamps mark what this call has seen already.
   if (this->FaceStamp.size() != this->Mesh.n_faces() || this->VertexStamp.size() != this->Mesh.n_vertices())
@@ -64,9 +92,6 @@ void vtkMRMLMeshNode::PointsModified(const std::vector<int>& movedVertices)
     }
   for (const auto vh : around)
     this->Mesh.set_normal(vh, this->Mesh.calc_vertex_normal(vh));
-  ++this->PointsVersion;
-  this->InvokeCustomModifiedEvent(MeshModifiedEvent);
-  this->Modified();
 }
 
 void vtkMRMLMeshNode::TopologyModified()

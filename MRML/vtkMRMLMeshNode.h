@@ -28,16 +28,25 @@ public:
   };
 
   const meshseg::SurfaceMesh& GetMesh() const { return this->Mesh; }
-  /// For in-place edits; call PointsModified() or TopologyModified() afterwards.
+  /// For in-place edits by the operation that owns the node; call PointsModified() or
+  /// TopologyModified() afterwards.
   meshseg::SurfaceMesh& GetMutableMesh() { return this->Mesh; }
-  /// Replace the mesh (a topology change). Normals are recomputed.
+  /// Replace the mesh (a topology change). Normals are recomputed. Throws std::logic_error while
+  /// the node is locked (vtkMRMLNode::Lock).
   void SetMesh(meshseg::SurfaceMesh mesh);
+  /// Replace every vertex position (one per vertex, finite). Throws std::invalid_argument for a
+  /// wrong count or a non-finite coordinate and std::logic_error while the node is locked; the
+  /// mesh is then unchanged.
+  void SetPoints(const std::vector<meshseg::SurfaceMesh::Point>& points);
 
   /// Vertex positions changed: recompute normals, fire MeshModifiedEvent.
   void PointsModified();
   /// Only these vertices moved: recompute the normals around them (the cost of a mouse move is
   /// then proportional to the moved region, not to the mesh), fire MeshModifiedEvent.
   void PointsModified(const std::vector<int>& movedVertices);
+  /// Recompute the normals around these vertices only, without an event: for an operation's
+  /// intermediate states, which it commits with one PointsModified at the end.
+  void UpdateNormals(const std::vector<int>& movedVertices);
   /// Vertices or faces changed: recompute normals, fire MeshModifiedEvent.
   void TopologyModified();
   /// Increases with every topology change; the points version with every change.

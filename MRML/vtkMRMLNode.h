@@ -58,6 +58,13 @@ public:
   /// Called after all nodes of a scene file exist, so that references can be resolved.
   virtual void ResolveReferences(vtkMeshSegScene* /*scene*/) {}
 
+  /// An operation in progress (a live drag) owns the node until Unlock(): the scene refuses to
+  /// remove it, and a node that can be edited refuses edits from anyone else meanwhile.
+  void Lock(const std::string& reason) { this->LockReason = reason; }
+  void Unlock() { this->LockReason.clear(); }
+  bool IsLocked() const { return !this->LockReason.empty(); }
+  const std::string& GetLockReason() const { return this->LockReason; }
+
   /// Write attributes (and data files) of the node into an XML element.
   virtual void WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const;
   /// Read attributes (and data files); throws DataError or FileError, leaving the node unchanged.
@@ -75,6 +82,7 @@ private:
   bool ModifiedEventsDisabled = false;
   bool ModifiedEventPending = false;
   std::set<unsigned long> PendingCustomEvents;
+  std::string LockReason;
 
   vtkMRMLNode(const vtkMRMLNode&) = delete;
   void operator=(const vtkMRMLNode&) = delete;

@@ -126,6 +126,9 @@ void vtkMeshSegScene::RemoveNode(vtkMRMLNode* node)
 {
   if (!node || node->Scene != this)
     throw std::invalid_argument("RemoveNode: the node is not in this scene");
+  if (node->IsLocked())
+    throw std::logic_error("RemoveNode: node '" + node->GetID() + "' is in use (" + node->GetLockReason() +
+                           "); end that first");
   const auto referencing = this->GetReferencingNodeIDs(node->GetID());
   if (!referencing.empty())
     throw std::invalid_argument("RemoveNode: node '" + node->GetID() + "' is referenced by '" +

@@ -3,10 +3,12 @@
 // a failed call leaves the scene unchanged.
 
 #include "MeshSegErrors.h"
+#include "MeshSegLabelmap.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegQualityMetrics.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegVolumeIO.h"
+#include "MeshSegSelfIntersection.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
@@ -67,17 +69,14 @@ py::array_t<int64_t> MeshFaces(const vtkMRMLMeshNode& node)
 
 void SetMeshVertices(vtkMRMLMeshNode& node, const py::array_t<double, py::array::c_style | py::array::forcecast>& array)
 {
-  auto& mesh = node.GetMutableMesh();
-  if (array.ndim() != 2 || array.shape(1) != 3 || array.shape(0) != static_cast<py::ssize_t>(mesh.n_vertices()))
-    throw std::invalid_argument("set_vertices needs an array of shape (" + std::to_string(mesh.n_vertices()) + ", 3)");
+  const size_t count = node.GetMesh().n_vertices();
+  if (array.ndim() != 2 || array.shape(1) != 3 || array.shape(0) != static_cast<py::ssize_t>(count))
+    throw std::invalid_argument("set_vertices needs an array of shape (" + std::to_string(count) + ", 3)");
   auto in = array.unchecked<2>();
-  for (py::ssize_t i = 0; i < in.shape(0); ++i)
-    for (int d = 0; d < 3; ++d)
-      if (!std::isfinite(in(i, d)))
-        throw std::invalid_argument("set_vertices: vertex " + std::to_string(i) + " has a non-finite coordinate");
-  for (const auto vh : mesh.vertices())
-    mesh.set_point(vh, meshseg::SurfaceMesh::Point(in(vh.idx(), 0), in(vh.idx(), 1), in(vh.idx(), 2)));
-  node.PointsModified();
+  std::vector<meshseg::SurfaceMesh::Point> points(count);
+  for (size_t i = 0; i < count; ++i)
+    points[i] = meshseg::SurfaceMesh::Point(in(i, 0), in(i, 1), in(i, 2));
+  node.SetPoints(points);
 }
 
 py::dict CheckReportToDict(const meshseg::MeshCheckReport& report)
@@ -128,11 +127,12 @@ meshseg::Vec3 ToVec3(const Vector3& v) { return meshseg::Vec3(v[0], v[1], v[2]);
 Vector3 FromVec3(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
 
 meshseg::DeformationSettings Settings(double kernelSize, const std::string& method, const std::string& attenuation,
-                                     bool stickyEdges, bool autoSmooth)
+                                     bool stickyEdges, bool autoSmooth, bool keepResolution)
 {
   meshseg::DeformationSettings settings;
   settings.stickyEdges = stickyEdges;
   settings.autoSmooth = autoSmooth;
+  settings.keepResolution = keepResolution;
   settings.kernelSize = kernelSize;
   settings.method = meshseg::DeformationMethodFromName(method);
   settings.attenuation = meshseg::AttenuationFromName(attenuation);
@@ -148,6 +148,9 @@ py::dict DeformResultToDict(const vtkSlicerMeshSegmentationLogic::DeformResult& 
   d["snapped"] = result.snapped;
   d["smoothing_passes"] = result.smoothingPasses;
   d["edges_recomputed"] = result.edgesRecomputed;
+  d["self_intersections_prevented"] = result.selfIntersectionsPrevented;
+  d["scaled_to"] = result.scaledTo;
+  d["refinement_splits"] = result.refinementSplits;
   return d;
 }
 
@@ -161,6 +164,8 @@ py::dict OptimisationResultToDict(const vtkSlicerMeshSegmentationLogic::Optimisa
   d["faces_after"] = result.facesAfter;
   d["moved"] = result.moved;
   d["steps"] = result.steps;
+  d["self_intersections_prevented"] = result.selfIntersectionsPrevented;
+  d["scaled_to"] = result.scaledTo;
   return d;
 }
 
@@ -348,10 +353,51 @@ PYBIND11_MODULE(meshseg, m)
   metrics.def("quality", [](vtkMRMLMeshNode* mesh) {
     if (!mesh)
       throw py::value_error("quality: no mesh");
-    return QualityToDict(meshseg::MeasureQuality(mesh->GetMesh()));
+    py::dict quality = QualityToDict(meshseg::MeasureQuality(mesh->GetMesh()));
+    quality["self_intersections"] = meshseg::CountSelfIntersections(mesh->GetMesh());
+    return quality;
   }, py::arg("mesh"),
      "dict: smoothness (mm), gaussian_curvature (1/mm^2), mean_curvature (1/mm), min_angle_deg; each a\n"
-     "dict(median=, mean=, p95=, max=). Curvatures after Meyer et al., signed; border vertices left out.");
+     "dict(median=, mean=, p95=, max=). Curvatures after Meyer et al., signed; border vertices left out.\n"
+     "self_intersections: pairs of triangles that share no vertex and intersect.");
+  metrics.def("self_intersections", [](vtkMRMLMeshNode* mesh) {
+    if (!mesh)
+      throw py::value_error("self_intersections: no mesh");
+    return meshseg::CountSelfIntersections(mesh->GetMesh());
+  }, py::arg("mesh"), "Pairs of triangles that share no vertex and intersect (touching counts).");
+
+  metrics.def("dice", [](py::object a, py::object b) {
+    auto mask = [](py::object x) {
+      if (py::isinstance<vtkMRMLVolumeNode>(x))
+        x = VolumeArray(*x.cast<vtkMRMLVolumeNode*>());
+      return py::array_t<double, py::array::c_style | py::array::forcecast>(x);
+    };
+    const auto first = mask(a), second = mask(b);
+    if (first.ndim() != second.ndim() || !std::equal(first.shape(), first.shape() + first.ndim(), second.shape()))
+      throw py::value_error("dice: the two labelmaps differ in shape");
+    const double* p = first.data();
+    const double* q = second.data();
+    size_t both = 0, sum = 0;
+    for (py::ssize_t i = 0; i < first.size(); ++i)
+    {
+      both += p[i] != 0.0 && q[i] != 0.0;
+      sum += (p[i] != 0.0) + (q[i] != 0.0);
+    }
+    return sum == 0 ? 1.0 : 2.0 * static_cast<double>(both) / static_cast<double>(sum);
+  }, py::arg("label_a"), py::arg("label_b"),
+     "2 |A and B| / (|A| + |B|) of two labelmaps (VolumeNodes or arrays of one shape; nonzero = inside).");
+
+  py::module_ labelmap = m.def_submodule("labelmap", "Meshes to labelmaps.");
+  labelmap.def("from_mesh", [](vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* reference) {
+    if (!mesh || !reference)
+      throw py::value_error("from_mesh: needs a mesh and a reference volume");
+    auto label = Holder<vtkMRMLVolumeNode>::New();
+    label->SetImage(meshseg::MeshToLabelmap(mesh->GetMesh(), *reference));
+    label->SetOriginalComponentType("unsigned_char");
+    label->SetName(mesh->GetName() + " labelmap");
+    return label;
+  }, py::arg("mesh"), py::arg("reference_volume"),
+     "VolumeNode on the reference's grid: 1 where the voxel centre is inside the closed mesh, else 0.");
 
   using Logic = vtkSlicerMeshSegmentationLogic;
   py::class_<Logic, Holder<Logic>>(m, "Logic", "Applies the thesis' operations to a scene; owns undo and redo.")
@@ -385,20 +431,26 @@ PYBIND11_MODULE(meshseg, m)
       return polylines;
     }, py::arg("axis"), py::arg("index"), "Ordered polylines of the cut, (K, 3) arrays; closed ones repeat no point.")
     .def("deform", [](Logic& l, int axis, int index, const Vector3& press, const Vector3& release, double kernelSize,
-                      const std::string& method, const std::string& attenuation, bool stickyEdges, bool autoSmooth) {
+                      const std::string& method, const std::string& attenuation, bool stickyEdges, bool autoSmooth,
+                      bool keepResolution) {
       return DeformResultToDict(l.Deform(axis, index, ToVec3(press), ToVec3(release),
-                                         Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth)));
+                                         Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution)));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("release"), py::arg("kernel_size"),
        py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true,
-       py::arg("auto_smooth") = true,
+       py::arg("auto_smooth") = true, py::arg("keep_resolution") = false,
        "One deformation: the cut point nearest to press is the centre, dropped at release (sec. 4.7, 5.4.3);\n"
-       "then Sticky Edges (sec. 4.8; the edges are detected first if the volume has none yet) and the\n"
-       "automatic smoothing of the area's vertices whose curvature normal exceeds 0.3 /mm (sec. 4.15.1).")
+       "then Sticky Edges (sec. 4.8; the edges are detected first if the volume has none yet), the\n"
+       "automatic smoothing of the area's vertices whose curvature normal exceeds 0.3 /mm (sec. 4.15.1)\n"
+       "and the refinement of the area's stretched triangles (keep_resolution). Every stage passes the\n"
+       "self-intersection guard. -> dict(moved, label, centre, snapped, smoothing_passes, edges_recomputed,\n"
+       "self_intersections_prevented, scaled_to, refinement_splits)")
     .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, double kernelSize, const std::string& method,
-                          const std::string& attenuation, bool stickyEdges, bool autoSmooth) {
-      l.BeginDrag(axis, index, ToVec3(press), Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth));
+                          const std::string& attenuation, bool stickyEdges, bool autoSmooth, bool keepResolution) {
+      l.BeginDrag(axis, index, ToVec3(press),
+                  Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("kernel_size"), py::arg("method") = "simple",
-       py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true, py::arg("auto_smooth") = true)
+       py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true, py::arg("auto_smooth") = true,
+       py::arg("keep_resolution") = false)
     .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); }, py::arg("release"))
     .def("end_drag", [](Logic& l) { return DeformResultToDict(l.EndDrag()); })
     .def("detect_edges", [](Logic& l, const std::string& method, int kernelSize, double sigma, double zeroCrossing,
@@ -461,15 +513,27 @@ PYBIND11_MODULE(meshseg, m)
     }, py::arg("mode"), py::arg("press"), py::arg("current"), py::arg("view_normal") = Vector3{ 0, 0, 1 },
        "mode 'translate', 'rotate' or 'scale', values from the mouse as sec. 5.4.2 defines them.")
     .def("undo", [](Logic& l) {
-      if (!l.CanUndo())
+      if (!l.CanUndo() && !l.IsDragging())
         throw py::value_error("Nothing to undo");
       l.Undo();
     })
     .def("redo", [](Logic& l) {
-      if (!l.CanRedo())
+      if (!l.CanRedo() && !l.IsDragging())
         throw py::value_error("Nothing to redo");
       l.Redo();
     })
+    .def_property("self_intersection_guard", &Logic::GetSelfIntersectionGuard, &Logic::SetSelfIntersectionGuard,
+                  "After every operation the changed triangles are tested against the rest and the change is\n"
+                  "scaled back until none intersect (on by default).")
+    .def("set_stage_callback", [](Logic& l, py::object callback) {
+      if (callback.is_none())
+        l.SetStageCallback(nullptr);
+      else
+        l.SetStageCallback([callback](const std::string& stage) { callback(stage); });
+    }, py::arg("callback"),
+       "callback(stage) runs before each stage of an operation ('deform', 'guard', 'edge detection',\n"
+       "'sticky edges', 'smoothing', 'verify', ...); an exception from it aborts the operation, which\n"
+       "then changes nothing. None removes it.")
     .def("can_undo", &Logic::CanUndo)
     .def("can_redo", &Logic::CanRedo)
     .def("history", &Logic::GetHistoryLabels, "Labels of the undoable steps, oldest first.")

@@ -332,7 +332,7 @@ void BM_StickyEdges(benchmark::State& state)
     state.PauseTiming();
     SurfaceMesh dragged = drop.Dropped();
     state.ResumeTiming();
-    snapped = ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume, drop.finder)
+    snapped = ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume)
                 .snapped.size();
   }
   state.counters["snapped"] = static_cast<double>(snapped);
@@ -348,7 +348,7 @@ void BM_PostDrop(benchmark::State& state)
     state.PauseTiming();
     SurfaceMesh dragged = drop.Dropped();
     state.ResumeTiming();
-    ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume, drop.finder);
+    ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume);
     passes = SmoothSharpVertices(dragged, drop.frame.vertices, AutoSmoothingSettings(), smoother).passes;
   }
   state.counters["passes"] = passes;

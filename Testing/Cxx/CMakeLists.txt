@@ -33,6 +33,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegMeshInvariantsTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegQualityMetricsTest.cxx
+    MeshSegSafeEditsTest.cxx
     MeshSegSceneLoadingTest.cxx
     MeshSegSelfIntersectionTest.cxx
     MeshSegSliceCutTest.cxx
@@ -41,3 +42,4 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegStickyEdgesTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx
   LIBRARIES MeshSegLogic ${ITK_LIBRARIES})
+target_compile_definitions(MeshSegLogicTests PRIVATE MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real")

@@ -77,18 +77,22 @@ TEST(MeshSegDeformationArea, IsTheVerticesWithinKAlongEdgePaths)
   DeformationAreaFinder finder;
   const int edge = 123;
   const double k = 8.0;
-  const auto area = finder.Find(sphere, edge, k);
-  std::set<int> inArea;
   const auto h = sphere.halfedge_handle(SurfaceMesh::EdgeHandle(edge), 0);
   const Vec3 a = sphere.point(sphere.from_vertex_handle(h)), b = sphere.point(sphere.to_vertex_handle(h));
+  const Vec3 centrePoint = 0.7 * a + 0.3 * b; // a point of the edge, as a cut point is
+  const auto area = finder.Find(sphere, edge, centrePoint, k);
+  std::set<int> inArea;
   for (const AreaVertex& v : area)
   {
     inArea.insert(v.vertex);
     EXPECT_LT(v.distance, k);
-    // An edge path is never shorter than the straight line from the nearer end of the centre edge.
+    // A path from the centre point is never shorter than the straight line from it.
     const Vec3 p = sphere.point(SurfaceMesh::VertexHandle(v.vertex));
-    EXPECT_GE(v.distance + 1e-12, std::min((p - a).norm(), (p - b).norm()));
+    EXPECT_GE(v.distance + 1e-12, (p - centrePoint).norm());
   }
+  for (const AreaVertex& v : area) // the ends start at their distance from the centre point
+    if (sphere.point(SurfaceMesh::VertexHandle(v.vertex)) == a)
+      EXPECT_NEAR(v.distance, (a - centrePoint).norm(), 1e-12);
   EXPECT_EQ(area.size(), inArea.size()) << "each vertex once";
   // Dijkstra's condition: no vertex outside is reachable within k through a vertex inside.
   std::map<int, double> distance;
@@ -103,8 +107,8 @@ TEST(MeshSegDeformationArea, IsTheVerticesWithinKAlongEdgePaths)
       else
         EXPECT_GE(through, k);
     }
-  EXPECT_THROW(finder.Find(sphere, edge, 0.0), std::invalid_argument);
-  EXPECT_THROW(finder.Find(sphere, -1, 5.0), std::invalid_argument);
+  EXPECT_THROW(finder.Find(sphere, edge, centrePoint, 0.0), std::invalid_argument);
+  EXPECT_THROW(finder.Find(sphere, -1, centrePoint, 5.0), std::invalid_argument);
 }
 
 TEST(MeshSegDeformation, CentreMovesExactlyByTheVectorAndNothingBeyondKMoves)
@@ -114,6 +118,8 @@ TEST(MeshSegDeformation, CentreMovesExactlyByTheVectorAndNothingBeyondKMoves)
   const Vec3 press(19.0, 0.7, 0.5);  // near the outline of axial slice 32 (z = 0.5)
   const Vec3 release(25.0, 2.0, 0.5);
   DeformationSettings settings;
+  settings.stickyEdges = false; // the deformation alone unless a test turns them on
+  settings.autoSmooth = false;
   settings.kernelSize = 10.0;
   const SliceCut cut = f.logic->CutSlice(2, 32);
   const int nearest = cut.FindNearest(press);
@@ -123,13 +129,15 @@ TEST(MeshSegDeformation, CentreMovesExactlyByTheVectorAndNothingBeyondKMoves)
   EXPECT_EQ(result.centre, centre.position);
   const Vec3 d = release - centre.position;
   const SurfaceMesh& mesh = f.mesh->GetMesh();
+  // The centre, the same blend of its edge's ends as at the press, lands on the drop point.
   const auto h = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(centre.edge), 0);
-  for (const auto v : { mesh.from_vertex_handle(h), mesh.to_vertex_handle(h) })
-  {
-    const Vec3 moved = mesh.point(v) - before[v.idx()];
-    for (int c = 0; c < 3; ++c)
-      EXPECT_NEAR(moved[c], d[c], 1e-12) << "the centre's edge moves by the full vector";
-  }
+  const auto a = mesh.from_vertex_handle(h), b = mesh.to_vertex_handle(h);
+  const double t = ((centre.position - before[a.idx()]) | (before[b.idx()] - before[a.idx()])) /
+    (before[b.idx()] - before[a.idx()]).sqrnorm();
+  const Vec3 landed = mesh.point(a) * (1.0 - t) + mesh.point(b) * t;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(landed[c], release[c], 1e-9) << "the centre moves by the full vector";
+  EXPECT_GT(DeformationSubSteps(settings, d.norm(), 0.0), 1) << "a drag longer than one injective step";
   // Vertices farther than k along the surface (and so at least k in a straight line) stay.
   size_t far = 0;
   for (const auto vh : mesh.vertices())
@@ -156,6 +164,8 @@ TEST(MeshSegDeformation, BackSideOfAThinStructureDoesNotMove)
   // Sagittal slice through x = 1 (index 32 at 0.5 * 2 mm), press on the top side, pull up.
   const double x = 1.0;
   DeformationSettings settings;
+  settings.stickyEdges = false; // the deformation alone unless a test turns them on
+  settings.autoSmooth = false;
   settings.kernelSize = 30.0;
   f.logic->Deform(0, 32, Vec3(x, 0.0, 2.5), Vec3(x, 0.0, 6.0), settings);
   size_t bottom = 0, topMoved = 0;
@@ -184,6 +194,8 @@ TEST(MeshSegDeformation, NormalsMethodKeepsAConvexCapsShapeBetter)
   {
     LogicFixture f(6, 20.0);
     DeformationSettings settings;
+    settings.stickyEdges = false; // the deformation alone unless a test turns them on
+    settings.autoSmooth = false;
     settings.kernelSize = 15.0;
     settings.method = method;
     const SliceCut cut = f.logic->CutSlice(2, 32);
@@ -204,6 +216,8 @@ TEST(MeshSegDeformation, ADragOf50MovesEqualsAOneShotDeformation)
   {
     LogicFixture dragged(4), oneShot(4);
     DeformationSettings settings;
+    settings.stickyEdges = false; // the deformation alone unless a test turns them on
+    settings.autoSmooth = false;
     settings.kernelSize = 12.0;
     settings.method = method;
     const Vec3 press(0.3, 19.5, 0.5), release(4.0, 26.0, 0.5);

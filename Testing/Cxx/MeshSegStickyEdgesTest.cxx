@@ -67,6 +67,8 @@ TEST(MeshSegStickyEdges, DropOnTheBoundaryPullsTheAreaOntoIt)
   {
     StickyFixture f;
     DeformationSettings settings;
+    settings.stickyEdges = false; // the deformation alone unless a test turns them on
+    settings.autoSmooth = false;
     settings.kernelSize = 10.0;
     settings.stickyEdges = sticky;
     f.logic->BeginDrag(2, 32, Press, settings);
@@ -104,6 +106,8 @@ TEST(MeshSegStickyEdges, SnapsOnlyToTheCentresEdgeClass)
 
   const SliceCut cut = logic->CutSlice(2, 32);
   DeformationSettings settings;
+  settings.stickyEdges = false; // the deformation alone unless a test turns them on
+  settings.autoSmooth = false;
   settings.kernelSize = 12.0;
   DeformationAreaFinder finder;
   const DeformationFrame frame =
@@ -111,7 +115,7 @@ TEST(MeshSegStickyEdges, SnapsOnlyToTheCentresEdgeClass)
   const Vec3 drop(0.0, std::sqrt(15.0 * 15.0 - 0.25), 0.5);
   ApplyDeformation(frame, drop - frame.centre, mesh->GetMutableMesh());
   mesh->PointsModified();
-  const StickyEdgesResult result = ApplyStickyEdges(mesh->GetMutableMesh(), frame, drop, *map, *volume, finder);
+  const StickyEdgesResult result = ApplyStickyEdges(mesh->GetMutableMesh(), frame, drop, *map, *volume);
   ASSERT_GE(result.centreClass, 0);
   ASSERT_TRUE(result.gradientDirection.has_value());
   EXPECT_LT((*result.gradientDirection)[1], -0.9) << "the gradient at the drop points into the ball (-y)";
@@ -129,6 +133,8 @@ TEST(MeshSegStickyEdges, NoEdgeNearTheDropMeansNoSnap)
   StickyFixture f;
   const auto before = f.mesh->GetMesh().point(SurfaceMesh::VertexHandle(0));
   DeformationSettings settings;
+  settings.stickyEdges = false; // the deformation alone unless a test turns them on
+  settings.autoSmooth = false;
   settings.kernelSize = 6.0;
   settings.stickyEdges = true;
   // A small pull inwards, far from the ball's boundary and with no edge on the way back.

@@ -201,10 +201,68 @@ def test_optimisation_operations_undo_and_redo(setup):
 def test_quality_metrics_of_a_sphere(setup):
     scene, vol, mesh, logic = setup
     q = meshseg.metrics.quality(mesh)
-    assert set(q) == {"smoothness", "gaussian_curvature", "mean_curvature", "min_angle_deg"}
+    assert set(q) == {"smoothness", "gaussian_curvature", "mean_curvature", "min_angle_deg", "self_intersections"}
+    assert q.pop("self_intersections") == 0 == meshseg.metrics.self_intersections(mesh)
     for figure in q.values():
         assert set(figure) == {"median", "mean", "p95", "max"}
         assert figure["median"] <= figure["p95"] <= figure["max"]
     assert q["mean_curvature"]["median"] == pytest.approx(1 / 9.0, rel=0.03)
     assert q["gaussian_curvature"]["median"] == pytest.approx(1 / 81.0, rel=0.03)
     assert 40.0 < q["min_angle_deg"]["median"] <= 60.0
+
+
+def test_the_readme_drag_leaves_a_valid_segmentation_and_reports_the_guard(setup):
+    scene, vol, mesh, logic = setup
+    result = logic.deform(2, 27, press=(8, 36, 7), release=(11, 37, 7), kernel_size=6, method="normals")
+    assert {"self_intersections_prevented", "scaled_to", "refinement_splits"} <= set(result)
+    assert 0.0 <= result["scaled_to"] <= 1.0
+    assert meshseg.metrics.self_intersections(mesh) == 0
+    check = mesh.check()
+    assert check["closed"] and check["manifold"]
+
+
+def test_edits_from_outside_are_refused_during_a_drag(setup):
+    scene, vol, mesh, logic = setup
+    start = mesh.vertices
+    logic.begin_drag(2, 27, (9.0, 36.0, 7.0), kernel_size=6.0)
+    logic.update_drag((12.0, 36.0, 7.0))
+    with pytest.raises(RuntimeError, match="in use"):
+        mesh.set_vertices(start)
+    with pytest.raises(RuntimeError, match="in use"):
+        scene.remove_node(mesh)
+    with pytest.raises(RuntimeError, match="drag is in progress"):
+        logic.undo()
+    logic.end_drag()
+    logic.undo()
+    np.testing.assert_array_equal(mesh.vertices, start)
+
+
+def test_a_failing_stage_changes_nothing(setup):
+    scene, vol, mesh, logic = setup
+    start, history = mesh.vertices, logic.history()
+
+    def fail(stage):
+        if stage == "sticky edges":
+            raise KeyError("cancelled")
+
+    logic.set_stage_callback(fail)
+    with pytest.raises(KeyError):
+        logic.deform(2, 27, press=(9.0, 36.0, 7.0), release=(12.0, 36.0, 7.0), kernel_size=6.0)
+    logic.set_stage_callback(None)
+    np.testing.assert_array_equal(mesh.vertices, start)
+    assert logic.history() == history
+
+
+def test_labelmap_from_mesh_and_dice(setup):
+    scene, vol, mesh, logic = setup
+    label = meshseg.labelmap.from_mesh(mesh, vol)
+    assert label.shape == vol.shape and label.component_type == "unsigned_char"
+    inside = label.array
+    assert set(np.unique(inside)) == {0.0, 1.0}
+    # The voxel count times the voxel volume is the sphere's (radius 9 mm, level 4) within 5 %.
+    voxel = np.prod(vol.spacing)
+    assert inside.sum() * voxel == pytest.approx(4.0 / 3.0 * np.pi * 9.0 ** 3, rel=0.05)
+    assert meshseg.metrics.dice(label, inside) == 1.0
+    assert meshseg.metrics.dice(label, np.zeros_like(inside)) == 0.0
+    with pytest.raises(ValueError, match="shape"):
+        meshseg.metrics.dice(inside, inside[:-1])

@@ -1,0 +1,8 @@
+# The simulated-user evaluation on the real MRI (pytest), CTest label "evaluation". Its report
+# (table, JSON, Dice plot) is written to the build tree; docs/evaluation.md quotes one.
+add_test(NAME evaluation_simulated_user
+  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_evaluation.py)
+set_tests_properties(evaluation_simulated_user PROPERTIES
+  LABELS evaluation
+  TIMEOUT 1800
+  ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY};MESHSEG_EVALUATION_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Evaluation;PYTHONDONTWRITEBYTECODE=1")

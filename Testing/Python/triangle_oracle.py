@@ -1,0 +1,49 @@
+"""An independent self-intersection oracle for the tests (numpy only, no code of the project).
+
+Two triangles that share no vertex intersect when an edge of one crosses the other (segment-
+triangle tests, Moller-Trumbore, both ways); coplanar overlaps are not counted, which makes the
+oracle a lower bound of the project's count (which counts touching and coplanar pairs too)."""
+import numpy as np
+
+
+def _segments_cross_triangles(p0, p1, a, b, c, eps=1e-12):
+    d = p1 - p0
+    e1, e2 = b - a, c - a
+    h = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, h)
+    ok = np.abs(det) > eps
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    s = p0 - a
+    u = inv * np.einsum("ij,ij->i", s, h)
+    q = np.cross(s, e1)
+    v = inv * np.einsum("ij,ij->i", d, q)
+    t = inv * np.einsum("ij,ij->i", e2, q)
+    return ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t >= 0) & (t <= 1)
+
+
+def intersecting_pairs(vertices, faces, candidates=None):
+    """Pairs (f, g), f < g, of faces sharing no vertex that intersect. `candidates`: faces to test
+    against all (default all)."""
+    tri = vertices[faces]
+    lo, hi = tri.min(1), tri.max(1)
+    n = len(faces)
+    rows = np.arange(n) if candidates is None else np.asarray(candidates)
+    pairs = []
+    for start in range(0, len(rows), 256):
+        f = rows[start:start + 256]
+        overlap = np.all((lo[f, None, :] <= hi[None, :, :]) & (lo[None, :, :] <= hi[f, None, :]), axis=2)
+        fi, gi = np.nonzero(overlap)
+        fi = f[fi]
+        keep = fi != gi
+        fi, gi = fi[keep], gi[keep]
+        shared = (faces[fi][:, :, None] == faces[gi][:, None, :]).any(axis=(1, 2))
+        fi, gi = fi[~shared], gi[~shared]
+        hit = np.zeros(len(fi), dtype=bool)
+        for first, second in ((fi, gi), (gi, fi)):
+            for e in range(3):
+                p0 = vertices[faces[first, e]]
+                p1 = vertices[faces[first, (e + 1) % 3]]
+                a, b, c = (vertices[faces[second, k]] for k in range(3))
+                hit |= _segments_cross_triangles(p0, p1, a, b, c)
+        pairs.extend(zip(np.minimum(fi[hit], gi[hit]), np.maximum(fi[hit], gi[hit])))
+    return sorted(set(pairs))
