@@ -41,6 +41,8 @@
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegIcosphere.h"
+#include "MeshSegMeshTransaction.h"
+#include "MeshSegSelfIntersection.h"
 #include "MeshSegStickyEdges.h"
 #include "vtkMRMLEdgeMapNode.h"
 #include "MeshSegPolyDataConversion.h"
@@ -338,20 +340,59 @@ void BM_StickyEdges(benchmark::State& state)
   state.counters["snapped"] = static_cast<double>(snapped);
 }
 
+/// What the logic runs after a drop: the guard of the drag, Sticky Edges and its guard, the
+/// smoothing and its guard (the normals updates between them included).
 void BM_PostDrop(benchmark::State& state)
 {
   DropScene drop(state.range(0));
   MeshSmoother smoother;
+  SelfIntersectionFinder finder;
   int passes = 0;
   for (auto _ : state)
   {
     state.PauseTiming();
     SurfaceMesh dragged = drop.Dropped();
     state.ResumeTiming();
-    ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume);
+    const Vec3 vector = drop.drop - drop.frame.centre;
+    GuardSelfIntersections(
+      dragged, drop.frame.vertices, [&](double s) { ApplyDeformation(drop.frame, vector * s, dragged); }, finder);
+    const StickyEdgesResult sticky =
+      ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume);
+    GuardMovedVertices(dragged, sticky.moved, sticky.before, finder);
+    std::vector<Vec3> before(drop.frame.vertices.size());
+    for (size_t i = 0; i < before.size(); ++i)
+      before[i] = dragged.point(SurfaceMesh::VertexHandle(drop.frame.vertices[i]));
     passes = SmoothSharpVertices(dragged, drop.frame.vertices, AutoSmoothingSettings(), smoother).passes;
+    GuardMovedVertices(dragged, drop.frame.vertices, before, finder);
   }
   state.counters["passes"] = passes;
+}
+
+/// The guard's check after a typical (clean) drop: the area's faces against the rest.
+void BM_SelfIntersectionGuard(benchmark::State& state)
+{
+  DropScene drop(state.range(0));
+  SurfaceMesh dragged = drop.Dropped();
+  SelfIntersectionFinder finder;
+  const Vec3 vector = drop.drop - drop.frame.centre;
+  IntersectionGuardResult result;
+  for (auto _ : state)
+    result = GuardSelfIntersections(
+      dragged, drop.frame.vertices, [&](double s) { ApplyDeformation(drop.frame, vector * s, dragged); }, finder);
+  state.counters["scaled_to"] = result.scaledTo;
+  state.counters["area_vertices"] = static_cast<double>(drop.frame.vertices.size());
+}
+
+/// The whole mesh's count, for comparison (metrics.self_intersections).
+void BM_CountSelfIntersections(benchmark::State& state)
+{
+  DropScene drop(state.range(0));
+  const SurfaceMesh dragged = drop.Dropped();
+  SelfIntersectionFinder finder;
+  size_t count = 0;
+  for (auto _ : state)
+    count = finder.CountAll(dragged);
+  state.counters["pairs"] = static_cast<double>(count);
 }
 
 void BM_Sqrt3Uniform(benchmark::State& state)
@@ -505,6 +546,8 @@ BENCHMARK_CAPTURE(BM_EdgesCanny, eighth, false)->Unit(benchmark::kMillisecond)->
 BENCHMARK_CAPTURE(BM_EdgesCanny, whole, true)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_StickyEdges)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PostDrop)->Arg(20480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SelfIntersectionGuard)->Arg(20480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CountSelfIntersections)->Arg(20480)->Unit(benchmark::kMicrosecond);
 
 void OptimisationSizes(benchmark::internal::Benchmark* b)
 {
