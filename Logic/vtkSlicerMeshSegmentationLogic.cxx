@@ -68,14 +68,17 @@ vtkSlicerMeshSegmentationLogic::vtkSlicerMeshSegmentationLogic()
   this->Cutters.resize(3);
 }
 
-vtkSlicerMeshSegmentationLogic::~vtkSlicerMeshSegmentationLogic() = default;
+vtkSlicerMeshSegmentationLogic::~vtkSlicerMeshSegmentationLogic()
+{
+  this->CancelDrag(); // the mesh outlives the logic: leave it as it was, and unlocked
+}
 
 void vtkSlicerMeshSegmentationLogic::SetScene(vtkMeshSegScene* scene)
 {
+  this->CancelDrag();
   this->Scene = scene;
   this->ActiveMeshID.clear();
   this->ActiveVolumeID.clear();
-  this->Drag.reset();
   this->History.Clear();
   for (auto& cache : this->Cutters)
     cache.reset();

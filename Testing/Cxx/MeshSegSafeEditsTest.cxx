@@ -384,3 +384,26 @@ TEST(MeshSegAreaRefinement, SplitsStretchedEdgesWithoutChangingTheSurfaceAtThePr
   for (size_t v = vertices; v < mesh.n_vertices(); ++v)
     EXPECT_LE(mesh.point(SurfaceMesh::VertexHandle(static_cast<int>(v))).norm(), 10.0 + 1e-9);
 }
+
+TEST(MeshSegSafeEdits, ALogicDestroyedOrGivenAnotherSceneDuringADragLeavesTheMeshAsItWas)
+{
+  for (const bool destroy : { true, false })
+  {
+    LogicFixture f(4, 12.0);
+    const Snapshot start = Take(f.mesh->GetMesh());
+    auto logic = vtkSmartPointer<vtkSlicerMeshSegmentationLogic>::New();
+    logic->SetScene(f.scene);
+    logic->SetActive(f.mesh, f.volume);
+    DeformationSettings settings;
+    settings.kernelSize = 6.0;
+    logic->BeginDrag(2, 32, Vec3(12.0, 0.0, 0.5), settings);
+    logic->UpdateDrag(Vec3(15.0, 0.0, 0.5));
+    EXPECT_TRUE(f.mesh->IsLocked());
+    if (destroy)
+      logic = nullptr;
+    else
+      logic->SetScene(nullptr);
+    EXPECT_FALSE(f.mesh->IsLocked());
+    EXPECT_TRUE(Take(f.mesh->GetMesh()) == start);
+  }
+}
