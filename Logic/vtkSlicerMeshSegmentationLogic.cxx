@@ -209,11 +209,16 @@ void vtkSlicerMeshSegmentationLogic::RememberVersion(vtkMRMLMeshNode* mesh)
   this->KnownVersions[mesh->GetID()] = { mesh->GetTopologyVersion(), mesh->GetPointsVersion() };
 }
 
-void vtkSlicerMeshSegmentationLogic::CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const
+bool vtkSlicerMeshSegmentationLogic::ChangedOutside(vtkMRMLMeshNode* mesh) const
 {
   const auto known = this->KnownVersions.find(mesh->GetID());
-  if (known != this->KnownVersions.end() &&
-      known->second != std::make_pair(mesh->GetTopologyVersion(), mesh->GetPointsVersion()))
+  return known != this->KnownVersions.end() &&
+    known->second != std::make_pair(mesh->GetTopologyVersion(), mesh->GetPointsVersion());
+}
+
+void vtkSlicerMeshSegmentationLogic::CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const
+{
+  if (this->ChangedOutside(mesh))
     throw std::logic_error("The mesh '" + mesh->GetName() +
                            "' was changed outside the logic since its last operation; its undo history no longer applies");
 }
@@ -250,14 +255,8 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
   bool guard)
 {
   vtkMRMLMeshNode* mesh = this->RequireEditableMesh(record.type.c_str());
-  try
-  {
-    this->CheckUnchangedOutside(mesh);
-  }
-  catch (const std::logic_error&)
-  {
+  if (this->ChangedOutside(mesh))
     this->History.DropMesh(mesh->GetID()); // its older steps would restore a mixed state
-  }
   SurfaceMesh& m = mesh->GetMutableMesh();
   meshseg::MeshTransaction transaction(m);
   OptimisationResult result;
@@ -332,14 +331,8 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   drag->press = onPlane;
   drag->release = cut.points[nearest].position;
   drag->frame = meshseg::PrepareDeformation(mesh->GetMesh(), cut.points[nearest], plane.normal, settings, this->AreaFinder);
-  try
-  {
-    this->CheckUnchangedOutside(mesh);
-  }
-  catch (const std::logic_error&)
-  {
+  if (this->ChangedOutside(mesh))
     this->History.DropMesh(mesh->GetID());
-  }
   drag->transaction = std::make_unique<meshseg::MeshTransaction>(mesh->GetMutableMesh());
   drag->transaction->WillMove(drag->frame.vertices);
   mesh->Lock("a drag in progress");

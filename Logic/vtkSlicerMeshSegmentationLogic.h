@@ -204,7 +204,9 @@ private:
   void Restore(const meshseg::UndoStep& step, bool forward);
   /// Throws std::logic_error when the step's mesh is gone, in use, or changed outside the logic.
   void CheckRestorable(const meshseg::UndoStep& step) const;
-  /// The mesh must be as the logic last left it, or its history no longer applies.
+  /// Was the mesh changed since the logic last left it? Then its history no longer applies.
+  bool ChangedOutside(vtkMRMLMeshNode* mesh) const;
+  /// Throws std::logic_error when it was.
   void CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const;
   void RememberVersion(vtkMRMLMeshNode* mesh);
   /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in.

@@ -111,19 +111,29 @@ void RandomDrags(vtkSlicerMeshSegmentationLogic* logic, vtkMRMLMeshNode* mesh, v
   EXPECT_TRUE(Take(mesh->GetMesh()) == start) << "undoing every drag restores the start exactly";
 }
 
+/// A 15 mm bright ball in noise and a start sphere of the given radius inside it, active.
+struct BallScene
+{
+  explicit BallScene(double radius)
+  {
+    volume->SetImage(MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0));
+    scene->AddNode(volume);
+    mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, radius, 5);
+    logic->SetScene(scene);
+    logic->SetActive(mesh, volume);
+  }
+  vtkNew<vtkMeshSegScene> scene;
+  vtkSmartPointer<vtkMRMLVolumeNode> volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  vtkMRMLMeshNode* mesh = nullptr;
+  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+};
+
 } // namespace
 
 TEST(MeshSegSafeEdits, TwoHundredRandomDragsOnAPhantomStayValidAndUndoExactly)
 {
-  vtkNew<vtkMeshSegScene> scene;
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
-  volume->SetImage(MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0));
-  scene->AddNode(volume);
-  vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 10.0, 5);
-  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
-  logic->SetScene(scene);
-  logic->SetActive(mesh, volume);
-  RandomDrags(logic, mesh, volume, 200, 11);
+  BallScene ball(10.0);
+  RandomDrags(ball.logic, ball.mesh, ball.volume, 200, 11);
 }
 
 TEST(MeshSegSafeEdits, TwoHundredRandomDragsOnTheRealMriStayValidAndUndoExactly)
@@ -198,14 +208,9 @@ TEST(MeshSegSafeEdits, AFailureAtAnyStageOfADropChangesNothing)
 {
   for (const std::string failing : { "guard", "refinement", "edge detection", "sticky edges", "smoothing", "verify" })
   {
-    vtkNew<vtkMeshSegScene> scene;
-    auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
-    volume->SetImage(MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0));
-    scene->AddNode(volume);
-    vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, 5);
-    vtkNew<vtkSlicerMeshSegmentationLogic> logic;
-    logic->SetScene(scene);
-    logic->SetActive(mesh, volume);
+    BallScene ball(12.0);
+    vtkSlicerMeshSegmentationLogic* logic = ball.logic;
+    vtkMRMLMeshNode* mesh = ball.mesh;
     DeformationSettings settings;
     settings.kernelSize = 3.0; // a long drag with a small kernel: every stage runs
     settings.keepResolution = true;
