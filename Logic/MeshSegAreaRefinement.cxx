@@ -48,7 +48,8 @@ int RefineDeformationArea(SurfaceMesh& mesh, DeformationFrame& frame, const Vec3
       frame.positions.push_back(middle);
       frame.normals.push_back(normal);
       frame.motions.push_back(frame.motions[a] == frame.motions[b] ? frame.motions[a] : VertexMotion::Simple);
-      frame.fades.push_back(0.5 * (frame.fades[a] + frame.fades[b]));
+      frame.alignments.push_back(normal | frame.centreNormal);
+      frame.tapers.push_back(0.5 * (frame.tapers[a] + frame.tapers[b]));
       mesh.set_normal(added, normal);
       ++splits;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace meshseg {
@@ -15,19 +16,21 @@ Vec3 Rotate(const Vec3& v, const Vec3& u, double angle)
   return v * c + (u % v) * s + u * ((u | v) * (1.0 - c));
 }
 
-/// Do the rays c + s n_c and v + t n_v, seen in the plane orthogonal to u, cross at s, t > 0?
-/// Then the surface between them is concave there (figure 4.8).
-bool NormalRaysCross(const Vec3& c, const Vec3& nc, const Vec3& v, const Vec3& nv, const Vec3& u)
+/// Where the rays c + s n_c and v + t n_v, seen in the plane orthogonal to u, cross: the
+/// distance along the second from v (mm, in the plane), or infinity when they do not cross in
+/// front of both (s, t > 0). Rays that cross in front converge: the surface between them is
+/// concave there (figure 4.8), or convex and pushed inwards.
+double RayCrossingDistance(const Vec3& c, const Vec3& nc, const Vec3& v, const Vec3& nv, const Vec3& u)
 {
   auto inPlane = [&](const Vec3& x) { return x - u * (u | x); };
   const Vec3 a = inPlane(nc), b = inPlane(nv), w = inPlane(v - c);
   // Solve s a - t b = w in the plane: cross both sides with b and with a.
   const double denominator = ((a % b) | u);
   if (std::abs(denominator) < 1e-12 * (a.norm() * b.norm() + 1e-300))
-    return false; // parallel normals
+    return std::numeric_limits<double>::infinity(); // parallel normals
   const double s = ((w % b) | u) / denominator;
   const double t = ((w % a) | u) / denominator;
-  return s > 0.0 && t > 0.0;
+  return s > 0.0 && t > 0.0 ? t * b.norm() : std::numeric_limits<double>::infinity();
 }
 
 } // namespace
@@ -74,11 +77,50 @@ int DeformationSubSteps(const DeformationSettings& settings, double length, doub
 }
 
 namespace {
-/// 1 for normals within 60 degrees of the centre's, 0 at 90 and beyond, a smoothstep between.
+double Smoothstep(double x)
+{
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+/// The thesis' 90 degree rule made continuous: 1 for normals within 60 degrees of the centre's,
+/// 0 at 90 and beyond, a smoothstep between.
 double NormalFade(double alignment)
 {
-  const double x = std::clamp(alignment / 0.5, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
+  return Smoothstep(alignment / 0.5);
+}
+
+/// Jacobi sweeps of the normals method's direction field: its turned normals and the fallback to
+/// the simple direction differ between neighbours, and a vertex keeps its direction over the whole
+/// drag, so neighbours that differ shear past each other; 100 sweeps (a reach of some 7 edges)
+/// made the method as fold-free as the simple one on the real-MRI evaluation (docs/deformation.md).
+constexpr int DirectionSmoothingSweeps = 100;
+
+void SmoothOverArea(const std::vector<std::pair<int, int>>& edges, int sweeps, std::vector<Vec3>& field)
+{
+  std::vector<Vec3> sum(field.size());
+  std::vector<int> count(field.size());
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+  {
+    std::fill(sum.begin(), sum.end(), Vec3(0, 0, 0));
+    std::fill(count.begin(), count.end(), 0);
+    for (const auto& [a, b] : edges)
+    {
+      sum[a] += field[b];
+      sum[b] += field[a];
+      ++count[a];
+      ++count[b];
+    }
+    for (size_t i = 0; i < field.size(); ++i)
+      if (count[i] > 0)
+        field[i] = 0.5 * (field[i] + sum[i] / count[i]);
+  }
+}
+
+/// 1 in the inner half of the area, falling to 0 at its border (edge-path distance k).
+double BorderTaper(double distance, double k)
+{
+  return Smoothstep((k - distance) / (0.5 * k));
 }
 } // namespace
 
@@ -108,7 +150,8 @@ DeformationFrame PrepareDeformation(const SurfaceMesh& mesh, const CutPoint& cen
   frame.positions.reserve(n);
   frame.normals.reserve(n);
   frame.motions.reserve(n);
-  frame.fades.reserve(n);
+  frame.alignments.reserve(n);
+  frame.tapers.reserve(n);
   const bool normals = settings.method == DeformationMethod::Normals;
   for (const AreaVertex& av : area)
   {
@@ -120,12 +163,10 @@ DeformationFrame PrepareDeformation(const SurfaceMesh& mesh, const CutPoint& cen
     frame.distances.push_back(av.distance);
     frame.positions.push_back(p);
     frame.normals.push_back(nv);
-    VertexMotion motion = VertexMotion::Stays;
-    if ((nv | frame.centreNormal) > 0.0) // within 90 degrees of the centre's normal (sec. 4.7.1)
-      motion = normals && !NormalRaysCross(frame.centre, frame.centreNormal, p, nv, sliceNormal) ? VertexMotion::Normals
-                                                                                                 : VertexMotion::Simple;
-    frame.motions.push_back(motion);
-    frame.fades.push_back(motion == VertexMotion::Stays ? 0.0 : NormalFade(nv | frame.centreNormal));
+    const double alignment = nv | frame.centreNormal;
+    frame.motions.push_back(normals && alignment > 0.0 ? VertexMotion::Normals : VertexMotion::Simple);
+    frame.alignments.push_back(alignment);
+    frame.tapers.push_back(BorderTaper(av.distance, settings.kernelSize));
   }
   CollectAreaEdges(mesh, frame);
   std::vector<double> spans;
@@ -158,15 +199,41 @@ int ApplyDeformation(const DeformationFrame& frame, const Vec3& d, SurfaceMesh& 
   const Vec3 inPlaneNormal = nc - u * (u | nc), inPlaneVector = d - u * (u | d);
   const bool rotate = inPlaneNormal.norm() > 1e-9 && inPlaneVector.norm() > 1e-9;
   const double angle = rotate ? std::atan2(((inPlaneNormal % inPlaneVector) | u), inPlaneNormal | inPlaneVector) : 0.0;
+  // A vertex whose turned normal ray crosses the centre's path in front of the surface converges
+  // with it (a concave part pulled outwards, figure 4.8, or a convex one pushed inwards); where
+  // they would meet within the drag's length it falls back to the simple direction (a smoothstep
+  // between the drag's length and twice that). Alg. 4.8 moves the centre by d itself: eq. 4.3
+  // gives it R n_c, which differs from d by n_c's part along u; every normals vertex gets that
+  // difference too, so that its field joins the simple direction continuously.
   std::vector<Vec3> directions(n, direction);
+  const Vec3 centrePath = rotate ? Rotate(nc, u, angle) : nc;
+  const Vec3 centreCorrection = direction - centrePath;
   for (size_t i = 0; i < n; ++i)
-    if (frame.motions[i] == VertexMotion::Normals && rotate)
-      directions[i] = Rotate(frame.normals[i], u, angle) * (frame.normals[i] | nc);
-  // The slope of the unit field f = fade x direction along the area's edges (1/mm).
+    if (frame.motions[i] == VertexMotion::Normals)
+    {
+      const Vec3 turned = rotate ? Rotate(frame.normals[i], u, angle) : frame.normals[i];
+      const double crossing = RayCrossingDistance(frame.centre, centrePath, frame.positions[i], turned, u);
+      const double along = Smoothstep((crossing - length) / length);
+      directions[i] = (turned * frame.alignments[i] + centreCorrection) * along + direction * (1.0 - along);
+    }
+  if (frame.settings.method == DeformationMethod::Normals)
+    SmoothOverArea(frame.edges, DirectionSmoothingSweeps, directions);
+  // Each vertex' fixed factor: the border taper, and the 90 degree rule of sec. 4.7.1 (continuous,
+  // NormalFade) for the vertices behind the centre along d (a smoothstep over k / 4): the back
+  // wall of a thin part stays while the front one is pulled away from it (figure 4.7), but no
+  // vertex ahead of the centre is held back for the dragged surface to run over (pleats).
+  std::vector<double> factors(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const double behind = -((frame.positions[i] - frame.centre) | direction);
+    const double rule = Smoothstep(behind / (0.25 * frame.settings.kernelSize));
+    factors[i] = frame.tapers[i] * (1.0 - rule * (1.0 - NormalFade(frame.alignments[i])));
+  }
+  // The slope of the unit field f = factor x direction along the area's edges (1/mm).
   double fieldSlope = 0.0;
   for (const auto& [a, b] : frame.edges)
   {
-    const double change = (directions[a] * frame.fades[a] - directions[b] * frame.fades[b]).norm();
+    const double change = (directions[a] * factors[a] - directions[b] * factors[b]).norm();
     const double span = (frame.positions[a] - frame.positions[b]).norm();
     if (change > 0.0 && span > 0.0)
       fieldSlope = std::max(fieldSlope, change / span);
@@ -182,15 +249,7 @@ int ApplyDeformation(const DeformationFrame& frame, const Vec3& d, SurfaceMesh& 
   for (int s = 0; s < steps; ++s)
   {
     for (size_t i = 0; i < n; ++i)
-    {
-      if (frame.motions[i] == VertexMotion::Stays)
-      {
-        weights[i] = 0.0;
-        continue;
-      }
-      const double euclidean = (point(i) - centre).norm();
-      weights[i] = frame.fades[i] * AttenuationWeight(attenuation, std::max(frame.distances[i], euclidean), k);
-    }
+      weights[i] = factors[i] > 0.0 ? factors[i] * AttenuationWeight(attenuation, (point(i) - centre).norm(), k) : 0.0;
     // The centre is the point (1 - t) a + t b of its edge; it moves by the same blend of the ends'
     // motions. The residual makes it move by exactly one step.
     Vec3 centreMotion(0, 0, 0);

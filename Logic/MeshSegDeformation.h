@@ -9,31 +9,35 @@
 //
 // - Simple (4.7.1, alg. 4.7): v' = v + w d, for vertices whose initial normal is within 90
 //   degrees of the centre's normal; the others stay (the thin process of figure 4.7). Beyond the
-//   thesis, the cut at 90 degrees is made continuous: a vertex whose normal is 60 to 90 degrees
-//   from the centre's gets w times a smoothstep that falls from 1 to 0 (a hard cut tears the
-//   surface along the 90 degree line when the area reaches round a small structure).
+//   thesis, the rule is continuous (a smoothstep from 60 to 90 degrees) and holds only for the
+//   vertices behind the centre along d: a vertex ahead that stayed would be run over by the
+//   dragged surface (measured: pleats, then self-intersections, on real MRI).
 // - Normals (4.7.2, eq. 4.3, 4.4, alg. 4.8): v' = v + |d| w (n_v . n_c) R n_v, where R turns
 //   by the angle from the centre's normal to d about the slice normal u (measured in the slice
-//   plane). A vertex whose normal ray crosses the centre's in front of the surface (a concave
-//   configuration, figure 4.8) falls back to the simple method; the 90 degree suppression holds.
-//   Alg. 4.8 moves the centre by d first: the vertices then also receive the residual
-//   d - (what eq. 4.3 gives the centre) with the simple method's weights, so that the centre
-//   (a point of its edge) lands exactly on the drop point, as with the simple method.
+//   plane). A vertex whose turned normal ray crosses the centre's path within the drag's length
+//   (a concave configuration, figure 4.8, or a convex one pushed inwards) falls back to the
+//   simple method, continuously. Every normals vertex also gets d - R n_c, so that the centre
+//   lands on the drop point as alg. 4.8 moves it (its edge is a blend of two vertices) and the
+//   field joins the simple direction continuously; the field is then smoothed over the area
+//   (100 Jacobi sweeps): a vertex keeps its direction for the whole drag, and neighbours with
+//   different directions would shear past each other.
 // Vertex normals are the mean of the adjacent face normals; the centre's normal is the mean of
 // the normals of the two vertices of its edge.
 //
-// Fold-free drags (beyond the thesis): the weight of eq. 4.5/4.7 is taken at
-// max(edge-path distance at the press, Euclidean distance to the moving centre), and d is applied
-// as a path of equal sub-steps from the centre to the drop point, the centre advancing with every
-// step. A step by s moves a vertex by s w(x) f(x), f the unit field of the method (the direction
-// times the normal fade above); it is injective while s (L_w + L_f) < 1, L_w = 1 /
-// InjectiveStepLength the attenuation's steepest slope and L_f the largest change of f per mm
-// along the area's edges. Each step is kept to 0.75 of that bound (at most 128 steps), so a drag
-// of any length does not fold the area over itself: a composition of injective maps stays
-// injective (von Funck, Theisel and Seidel, "Vector field based shape deformations", 2006). A
-// drag within one step is the thesis' formula. The geodesic area can still push a wall through
-// a part of the surface that is near in space but far along it: the logic's self-intersection
-// guard catches that.
+// Fold-free drags (beyond the thesis): the weight is w(|v - c|), eq. 4.5/4.7 at the Euclidean
+// distance to the moving centre c, times a taper that falls from 1 at k/2 to 0 at the area's
+// border (edge-path distance k from the centre at the press); d is applied as a path of equal
+// sub-steps from the centre to the drop point, the centre advancing with every step. A step by
+// s moves a vertex by s w f, f the unit field of the method (the direction times the vertex'
+// factor); it is injective while s (L_w + L_f) < 1, L_w = 1 / InjectiveStepLength the
+// attenuation's steepest slope and L_f the largest change of f per mm along the area's edges.
+// Each step is kept to 0.75 of that bound (at most 128 steps): a composition of injective maps
+// stays injective (von Funck, Theisel and Seidel, "Vector field based shape deformations",
+// 2006), and a weight that follows the moving centre pushes the surface ahead of it along instead
+// of letting the centre run over it. (The edge-path distance of the press, used before, held the
+// weight of the vertices ahead at w(their distance at the press) and made pleats.) The geodesic
+// area can still push a wall through a part of the surface that is near in space but far along
+// it: the logic's self-intersection guard catches that.
 
 #include "MeshSegAttenuation.h"
 #include "MeshSegAutoSmoothing.h"
@@ -70,7 +74,6 @@ struct DeformationSettings
 /// How an area vertex moves (decided at the press).
 enum class VertexMotion : unsigned char
 {
-  Stays,   ///< its normal is more than 90 degrees from the centre's (sec. 4.7.1)
   Simple,  ///< alg. 4.7, or the concave fallback of alg. 4.8
   Normals, ///< eq. 4.3
 };
@@ -90,7 +93,8 @@ struct DeformationFrame
   std::vector<Vec3> positions;        ///< positions at the press
   std::vector<Vec3> normals;          ///< vertex normals at the press
   std::vector<VertexMotion> motions;  ///< how each moves
-  std::vector<double> fades;          ///< the normal fade of each, in [0, 1]
+  std::vector<double> alignments;     ///< n_v . n_c of each
+  std::vector<double> tapers;         ///< the border taper of each, in [0, 1]
   std::vector<std::pair<int, int>> edges; ///< mesh edges between area vertices (indices into `vertices`)
   double medianEdgeLength = 0.0;      ///< of those edges at the press, mm
 };

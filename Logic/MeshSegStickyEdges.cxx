@@ -4,6 +4,7 @@
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLVolumeNode.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -237,6 +238,53 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
     }
     field.swap(next);
   }
+  // 4. No triangle around the area turned over: the snaps of neighbours can differ by
+  // millimetres where one finds an edge and the other none. A face must keep at least a quarter
+  // of its normal's length in the old direction.
+  std::vector<int> slot(mesh.n_vertices(), -1);
+  for (size_t i = 0; i < n; ++i)
+    slot[frame.vertices[i]] = static_cast<int>(i);
+  std::vector<std::array<int, 3>> faces; // vertex ids
+  std::vector<char> seen(mesh.n_faces(), 0);
+  for (size_t i = 0; i < n; ++i)
+    for (const auto fh : mesh.vf_range(SurfaceMesh::VertexHandle(frame.vertices[i])))
+      if (!seen[fh.idx()])
+      {
+        seen[fh.idx()] = 1;
+        std::array<int, 3> f{};
+        int c = 0;
+        for (const auto vh : mesh.fv_range(fh))
+          f[c++] = vh.idx();
+        faces.push_back(f);
+      }
+  auto moved = [&](int v, double scale) {
+    const Vec3 p = mesh.point(SurfaceMesh::VertexHandle(v));
+    return slot[v] >= 0 ? p + field[slot[v]] * scale : p;
+  };
+  // The field is halved at the corners of each face that would turn over, until none does (at
+  // most 8 rounds; then nothing moves).
+  auto halveAtTurnedFaces = [&]() {
+    bool turned = false;
+    for (const auto& f : faces)
+    {
+      const Vec3 before = (moved(f[1], 0.0) - moved(f[0], 0.0)) % (moved(f[2], 0.0) - moved(f[0], 0.0));
+      const Vec3 after = (moved(f[1], 1.0) - moved(f[0], 1.0)) % (moved(f[2], 1.0) - moved(f[0], 1.0));
+      if ((after | before) >= 0.25 * before.sqrnorm())
+        continue;
+      turned = true;
+      for (int v : f)
+        if (slot[v] >= 0)
+          field[slot[v]] *= 0.5;
+    }
+    return turned;
+  };
+  int rounds = 0;
+  while (halveAtTurnedFaces())
+    if (++rounds == 8)
+    {
+      std::fill(field.begin(), field.end(), Vec3(0, 0, 0));
+      break;
+    }
   for (size_t i = 0; i < n; ++i)
   {
     if (field[i].sqrnorm() == 0.0)

@@ -10,8 +10,8 @@
 // 2. For every vertex of the deformation area: along its deformation vector (from its press
 //    position to where it is now), forwards or backwards and within the centre's drag length (at
 //    most k / 2; the thesis: the vertex' own vector's length, which leaves the outer vertices
-//    short of the edge), the nearest edge voxel of that class (the voxels along the ray, sampled at a quarter
-//    of the smallest spacing) whose gradient agrees with the surface there: the gradient, signed
+//    short of the edge), the nearest edge voxel of that class (the voxels along the ray, sampled at a
+//    quarter of the smallest spacing) whose gradient agrees with the surface there: the gradient, signed
 //    as at the centre's edge, within 45 degrees of the vertex' normal. (Beyond the thesis: on
 //    real images the class alone lets vertices snap to the edges of neighbouring structures and
 //    to noise, which made results worse; measured in docs/edges.md.) The snap target is the point
@@ -22,6 +22,8 @@
 //    with D = 0 on the area's border (s_i the snap, c_i = |g . n_i| its confidence, lambda = 0.1),
 //    by 150 Jacobi sweeps. An isolated snap is damped by its neighbours; a run of agreeing snaps
 //    moves the outline onto the edge.
+// 4. D is halved (up to 8 times, then dropped) until no triangle around the area turns over
+//    (each keeps a quarter of its normal in the old direction).
 
 #include "MeshSegDeformation.h"
 #include "MeshSegLogicExport.h"

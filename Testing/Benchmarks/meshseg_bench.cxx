@@ -4,6 +4,15 @@
 //                                      its middle, with the face index built beforehand
 //   BM_SliceCutIndexBuild/<triangles>  building that index (once per mesh and axis)
 //   BM_SliceCut_vtkCutter/<triangles>  vtkCutter + vtkStripper on the same mesh as vtkPolyData
+//   BM_SliceCut_vtkPlaneCutter/<triangles>
+//                                      VTK's indexed cutter (its sphere tree built once, as our
+//                                      index): the cut segments alone, unmerged, per thread piece
+//   BM_SliceCut_vtkPlaneCutterStripped/<triangles>
+//                                      the same joined into polylines as ours (merged points,
+//                                      vtkCleanPolyData + vtkStripper)
+//   BM_SliceCutFirst/<triangles>, BM_SliceCutFirst_vtkPlaneCutter/<triangles>
+//                                      the first cut of a mesh: ours with its index build, VTK's
+//                                      with its tree build
 //   BM_DragUpdate/<triangles>          one mouse move of a drag, k = 20 mm: the deformation, the
 //                                      normals and index around it, and the three cuts the slice
 //                                      view shows (the slice and two slices above and below)
@@ -62,7 +71,12 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
 #include <benchmark/benchmark.h>
 #include <itkImage.h>
+#include <vtkAppendPolyData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkCompositeDataIterator.h>
 #include <vtkCutter.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkPlaneCutter.h>
 #include <vtkNew.h>
 #include <vtkPlane.h>
 #include <vtkPolyData.h>
@@ -72,12 +86,12 @@
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <malloc.h>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 using namespace meshseg;
 
@@ -95,6 +109,15 @@ const SurfaceMesh& Sphere(int64_t triangles)
 }
 
 constexpr double CutHeight = 0.5; // mm: the plane through the middle (a voxel centre of 1 mm voxels)
+
+/// The cut plane of the benchmarks, for VTK's filters.
+vtkSmartPointer<vtkPlane> CutPlane()
+{
+  auto plane = vtkSmartPointer<vtkPlane>::New();
+  plane->SetOrigin(0.0, 0.0, CutHeight);
+  plane->SetNormal(0.0, 0.0, 1.0);
+  return plane;
+}
 
 void BM_SliceCut(benchmark::State& state)
 {
@@ -123,9 +146,7 @@ void BM_SliceCutIndexBuild(benchmark::State& state)
 void BM_SliceCut_vtkCutter(benchmark::State& state)
 {
   vtkSmartPointer<vtkPolyData> polyData = SurfaceMeshToPolyData(Sphere(state.range(0)));
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(0.0, 0.0, CutHeight);
-  plane->SetNormal(0.0, 0.0, 1.0);
+  const auto plane = CutPlane();
   vtkNew<vtkCutter> cutter;
   cutter->SetInputData(polyData);
   cutter->SetCutFunction(plane);
@@ -138,6 +159,107 @@ void BM_SliceCut_vtkCutter(benchmark::State& state)
     cutter->Modified();
     stripper->Update();
     points = stripper->GetOutput()->GetNumberOfPoints();
+  }
+  state.counters["cut_points"] = static_cast<double>(points);
+}
+
+/// vtkPlaneCutter on the mesh, building its sphere tree at the first Update.
+vtkSmartPointer<vtkPlaneCutter> NewPlaneCutter(vtkPolyData* polyData, vtkPlane* plane)
+{
+  auto cutter = vtkSmartPointer<vtkPlaneCutter>::New();
+  cutter->SetInputData(polyData);
+  cutter->SetPlane(plane);
+  cutter->BuildTreeOn();
+  cutter->InterpolateAttributesOff();
+  return cutter;
+}
+
+/// The pieces of vtkPlaneCutter's output (one per thread).
+std::vector<vtkPolyData*> PlaneCutterPieces(vtkPlaneCutter* cutter)
+{
+  std::vector<vtkPolyData*> pieces;
+  auto* output = vtkCompositeDataSet::SafeDownCast(cutter->GetOutputDataObject(0));
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(output->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    if (auto* piece = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      pieces.push_back(piece);
+  return pieces;
+}
+
+vtkIdType PlaneCutterPoints(vtkPlaneCutter* cutter)
+{
+  vtkIdType points = 0;
+  for (vtkPolyData* piece : PlaneCutterPieces(cutter))
+    points += piece->GetNumberOfPoints();
+  return points;
+}
+
+void BM_SliceCut_vtkPlaneCutter(benchmark::State& state)
+{
+  vtkSmartPointer<vtkPolyData> polyData = SurfaceMeshToPolyData(Sphere(state.range(0)));
+  const auto plane = CutPlane();
+  const auto cutter = NewPlaneCutter(polyData, plane);
+  cutter->Update(); // builds the sphere tree, as our index is built before BM_SliceCut
+  vtkIdType points = 0;
+  for (auto _ : state)
+  {
+    plane->Modified();
+    cutter->Update();
+    points = PlaneCutterPoints(cutter);
+  }
+  state.counters["cut_points"] = static_cast<double>(points);
+}
+
+void BM_SliceCut_vtkPlaneCutterStripped(benchmark::State& state)
+{
+  vtkSmartPointer<vtkPolyData> polyData = SurfaceMeshToPolyData(Sphere(state.range(0)));
+  const auto plane = CutPlane();
+  const auto cutter = NewPlaneCutter(polyData, plane);
+  cutter->Update();
+  vtkIdType points = 0;
+  for (auto _ : state)
+  {
+    plane->Modified();
+    cutter->Update();
+    vtkNew<vtkAppendPolyData> append;
+    for (vtkPolyData* piece : PlaneCutterPieces(cutter))
+      append->AddInputData(piece);
+    vtkNew<vtkCleanPolyData> clean;
+    clean->SetInputConnection(append->GetOutputPort());
+    vtkNew<vtkStripper> stripper;
+    stripper->SetInputConnection(clean->GetOutputPort());
+    stripper->JoinContiguousSegmentsOn();
+    stripper->Update();
+    points = stripper->GetOutput()->GetNumberOfPoints();
+  }
+  state.counters["cut_points"] = static_cast<double>(points);
+}
+
+void BM_SliceCutFirst(benchmark::State& state)
+{
+  const SurfaceMesh& mesh = Sphere(state.range(0));
+  size_t points = 0;
+  for (auto _ : state)
+  {
+    const SliceCutter cutter(mesh, Vec3(0, 0, 1), 1.0);
+    SliceCut cut = cutter.Cut(CutHeight);
+    points = cut.points.size();
+    benchmark::DoNotOptimize(cut);
+  }
+  state.counters["cut_points"] = static_cast<double>(points);
+}
+
+void BM_SliceCutFirst_vtkPlaneCutter(benchmark::State& state)
+{
+  vtkSmartPointer<vtkPolyData> polyData = SurfaceMeshToPolyData(Sphere(state.range(0)));
+  const auto plane = CutPlane();
+  vtkIdType points = 0;
+  for (auto _ : state)
+  {
+    const auto cutter = NewPlaneCutter(polyData, plane);
+    cutter->Update();
+    points = PlaneCutterPoints(cutter);
   }
   state.counters["cut_points"] = static_cast<double>(points);
 }
@@ -171,11 +293,12 @@ struct DragScene
 
 void DragSettings(DeformationSettings& settings) { settings.kernelSize = 20.0; }
 
-void BM_DragUpdate(benchmark::State& state)
+void BM_DragUpdate(benchmark::State& state, DeformationMethod method)
 {
   DragScene drag(state.range(0));
   DeformationSettings settings;
   DragSettings(settings);
+  settings.method = method;
   drag.logic->BeginDrag(2, drag.slice, drag.press, settings);
   int move = 0;
   for (auto _ : state)
@@ -269,7 +392,7 @@ void Edges(benchmark::State& state, const std::string& method, bool whole)
                                            : std::array<int64_t, 6>{ 128, 383, 128, 383, 103, 309 };
   EdgeDetectionSettings settings;
   settings.method = method;
-  malloc_trim(0); // give back what earlier rows freed (main keeps freed memory), so the peak is this row's
+  malloc_trim(0); // give back what earlier rows freed, so the peak is this row's
   ResetPeakMemory();
   size_t edges = 0, classes = 0;
   for (auto _ : state)
@@ -536,8 +659,13 @@ void Sizes(benchmark::internal::Benchmark* b)
 
 BENCHMARK(BM_SliceCut)->Apply(Sizes);
 BENCHMARK(BM_SliceCut_vtkCutter)->Apply(Sizes);
+BENCHMARK(BM_SliceCut_vtkPlaneCutter)->Apply(Sizes);
+BENCHMARK(BM_SliceCut_vtkPlaneCutterStripped)->Apply(Sizes);
 BENCHMARK(BM_SliceCutIndexBuild)->Apply(Sizes);
-BENCHMARK(BM_DragUpdate)->Apply(Sizes);
+BENCHMARK(BM_SliceCutFirst)->Apply(Sizes);
+BENCHMARK(BM_SliceCutFirst_vtkPlaneCutter)->Apply(Sizes);
+BENCHMARK_CAPTURE(BM_DragUpdate, simple, DeformationMethod::Simple)->Apply(Sizes);
+BENCHMARK_CAPTURE(BM_DragUpdate, normals, DeformationMethod::Normals)->Apply(Sizes);
 BENCHMARK(BM_DragPressAndMove)->Apply(Sizes);
 
 BENCHMARK_CAPTURE(BM_EdgesLoG, eighth, false)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
@@ -566,12 +694,8 @@ BENCHMARK(BM_Smooth_vtkWindowedSinc)->Apply(OptimisationSizes);
 
 int main(int argc, char** argv)
 {
-  // Keep freed memory in the process (no mmap for large blocks, no trimming of the heap). With
-  // glibc's defaults, whether a benchmark's fresh arrays page-fault depends on what ran before it
-  // in the same process, which swung the comparisons below by a factor of two either way
-  // (docs/performance.md). Both sides of every comparison run under the same setting.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  // glibc's default allocator settings, as the library and the module run with: a setting only
+  // the benchmark had would not be a speed-up users get (docs/performance.md).
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
     return 1;

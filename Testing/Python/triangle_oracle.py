@@ -1,8 +1,10 @@
 """An independent self-intersection oracle for the tests (numpy only, no code of the project).
 
-Two triangles that share no vertex intersect when an edge of one crosses the other (segment-
-triangle tests, Moller-Trumbore, both ways); coplanar overlaps are not counted, which makes the
-oracle a lower bound of the project's count (which counts touching and coplanar pairs too)."""
+Two triangles that share no vertex intersect when an edge of one meets the other (segment-
+triangle tests, Moller-Trumbore, both ways, boundaries included, so touching counts); coplanar
+overlaps are not counted. The project's count is the other way round (coplanar overlaps with some
+area count, touching within rounding does not), so the two differ only on exactly touching or
+coplanar configurations; a valid segmentation has neither count above zero."""
 import numpy as np
 
 
@@ -28,12 +30,19 @@ def intersecting_pairs(vertices, faces, candidates=None):
     lo, hi = tri.min(1), tri.max(1)
     n = len(faces)
     rows = np.arange(n) if candidates is None else np.asarray(candidates)
+    # Rows in order of their boxes' lower x, so that a chunk's partners lie in a narrow band of
+    # the faces sorted the same way (all faces whose box starts before the chunk's ends).
+    rows = rows[np.argsort(lo[rows, 0], kind="stable")]
+    by_x = np.argsort(lo[:, 0], kind="stable")
+    sorted_lo_x = lo[by_x, 0]
     pairs = []
     for start in range(0, len(rows), 256):
         f = rows[start:start + 256]
-        overlap = np.all((lo[f, None, :] <= hi[None, :, :]) & (lo[None, :, :] <= hi[f, None, :]), axis=2)
+        band = by_x[:np.searchsorted(sorted_lo_x, hi[f, 0].max(), side="right")]
+        band = band[hi[band, 0] >= lo[f, 0].min()]
+        overlap = np.all((lo[f, None, :] <= hi[None, band, :]) & (lo[None, band, :] <= hi[f, None, :]), axis=2)
         fi, gi = np.nonzero(overlap)
-        fi = f[fi]
+        fi, gi = f[fi], band[gi]
         keep = fi != gi
         fi, gi = fi[keep], gi[keep]
         shared = (faces[fi][:, :, None] == faces[gi][:, None, :]).any(axis=(1, 2))
