@@ -8,7 +8,7 @@
 // multiresolution modeling", 2004): every edge between area vertices that the deformation would
 // stretch beyond 4/3 L is split at its midpoint in the mesh as it was at the press (so the
 // surface keeps its shape), the new vertex joins the area (its edge-path distance, normal and
-// normal fade interpolated from the edge's ends), and the deformation is applied again, for at
+// border taper interpolated from the edge's ends), and the deformation is applied again, for at
 // most six rounds. The new vertices then follow the deformation like the old ones. The centre's
 // edge is never split.
 //
