@@ -1,5 +1,6 @@
 #include "MeshSegStickyEdges.h"
 
+#include "MeshSegSelfIntersection.h"
 #include "MeshSegTransforms.h"
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLVolumeNode.h"
@@ -244,31 +245,34 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
   std::vector<int> slot(mesh.n_vertices(), -1);
   for (size_t i = 0; i < n; ++i)
     slot[frame.vertices[i]] = static_cast<int>(i);
-  std::vector<std::array<int, 3>> faces; // vertex ids
-  std::vector<char> seen(mesh.n_faces(), 0);
-  for (size_t i = 0; i < n; ++i)
-    for (const auto fh : mesh.vf_range(SurfaceMesh::VertexHandle(frame.vertices[i])))
-      if (!seen[fh.idx()])
-      {
-        seen[fh.idx()] = 1;
-        std::array<int, 3> f{};
-        int c = 0;
-        for (const auto vh : mesh.fv_range(fh))
-          f[c++] = vh.idx();
-        faces.push_back(f);
-      }
-  auto moved = [&](int v, double scale) {
+  struct Corners
+  {
+    std::array<int, 3> vertices;
+    Vec3 normal; // before the field, unnormalised
+  };
+  std::vector<Corners> faces;
+  for (const int f : FacesAroundVertices(mesh, frame.vertices))
+  {
+    Corners corners{};
+    int c = 0;
+    for (const auto vh : mesh.fv_range(SurfaceMesh::FaceHandle(f)))
+      corners.vertices[c++] = vh.idx();
+    const auto& v = corners.vertices;
+    corners.normal = (mesh.point(SurfaceMesh::VertexHandle(v[1])) - mesh.point(SurfaceMesh::VertexHandle(v[0]))) %
+      (mesh.point(SurfaceMesh::VertexHandle(v[2])) - mesh.point(SurfaceMesh::VertexHandle(v[0])));
+    faces.push_back(corners);
+  }
+  auto moved = [&](int v) {
     const Vec3 p = mesh.point(SurfaceMesh::VertexHandle(v));
-    return slot[v] >= 0 ? p + field[slot[v]] * scale : p;
+    return slot[v] >= 0 ? p + field[slot[v]] : p;
   };
   // The field is halved at the corners of each face that would turn over, until none does (at
   // most 8 rounds; then nothing moves).
   auto halveAtTurnedFaces = [&]() {
     bool turned = false;
-    for (const auto& f : faces)
+    for (const auto& [f, before] : faces)
     {
-      const Vec3 before = (moved(f[1], 0.0) - moved(f[0], 0.0)) % (moved(f[2], 0.0) - moved(f[0], 0.0));
-      const Vec3 after = (moved(f[1], 1.0) - moved(f[0], 1.0)) % (moved(f[2], 1.0) - moved(f[0], 1.0));
+      const Vec3 after = (moved(f[1]) - moved(f[0])) % (moved(f[2]) - moved(f[0]));
       if ((after | before) >= 0.25 * before.sqrnorm())
         continue;
       turned = true;
