@@ -21,7 +21,6 @@ add_library(MeshSegLogic
   MeshSegOperation.cxx
   MeshSegPhantoms.cxx
   MeshSegQualityMetrics.cxx
-  MeshSegSceneLoading.cxx
   MeshSegSelfIntersection.cxx
   MeshSegSliceCut.cxx
   MeshSegSmoothing.cxx

@@ -75,7 +75,8 @@ void ValidateEdgeDetectionSettings(const EdgeDetectionSettings& s)
     throw std::invalid_argument("The slab size is too small");
 }
 
-DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>& box, const EdgeDetectionSettings& settings)
+DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>& box, const EdgeDetectionSettings& settings,
+                          const std::function<void(int slab, int slabs)>& beforeSlab)
 {
   ValidateEdgeDetectionSettings(settings);
   const auto size = image->GetLargestPossibleRegion().GetSize();
@@ -113,8 +114,11 @@ DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>
   const int64_t margin = settings.kernelSize + 3;
   const int64_t sliceVoxels = (box[1] - box[0] + 1 + 2 * margin) * (box[3] - box[2] + 1 + 2 * margin);
   const int64_t slabSlices = std::max<int64_t>(1, static_cast<int64_t>(settings.slabVoxels) / sliceVoxels - 2 * margin);
+  const int slabs = static_cast<int>((box[5] - box[4] + slabSlices) / slabSlices);
   for (int64_t k0 = box[4]; k0 <= box[5]; k0 += slabSlices)
   {
+    if (beforeSlab)
+      beforeSlab(static_cast<int>((k0 - box[4]) / slabSlices), slabs);
     const int64_t k1 = std::min(box[5], k0 + slabSlices - 1);
     // The slab with its margins, clipped to the volume.
     const int64_t r[6] = { std::max<int64_t>(0, box[0] - margin), std::min<int64_t>(size[0] - 1, box[1] + margin),

@@ -24,6 +24,7 @@
 #include "MeshSegLogicExport.h"
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -52,8 +53,11 @@ struct DetectedEdges
 /// Throws std::invalid_argument for bad settings (sigma <= 0, kernel size < 3, T2 > T1, ...).
 MESHSEGLOGIC_EXPORT void ValidateEdgeDetectionSettings(const EdgeDetectionSettings& settings);
 
-/// Edges in the index box (i0, i1, j0, j1, k0, k1; inclusive) of the image.
+/// Edges in the index box (i0, i1, j0, j1, k0, k1; inclusive) of the image. \p beforeSlab, when
+/// given, is called before each slab with (slab, number of slabs): for progress, and an exception
+/// thrown from it (a Cancel) ends the detection.
 MESHSEGLOGIC_EXPORT DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>& box,
-                                              const EdgeDetectionSettings& settings);
+                                              const EdgeDetectionSettings& settings,
+                                              const std::function<void(int slab, int slabs)>& beforeSlab = {});
 
 } // namespace meshseg

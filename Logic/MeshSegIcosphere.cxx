@@ -1,5 +1,7 @@
 #include "MeshSegIcosphere.h"
 
+#include "MeshSegSceneLoading.h"
+
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -69,6 +71,18 @@ SurfaceMesh MakeIcosphere(const std::array<double, 3>& center, double radius, in
     mesh.add_face(handles[a], handles[b], handles[c]);
   mesh.update_normals();
   return mesh;
+}
+
+} // namespace meshseg
+
+namespace meshseg {
+
+vtkMRMLMeshNode* AddIcosphere(vtkMeshSegScene* scene, const std::array<double, 3>& center, double radius,
+                              int subdivisions, const std::string& name)
+{
+  if (!scene)
+    throw std::invalid_argument("No scene");
+  return AddMesh(scene, MakeIcosphere(center, radius, subdivisions), name);
 }
 
 } // namespace meshseg

@@ -10,9 +10,17 @@
 #include "MeshSegSurfaceMesh.h"
 
 #include <array>
+#include <string>
+
+class vtkMeshSegScene;
+class vtkMRMLMeshNode;
 
 namespace meshseg {
 
 MESHSEGLOGIC_EXPORT SurfaceMesh MakeIcosphere(const std::array<double, 3>& center, double radius, int subdivisions);
+
+/// An icosphere start mesh added to the scene with its display node (MeshSegSceneLoading.h).
+MESHSEGLOGIC_EXPORT vtkMRMLMeshNode* AddIcosphere(vtkMeshSegScene* scene, const std::array<double, 3>& center,
+                                                  double radius, int subdivisions, const std::string& name = "Sphere");
 
 } // namespace meshseg

@@ -58,6 +58,14 @@ std::vector<std::string> UndoHistory::Labels() const
   return labels;
 }
 
+std::vector<std::string> UndoHistory::RedoLabels() const
+{
+  std::vector<std::string> labels;
+  for (auto step = this->Undone.rbegin(); step != this->Undone.rend(); ++step)
+    labels.push_back(step->record.label);
+  return labels;
+}
+
 void UndoHistory::Clear()
 {
   this->Done.clear();

@@ -43,6 +43,8 @@ public:
   const UndoStep& NextStep() const { return this->Undone.back(); }
   /// Labels of the undoable steps, oldest first.
   std::vector<std::string> Labels() const;
+  /// Labels of the redoable steps, the one Redo() would take first.
+  std::vector<std::string> RedoLabels() const;
   void Clear();
   /// Drop every step of one mesh (its history no longer applies: it was changed outside).
   void DropMesh(const std::string& meshID);

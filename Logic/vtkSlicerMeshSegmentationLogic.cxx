@@ -48,6 +48,14 @@ struct vtkSlicerMeshSegmentationLogic::DragState
   std::unique_ptr<meshseg::MeshTransaction> transaction; // the drag is an operation in progress
 };
 
+struct vtkSlicerMeshSegmentationLogic::TransformState
+{
+  std::string meshID;
+  std::string mode;
+  Vec3 press, current, viewNormal;
+  std::vector<SurfaceMesh::Point> before; // every vertex at the press
+};
+
 namespace {
 
 OperationRecord::Point ToPoint(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
@@ -71,11 +79,13 @@ vtkSlicerMeshSegmentationLogic::vtkSlicerMeshSegmentationLogic()
 vtkSlicerMeshSegmentationLogic::~vtkSlicerMeshSegmentationLogic()
 {
   this->CancelDrag(); // the mesh outlives the logic: leave it as it was, and unlocked
+  this->CancelTransform();
 }
 
 void vtkSlicerMeshSegmentationLogic::SetScene(vtkMeshSegScene* scene)
 {
   this->CancelDrag();
+  this->CancelTransform();
   this->Scene = scene;
   this->ActiveMeshID.clear();
   this->ActiveVolumeID.clear();
@@ -90,7 +100,7 @@ void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVol
     throw std::logic_error("The logic has no scene");
   if (!mesh || mesh->GetScene() != this->Scene || !volume || volume->GetScene() != this->Scene)
     throw std::invalid_argument("SetActive: the mesh and the volume must be nodes of the logic's scene");
-  if (this->Drag)
+  if (this->Drag || this->LiveTransform)
     throw std::logic_error("SetActive: a drag is in progress");
   this->ActiveMeshID = mesh->GetID();
   this->ActiveVolumeID = volume->GetID();
@@ -313,30 +323,54 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   vtkMRMLMeshNode* mesh = this->RequireEditableMesh("A drag");
   const SlicePlane plane = this->PlaneOf(axis, index);
   const Vec3 onPlane = press - plane.normal * ((plane.normal | press) - plane.offset);
-  const meshseg::SliceCut cut = this->CutterFor(axis, plane).Cut(plane.offset);
-  double distance = 0.0;
-  const int nearest = cut.FindNearest(onPlane, &distance);
-  const double tolerance = std::max(settings.kernelSize, 2.0 * plane.pickSpacing);
-  if (nearest < 0)
-    throw std::invalid_argument("The mesh does not cross slice " + std::to_string(index) + " of axis " +
-                                std::to_string(axis));
-  if (distance > tolerance)
-    throw std::invalid_argument(Format("The press is %.3g mm from the mesh outline; it must be within %.3g mm", distance,
-                                       tolerance));
+  const meshseg::CutPoint centre = this->PickCentre(axis, index, plane, onPlane, settings.kernelSize);
   auto drag = std::make_unique<DragState>();
   drag->meshID = mesh->GetID();
   drag->axis = axis;
   drag->index = index;
   drag->plane = plane;
   drag->press = onPlane;
-  drag->release = cut.points[nearest].position;
-  drag->frame = meshseg::PrepareDeformation(mesh->GetMesh(), cut.points[nearest], plane.normal, settings, this->AreaFinder);
+  drag->release = centre.position;
+  drag->frame = meshseg::PrepareDeformation(mesh->GetMesh(), centre, plane.normal, settings, this->AreaFinder);
   if (this->ChangedOutside(mesh))
     this->History.DropMesh(mesh->GetID());
   drag->transaction = std::make_unique<meshseg::MeshTransaction>(mesh->GetMutableMesh());
   drag->transaction->WillMove(drag->frame.vertices);
   mesh->Lock("a drag in progress");
   this->Drag = std::move(drag);
+}
+
+meshseg::CutPoint vtkSlicerMeshSegmentationLogic::PickCentre(int axis, int index, const SlicePlane& plane,
+                                                            const Vec3& onPlane, double kernelSize)
+{
+  const meshseg::SliceCut cut = this->CutterFor(axis, plane).Cut(plane.offset);
+  double distance = 0.0;
+  const int nearest = cut.FindNearest(onPlane, &distance);
+  const double tolerance = std::max(kernelSize, 2.0 * plane.pickSpacing);
+  if (nearest < 0)
+    throw std::invalid_argument("The mesh does not cross slice " + std::to_string(index) + " of axis " +
+                                std::to_string(axis));
+  if (distance > tolerance)
+    throw std::invalid_argument(Format("The press is %.3g mm from the mesh outline; it must be within %.3g mm", distance,
+                                       tolerance));
+  return cut.points[nearest];
+}
+
+vtkSlicerMeshSegmentationLogic::AreaPreview vtkSlicerMeshSegmentationLogic::PreviewDragArea(
+  int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings)
+{
+  if (!(settings.kernelSize > 0.0) || !std::isfinite(settings.kernelSize))
+    throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(settings.kernelSize));
+  if (!Finite(press))
+    throw std::invalid_argument("The press position must be finite");
+  vtkMRMLMeshNode* mesh = this->RequireActiveMesh();
+  const SlicePlane plane = this->PlaneOf(axis, index);
+  const Vec3 onPlane = press - plane.normal * ((plane.normal | press) - plane.offset);
+  const meshseg::CutPoint centre = this->PickCentre(axis, index, plane, onPlane, settings.kernelSize);
+  // The area exactly as the drag will find it.
+  const meshseg::DeformationFrame frame =
+    meshseg::PrepareDeformation(mesh->GetMesh(), centre, plane.normal, settings, this->AreaFinder);
+  return { centre.position, frame.vertices };
 }
 
 int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
@@ -627,6 +661,86 @@ std::string vtkSlicerMeshSegmentationLogic::TransformFromMouse(const std::string
   return this->TransformMesh(record, apply);
 }
 
+void vtkSlicerMeshSegmentationLogic::BeginTransform(const std::string& mode, const Vec3& press, const Vec3& viewNormal)
+{
+  if (this->LiveTransform)
+    throw std::logic_error("BeginTransform: a transformation is already in progress");
+  if (mode != "translate" && mode != "rotate" && mode != "scale")
+    throw std::invalid_argument("The transformation mode must be 'translate', 'rotate' or 'scale', got '" + mode + "'");
+  if (!Finite(press) || !Finite(viewNormal) || viewNormal.norm() == 0.0)
+    throw std::invalid_argument("The press position and the view normal must be finite (and the normal not zero)");
+  vtkMRMLMeshNode* mesh = this->RequireEditableMesh("A transformation");
+  auto state = std::make_unique<TransformState>();
+  state->meshID = mesh->GetID();
+  state->mode = mode;
+  state->press = state->current = press;
+  state->viewNormal = viewNormal;
+  for (const auto vh : mesh->GetMesh().vertices())
+    state->before.push_back(mesh->GetMesh().point(vh));
+  mesh->Lock("a transformation in progress");
+  this->LiveTransform = std::move(state);
+}
+
+void vtkSlicerMeshSegmentationLogic::UpdateTransform(const Vec3& current)
+{
+  if (!this->LiveTransform)
+    throw std::logic_error("UpdateTransform: no transformation in progress");
+  if (!Finite(current))
+    throw std::invalid_argument("The mouse position must be finite");
+  TransformState& state = *this->LiveTransform;
+  vtkMRMLMeshNode* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(state.meshID));
+  // From the press state every time, as TransformFromMouse will compute it at the end.
+  SurfaceMesh candidate = node->GetMesh();
+  for (const auto vh : candidate.vertices())
+    candidate.set_point(vh, state.before[static_cast<size_t>(vh.idx())]);
+  if (state.mode == "translate")
+    meshseg::TranslateMesh(candidate, meshseg::TranslationFromMouse(state.press, current));
+  else if (state.mode == "rotate")
+  {
+    const Vec3 centre = meshseg::MeshCentre(candidate);
+    Vec3 axis;
+    const double angle = meshseg::RotationFromMouse(centre, state.press, current, state.viewNormal, axis);
+    meshseg::RotateMesh(candidate, axis, angle, centre);
+  }
+  else
+  {
+    // A drag that would scale by a factor <= 0 keeps the last valid state (throws before moving).
+    const double factor = meshseg::ScaleFactorFromMouse(meshseg::MeshExtent(candidate), state.press, current);
+    meshseg::ScaleMesh(candidate, factor, meshseg::MeshCentre(candidate));
+  }
+  SurfaceMesh& mesh = node->GetMutableMesh();
+  for (const auto vh : mesh.vertices())
+    mesh.set_point(vh, candidate.point(vh));
+  state.current = current;
+  node->PointsModified();
+  this->RememberVersion(node);
+}
+
+std::string vtkSlicerMeshSegmentationLogic::EndTransform()
+{
+  if (!this->LiveTransform)
+    throw std::logic_error("EndTransform: no transformation in progress");
+  const TransformState state = *this->LiveTransform;
+  this->CancelTransform(); // back to the press state, unlocked; then one commit from there
+  if (state.current == state.press)
+    return std::string();
+  return this->TransformFromMouse(state.mode, state.press, state.current, state.viewNormal);
+}
+
+void vtkSlicerMeshSegmentationLogic::CancelTransform()
+{
+  if (!this->LiveTransform)
+    return;
+  std::unique_ptr<TransformState> state = std::move(this->LiveTransform);
+  vtkMRMLMeshNode* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(state->meshID));
+  node->Unlock();
+  SurfaceMesh& mesh = node->GetMutableMesh();
+  for (const auto vh : mesh.vertices())
+    mesh.set_point(vh, state->before[static_cast<size_t>(vh.idx())]);
+  node->PointsModified();
+  this->RememberVersion(node);
+}
+
 std::string vtkSlicerMeshSegmentationLogic::ApplyRecorded(const OperationRecord& record)
 {
   auto vec = [&](const std::optional<OperationRecord::Point>& p, const char* what) {
@@ -829,7 +943,10 @@ vtkSlicerMeshSegmentationLogic::EdgeResult vtkSlicerMeshSegmentationLogic::Detec
   const auto start = std::chrono::steady_clock::now();
   EdgeResult result;
   result.box = meshseg::EdgeDetectionBox(mesh->GetMesh(), volume);
-  const meshseg::DetectedEdges detected = meshseg::DetectEdges(volume->GetImage(), result.box, settings);
+  this->Stage("edge detection");
+  const meshseg::DetectedEdges detected = meshseg::DetectEdges(volume->GetImage(), result.box, settings,
+                                                               [this](int, int) { this->Stage("edge detection"); });
+  this->Stage("edge classification");
   const std::vector<uint32_t> classes = meshseg::ClassifyEdges(detected, volume->GetDimensions());
   std::vector<vtkMRMLEdgeMapNode::EdgeVoxel> voxels(detected.voxels.size());
   for (size_t e = 0; e < voxels.size(); ++e)

@@ -24,6 +24,7 @@
 #include "MeshSegSmoothing.h"
 #include "MeshSegSqrt3Subdivision.h"
 #include "MeshSegUndoHistory.h"
+#include "vtkMeshSegScene.h"
 
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
@@ -36,7 +37,7 @@
 #include <string>
 #include <vector>
 
-class vtkMeshSegScene;
+
 class vtkMRMLEdgeMapNode;
 class vtkMRMLMeshNode;
 class vtkMRMLVolumeNode;
@@ -90,6 +91,16 @@ public:
   /// The current drag's deformation area (vertex indices), for highlighting it.
   const std::vector<int>& GetDragArea() const;
 
+  /// The deformation centre and area a press would give, changing nothing (sec. 5.4.3: a click on
+  /// or near the cut shows the area before the drag). Throws as BeginDrag does for a press that
+  /// is too far from the cut.
+  struct AreaPreview
+  {
+    Vec3 centre;
+    std::vector<int> vertices;
+  };
+  AreaPreview PreviewDragArea(int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings);
+
   /// One-shot deformation: BeginDrag, UpdateDrag(release), EndDrag.
   DeformResult Deform(int axis, int index, const Vec3& press, const Vec3& release,
                       const meshseg::DeformationSettings& settings);
@@ -102,6 +113,16 @@ public:
   /// press and current positions; viewNormal is the axis for a rotation whose vectors are parallel.
   std::string TransformFromMouse(const std::string& mode, const Vec3& press, const Vec3& current,
                                  const Vec3& viewNormal = Vec3(0, 0, 1));
+
+  /// A live transformation from a mouse drag (sec. 5.4.2: the mesh transforms with the mouse
+  /// motion; the release ends the step): the mesh is locked meanwhile and every update is computed
+  /// from the press state. EndTransform commits exactly TransformFromMouse(mode, press, last
+  /// position, viewNormal), one undo step, and returns its label ("" when the mouse did not move).
+  void BeginTransform(const std::string& mode, const Vec3& press, const Vec3& viewNormal = Vec3(0, 0, 1));
+  void UpdateTransform(const Vec3& current);
+  std::string EndTransform();
+  void CancelTransform();
+  bool IsTransforming() const { return this->LiveTransform != nullptr; }
 
   /// Mesh optimisation (sec. 4.9 to 4.12, 4.15.3, 5.4.5); each is one undo step on the active
   /// mesh and returns its label. Arguments are checked before anything changes.
@@ -134,7 +155,9 @@ public:
   };
   /// Detect and classify the edges of the active volume in the box around the active mesh
   /// (sec. 4.3 to 4.5) into the volume's edge map node (created when it has none). The settings
-  /// are kept for later automatic recomputes. Not an undo step: edges are derived data.
+  /// are kept for later automatic recomputes. Not an undo step: edges are derived data. The stage
+  /// callback hears "edge detection" before every slab and "edge classification"; a Cancel
+  /// thrown from it leaves the scene unchanged.
   EdgeResult DetectEdges(const meshseg::EdgeDetectionSettings& settings);
   /// The edge map of the active volume, or nullptr.
   vtkMRMLEdgeMapNode* GetEdgeMap() const;
@@ -149,6 +172,7 @@ public:
   bool CanUndo() const { return this->History.CanUndo(); }
   bool CanRedo() const { return this->History.CanRedo(); }
   std::vector<std::string> GetHistoryLabels() const { return this->History.Labels(); }
+  std::vector<std::string> GetRedoLabels() const { return this->History.RedoLabels(); }
   meshseg::UndoHistory& GetUndoHistory() { return this->History; }
 
   /// The self-intersection guard (on by default): after every operation the changed triangles
@@ -181,11 +205,15 @@ private:
   };
   struct CutterCache;
   struct DragState;
+  struct TransformState;
 
   vtkMRMLMeshNode* RequireActiveMesh() const;
   /// The active mesh, for an operation: refused during a drag or while another owner locks it.
   vtkMRMLMeshNode* RequireEditableMesh(const char* what) const;
   SlicePlane PlaneOf(int axis, int index) const;
+  /// The cut point nearest to a press on slice (axis, index); throws when it is beyond the pick
+  /// tolerance max(k, 2 in-plane voxels).
+  meshseg::CutPoint PickCentre(int axis, int index, const SlicePlane& plane, const Vec3& onPlane, double kernelSize);
   meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
@@ -216,6 +244,7 @@ private:
   std::string ActiveMeshID, ActiveVolumeID;
   std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis
   std::unique_ptr<DragState> Drag;
+  std::unique_ptr<TransformState> LiveTransform;
   meshseg::DeformationAreaFinder AreaFinder;
   meshseg::MeshSmoother Smoother;
   meshseg::SelfIntersectionFinder IntersectionFinder;

@@ -5,6 +5,7 @@ add_library(MeshSegMRML
   MeshSegMeshFormats.cxx
   MeshSegMeshIO.cxx
   MeshSegPolyDataConversion.cxx
+  MeshSegSceneLoading.cxx
   MeshSegVTKMessageCapture.cxx
   MeshSegVolumeIO.cxx
   vtkMRMLEdgeMapNode.cxx

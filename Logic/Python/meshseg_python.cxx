@@ -6,6 +6,7 @@
 #include "MeshSegLabelmap.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegQualityMetrics.h"
+#include "MeshSegIcosphere.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegVolumeIO.h"
 #include "MeshSegSelfIntersection.h"

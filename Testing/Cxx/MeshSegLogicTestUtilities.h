@@ -1,6 +1,7 @@
 #pragma once
 // A scene with a volume and an icosphere made active in a logic, for the tests of the logic.
 
+#include "MeshSegIcosphere.h"
 #include "MeshSegSceneLoading.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"

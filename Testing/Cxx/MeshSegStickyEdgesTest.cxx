@@ -3,6 +3,7 @@
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegErrors.h"
+#include "MeshSegIcosphere.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegStickyEdges.h"
 #include "MeshSegTestUtilities.h"

@@ -2,7 +2,6 @@
 
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
-#include "MeshSegIcosphere.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegVolumeIO.h"
 #include "vtkMRMLMeshDisplayNode.h"
@@ -127,13 +126,6 @@ vtkMRMLMeshNode* AddMeshFromFile(vtkMeshSegScene* scene, const std::string& path
   RequireScene(scene);
   SurfaceMesh mesh = ReadSurfaceMesh(path, report);
   return AddMesh(scene, std::move(mesh), DefaultName(path, name));
-}
-
-vtkMRMLMeshNode* AddIcosphere(vtkMeshSegScene* scene, const std::array<double, 3>& center, double radius,
-                              int subdivisions, const std::string& name)
-{
-  RequireScene(scene);
-  return AddMesh(scene, MakeIcosphere(center, radius, subdivisions), name);
 }
 
 void AssignMeshToSequence(vtkMeshSegScene* scene, vtkMRMLVolumeSequenceNode* sequence, vtkMRMLMeshNode* mesh, int item)

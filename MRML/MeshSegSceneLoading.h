@@ -3,7 +3,7 @@
 // and adds nodes only when all succeeded, in one scene batch, so that a failure leaves the scene
 // as it was. Node names default to the file name without extension.
 
-#include "MeshSegLogicExport.h"
+#include "MeshSegMRMLExport.h"
 #include "MeshSegMeshBuilder.h"
 #include "MeshSegSurfaceMesh.h"
 
@@ -19,36 +19,32 @@ class vtkMRMLVolumeSequenceNode;
 namespace meshseg {
 
 /// A 3D volume file or a DICOM series folder.
-MESHSEGLOGIC_EXPORT vtkMRMLVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path,
+MESHSEGMRML_EXPORT vtkMRMLVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path,
                                                          const std::string& name = "");
 
 /// A 4D data set from 3D files in the given order (sec. 5.4.1: the selection order is the
 /// order of the volumes). \p kind: "time" or "modality". The volumes must share one grid.
-MESHSEGLOGIC_EXPORT vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFiles(vtkMeshSegScene* scene,
+MESHSEGMRML_EXPORT vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFiles(vtkMeshSegScene* scene,
                                                                           const std::vector<std::string>& paths,
                                                                           const std::string& kind,
                                                                           const std::string& name = "");
 
 /// A 4D data set from one 4D NRRD/NIfTI/MetaImage file.
-MESHSEGLOGIC_EXPORT vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFile(vtkMeshSegScene* scene,
+MESHSEGMRML_EXPORT vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFile(vtkMeshSegScene* scene,
                                                                          const std::string& path,
                                                                          const std::string& kind,
                                                                          const std::string& name = "");
 
 /// A mesh node with its display node. The report receives the mesh check's warnings.
-MESHSEGLOGIC_EXPORT vtkMRMLMeshNode* AddMeshFromFile(vtkMeshSegScene* scene, const std::string& path,
+MESHSEGMRML_EXPORT vtkMRMLMeshNode* AddMeshFromFile(vtkMeshSegScene* scene, const std::string& path,
                                                      MeshCheckReport* report = nullptr, const std::string& name = "");
 
 /// Add an already built mesh with a display node.
-MESHSEGLOGIC_EXPORT vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, SurfaceMesh mesh, const std::string& name);
-
-/// An icosphere start mesh (MeshSegIcosphere.h).
-MESHSEGLOGIC_EXPORT vtkMRMLMeshNode* AddIcosphere(vtkMeshSegScene* scene, const std::array<double, 3>& center,
-                                                  double radius, int subdivisions, const std::string& name = "Sphere");
+MESHSEGMRML_EXPORT vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, SurfaceMesh mesh, const std::string& name);
 
 /// Sec. 4.15.1: a single mesh loaded for a 4D data set goes into every volume. The mesh becomes
 /// item \p item's mesh; every item without a mesh gets a copy (a new mesh node).
-MESHSEGLOGIC_EXPORT void AssignMeshToSequence(vtkMeshSegScene* scene, vtkMRMLVolumeSequenceNode* sequence,
+MESHSEGMRML_EXPORT void AssignMeshToSequence(vtkMeshSegScene* scene, vtkMRMLVolumeSequenceNode* sequence,
                                               vtkMRMLMeshNode* mesh, int item);
 
 } // namespace meshseg

@@ -1,0 +1,903 @@
+#include "qMeshStudioMainWindow.h"
+
+#include "MeshSegErrors.h"
+#include "MeshSegMeshIO.h"
+#include "MeshSegSceneLoading.h"
+#include "MeshSegVolumeIO.h"
+#include "qMeshStudioModuleInterface.h"
+#include "qMeshStudioPluginManager.h"
+#include "qMeshStudioSliceViewWidget.h"
+#include "qMeshStudioThreeDViewWidget.h"
+#include "qMeshStudioVolumeDisplay.h"
+#include "vtkMRMLMeshDisplayNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QFutureWatcher>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPointer>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QShortcut>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QThread>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <itkImage.h>
+#include <vtkCallbackCommand.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <set>
+
+namespace {
+
+const char* const MeshFilter = "Meshes (*.obj *.stl *.ply *.off *.vtk *.vtp)";
+const char* const VolumeFilter = "Volumes (*.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd)";
+const char* const SceneFilter = "MeshSegmentation scenes (*.mseg)";
+constexpr int MaxRecentFiles = 10;
+
+bool HasExtension(const QString& file, std::initializer_list<const char*> extensions)
+{
+  const QString lower = file.toLower();
+  for (const char* e : extensions)
+    if (lower.endsWith(e))
+      return true;
+  return false;
+}
+
+bool IsMeshFile(const QString& file) { return HasExtension(file, { ".obj", ".stl", ".ply", ".off", ".vtk", ".vtp" }); }
+bool IsSceneFile(const QString& file) { return HasExtension(file, { ".mseg" }); }
+
+} // namespace
+
+/// The host as its modules see it.
+class qMeshStudioApplicationImpl : public qMeshStudioApplication
+{
+public:
+  explicit qMeshStudioApplicationImpl(qMeshStudioMainWindow* window)
+    : Window(window)
+  {
+  }
+  vtkMeshSegScene* scene() const override { return this->Window->scene(); }
+  vtkMRMLVolumeNode* displayedVolume() const override { return this->Window->displayedVolume(); }
+  vtkMRMLVolumeSequenceNode* displayedSequence() const override { return this->Window->displayedSequence(); }
+  int sliceViewCount() const override { return 3; }
+  qMeshStudioSliceView* sliceView(int view) const override { return this->Window->SliceViews.at(view); }
+  qMeshStudioView* threeDView() const override { return this->Window->ThreeDView; }
+  void scheduleRenderAll() override { this->Window->scheduleRenderAll(); }
+  bool runTask(const QString& title, TaskWork work, std::function<void(const QString&)> finished) override
+  {
+    return this->Window->runTask(title, std::move(work), std::move(finished));
+  }
+  bool isTaskRunning() const override { return this->Window->isTaskRunning(); }
+  void cancelTask() override { this->Window->cancelTask(); }
+  void showMessage(const QString& message, bool error) override { this->Window->showMessage(message, error); }
+
+private:
+  qMeshStudioMainWindow* Window;
+};
+
+qMeshStudioMainWindow::qMeshStudioMainWindow(QWidget* parent)
+  : QMainWindow(parent)
+{
+  this->setWindowTitle("MeshStudio");
+  this->Scene = vtkSmartPointer<vtkMeshSegScene>::New();
+  this->App = std::make_unique<qMeshStudioApplicationImpl>(this);
+  this->Plugins = new qMeshStudioPluginManager(this);
+
+  // Four-up layout, as 3D Slicer and ITK-SNAP users know it: axial | 3D over sagittal | coronal.
+  auto* central = new QWidget(this);
+  auto* grid = new QGridLayout(central);
+  grid->setContentsMargins(2, 2, 2, 2);
+  grid->setSpacing(4);
+  const int axisOfView[3] = { 2, 0, 1 };
+  for (int v = 0; v < 3; ++v)
+    this->SliceViews[v] = new qMeshStudioSliceViewWidget(axisOfView[v], central);
+  this->ThreeDView = new qMeshStudioThreeDViewWidget(central);
+  grid->addWidget(this->SliceViews[0]->widget(), 0, 0);
+  grid->addWidget(this->ThreeDView->widget(), 0, 1);
+  grid->addWidget(this->SliceViews[1]->widget(), 1, 0);
+  grid->addWidget(this->SliceViews[2]->widget(), 1, 1);
+  this->setCentralWidget(central);
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+  {
+    connect(view, &qMeshStudioSliceView::sliceIndexChanged, this,
+            [this, view](int index) { this->ThreeDView->setSlice(view->axis(), index); });
+    connect(view, &qMeshStudioSliceViewWidget::windowLevelChanged, this, [this, view] {
+      for (qMeshStudioSliceViewWidget* other : this->SliceViews)
+        if (other != view)
+          other->scheduleRender();
+      this->ThreeDView->scheduleRender();
+    });
+  }
+
+  this->buildMenus();
+  this->buildNavigation();
+
+  this->MessageLabel = new QLabel(this);
+  this->Progress = new QProgressBar(this);
+  this->Progress->setRange(0, 1000);
+  this->Progress->setMaximumWidth(220);
+  this->Progress->hide();
+  this->CancelButton = new QPushButton("Cancel", this);
+  this->CancelButton->setToolTip("Stop the running task; the scene stays as it was");
+  this->CancelButton->hide();
+  connect(this->CancelButton, &QPushButton::clicked, this, &qMeshStudioMainWindow::cancelTask);
+  this->statusBar()->addWidget(this->MessageLabel, 1);
+  this->statusBar()->addPermanentWidget(this->Progress);
+  this->statusBar()->addPermanentWidget(this->CancelButton);
+
+  this->SceneObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->SceneObserver->SetClientData(this);
+  this->SceneObserver->SetCallback(&qMeshStudioMainWindow::SceneCallback);
+  for (unsigned long event : { vtkMeshSegScene::NodeAddedEvent, vtkMeshSegScene::NodeRemovedEvent,
+                               vtkMeshSegScene::NodeModifiedEvent, vtkMeshSegScene::EndBatchProcessEvent })
+    this->Scene->AddObserver(event, this->SceneObserver);
+
+  // Left and right arrows switch the volumes of a 4D data set (sec. 5.2, area 5).
+  auto* previous = new QShortcut(QKeySequence(Qt::Key_Left), this);
+  connect(previous, &QShortcut::activated, this, [this] {
+    if (auto* sequence = this->displayedSequence())
+      this->setCurrentItem(sequence->GetCurrentItem() - 1);
+  });
+  auto* next = new QShortcut(QKeySequence(Qt::Key_Right), this);
+  connect(next, &QShortcut::activated, this, [this] {
+    if (auto* sequence = this->displayedSequence())
+      this->setCurrentItem(sequence->GetCurrentItem() + 1);
+  });
+  this->resize(1280, 900);
+  this->showMessage("Open a volume (File > Open Volume) and a module (Plugins)", false);
+}
+
+qMeshStudioMainWindow::~qMeshStudioMainWindow()
+{
+  this->Scene->RemoveObserver(this->SceneObserver);
+  // Panels (and the modules' observers) go before the scene and the views they use.
+  delete this->ModuleTabs;
+  this->ModuleTabs = nullptr;
+  this->Panels.clear();
+}
+
+vtkMeshSegScene* qMeshStudioMainWindow::scene() const
+{
+  return this->Scene;
+}
+
+qMeshStudioApplication* qMeshStudioMainWindow::application() const
+{
+  return this->App.get();
+}
+
+void qMeshStudioMainWindow::buildMenus()
+{
+  QMenu* file = this->menuBar()->addMenu("&File");
+  file->addAction("Open &Volume...", this, [this] {
+    const QStringList files = QFileDialog::getOpenFileNames(
+      this, "Open Volume (several files: a 4D data set, in the order selected)", QString(), VolumeFilter);
+    if (!files.isEmpty())
+      this->openVolumes(files);
+  }, QKeySequence::Open);
+  file->addAction("Open &DICOM...", this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(this, "Open DICOM series folder");
+    if (!folder.isEmpty())
+      this->openDicom(folder);
+  });
+  file->addAction("Open &Scene...", this, [this] {
+    const QString scene = QFileDialog::getOpenFileName(this, "Open Scene", QString(), SceneFilter);
+    if (!scene.isEmpty())
+      this->openScene(scene);
+  });
+  file->addAction("Open &Mesh...", this, [this] {
+    const QString mesh = QFileDialog::getOpenFileName(this, "Open Mesh", QString(), MeshFilter);
+    if (!mesh.isEmpty())
+      this->openMesh(mesh);
+  });
+  this->RecentMenu = file->addMenu("&Recent Files");
+  file->addSeparator();
+  file->addAction("Save S&cene...", this, [this] {
+    const QString scene = QFileDialog::getSaveFileName(this, "Save Scene", QString(), SceneFilter);
+    if (!scene.isEmpty())
+      this->saveScene(scene.endsWith(".mseg") ? scene : scene + ".mseg");
+  }, QKeySequence::Save);
+  file->addAction("Save M&esh...", this, [this] {
+    const QString mesh = QFileDialog::getSaveFileName(this, "Save Mesh", QString(), MeshFilter);
+    if (!mesh.isEmpty())
+      this->saveMesh(mesh);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+  this->updateRecentMenu();
+
+  // Figure 5.5: the Plugins menu lists the loaded modules; choosing one opens its panel.
+  this->PluginsMenu = this->menuBar()->addMenu("&Plugins");
+  this->PluginsSeparator = this->PluginsMenu->addSeparator();
+  this->PluginsMenu->addAction("&Load Plugin...", this, [this] {
+    const QString plugin = QFileDialog::getOpenFileName(this, "Load Plugin", QString(), "Plugins (*.so *.dylib *.dll)");
+    if (plugin.isEmpty())
+      return;
+    const size_t before = this->Plugins->modules().size();
+    if (this->Plugins->loadFile(plugin) && this->Plugins->modules().size() > before)
+    {
+      const auto& loaded = this->Plugins->modules().back();
+      QAction* action = new QAction(loaded->name, this->PluginsMenu);
+      connect(action, &QAction::triggered, this, [this, name = loaded->name] { this->activateModule(name); });
+      this->PluginsMenu->insertAction(this->PluginsSeparator, action);
+    }
+  });
+  connect(this->Plugins, &qMeshStudioPluginManager::refused, this,
+          [this](const QString& message) { this->showMessage("Plugin refused: " + message, true); });
+}
+
+void qMeshStudioMainWindow::buildNavigation()
+{
+  // Figure 5.1, the navigation tab: volume, 4D volume slider, intensity window, planes, clipping.
+  auto* dock = new QDockWidget("Navigation", this);
+  dock->setObjectName("NavigationDock");
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  auto* panel = new QWidget(dock);
+  auto* layout = new QVBoxLayout(panel);
+
+  auto* volumeBox = new QGroupBox("Volume", panel);
+  auto* volumeForm = new QFormLayout(volumeBox);
+  this->VolumeSelector = new QComboBox(volumeBox);
+  this->VolumeSelector->setToolTip("The volume or 4D data set on display");
+  volumeForm->addRow("Show", this->VolumeSelector);
+  connect(this->VolumeSelector, QOverload<int>::of(&QComboBox::activated), this, [this](int index) {
+    const std::string id = this->VolumeSelector->itemData(index).toString().toStdString();
+    this->setDisplayedVolume(this->Scene->GetNodeByID(id));
+  });
+  this->ItemSlider = new QSlider(Qt::Horizontal, volumeBox);
+  this->ItemSlider->setToolTip("The volume of the 4D data set on display (also the left and right arrow keys)");
+  this->ItemSlider->setEnabled(false);
+  this->ItemLabel = new QLabel("-", volumeBox);
+  auto* itemRow = new QHBoxLayout;
+  itemRow->addWidget(this->ItemSlider, 1);
+  itemRow->addWidget(this->ItemLabel);
+  volumeForm->addRow("4D volume", itemRow);
+  connect(this->ItemSlider, &QSlider::valueChanged, this, &qMeshStudioMainWindow::setCurrentItem);
+  this->WindowPresets = new QComboBox(volumeBox);
+  this->WindowPresets->setToolTip("Intensity window presets; drag with the middle button in a slice view to adjust "
+                                  "(right: wider window, down: higher level). Each volume keeps its own window.");
+  volumeForm->addRow("Window", this->WindowPresets);
+  connect(this->WindowPresets, QOverload<int>::of(&QComboBox::activated), this, [this](int index) {
+    if (auto* volume = this->displayedVolume())
+    {
+      qMeshStudioVolumeDisplay* display = this->displayFor(volume);
+      display->applyPreset(display->presets().at(static_cast<size_t>(index)));
+      this->scheduleRenderAll();
+    }
+  });
+  layout->addWidget(volumeBox);
+
+  auto* planeBox = new QGroupBox("Planes in the 3D view", panel);
+  auto* planeLayout = new QVBoxLayout(planeBox);
+  const char* planeNames[3] = { "Sagittal (I)", "Coronal (J)", "Axial (K)" };
+  for (int a = 0; a < 3; ++a)
+  {
+    this->PlaneCheckBoxes[a] = new QCheckBox(planeNames[a], planeBox);
+    this->PlaneCheckBoxes[a]->setChecked(true);
+    this->PlaneCheckBoxes[a]->setToolTip("Show or hide this slice plane in the 3D view");
+    connect(this->PlaneCheckBoxes[a], &QCheckBox::toggled, this, [this, a](bool on) { this->ThreeDView->setPlaneVisible(a, on); });
+    planeLayout->addWidget(this->PlaneCheckBoxes[a]);
+  }
+  auto* clipRow = new QHBoxLayout;
+  this->ClipSide = new QComboBox(planeBox);
+  this->ClipSide->addItems({ "No clipping", "Cut off above", "Cut off below" });
+  this->ClipSide->setToolTip("Cut the mesh off on one side of a plane in the 3D view (figure 5.2)");
+  this->ClipAxis = new QComboBox(planeBox);
+  this->ClipAxis->addItems({ "I plane", "J plane", "K plane" });
+  this->ClipAxis->setCurrentIndex(2);
+  clipRow->addWidget(this->ClipSide);
+  clipRow->addWidget(this->ClipAxis);
+  planeLayout->addLayout(clipRow);
+  auto applyClipping = [this] {
+    const int side = this->ClipSide->currentIndex() == 0 ? 0 : (this->ClipSide->currentIndex() == 1 ? 1 : -1);
+    this->ThreeDView->setClipping(this->ClipAxis->currentIndex(), side);
+  };
+  connect(this->ClipSide, QOverload<int>::of(&QComboBox::currentIndexChanged), this, applyClipping);
+  connect(this->ClipAxis, QOverload<int>::of(&QComboBox::currentIndexChanged), this, applyClipping);
+  layout->addWidget(planeBox);
+  layout->addStretch();
+  dock->setWidget(panel);
+  this->addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  this->ModuleDock = new QDockWidget("Modules", this);
+  this->ModuleDock->setObjectName("ModuleDock");
+  this->ModuleDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  this->ModuleTabs = new QTabWidget(this->ModuleDock);
+  this->ModuleDock->setWidget(this->ModuleTabs);
+  this->addDockWidget(Qt::RightDockWidgetArea, this->ModuleDock);
+  this->ModuleDock->hide();
+}
+
+int qMeshStudioMainWindow::loadPlugins(const QString& folder)
+{
+  const size_t before = this->Plugins->modules().size();
+  const int loaded = this->Plugins->loadFolder(folder);
+  for (size_t m = before; m < this->Plugins->modules().size(); ++m)
+  {
+    const auto& module = this->Plugins->modules()[m];
+    QAction* action = new QAction(module->module->icon(), module->name, this->PluginsMenu);
+    action->setToolTip(module->module->description());
+    connect(action, &QAction::triggered, this, [this, name = module->name] { this->activateModule(name); });
+    this->PluginsMenu->insertAction(this->PluginsSeparator, action);
+  }
+  return loaded;
+}
+
+bool qMeshStudioMainWindow::activateModule(const QString& name)
+{
+  for (const auto& loaded : this->Plugins->modules())
+    if (loaded->name == name)
+    {
+      QWidget*& panel = this->Panels[name];
+      if (!panel)
+      {
+        panel = loaded->module->createPanel(this->App.get(), this->ModuleTabs);
+        panel->setObjectName(name + "Panel");
+        this->ModuleTabs->addTab(panel, loaded->module->icon(), loaded->module->title());
+      }
+      this->ModuleTabs->setCurrentWidget(panel);
+      this->ModuleDock->show();
+      return true;
+    }
+  return false;
+}
+
+QWidget* qMeshStudioMainWindow::modulePanel(const QString& name) const
+{
+  const auto it = this->Panels.find(name);
+  return it == this->Panels.end() ? nullptr : it->second;
+}
+
+void qMeshStudioMainWindow::showMessage(const QString& message, bool error)
+{
+  this->MessageLabel->setText(message);
+  this->MessageLabel->setStyleSheet(error ? "color: #c0392b" : "");
+  if (error && !this->Headless && this->isVisible())
+    QMessageBox::warning(this, "MeshStudio", message);
+}
+
+bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
+{
+  if (files.isEmpty())
+    return false;
+  if (files.size() == 1 && IsSceneFile(files[0]))
+    return this->openScene(files[0]);
+  if (files.size() == 1 && IsMeshFile(files[0]))
+    return this->openMesh(files[0]);
+  try
+  {
+    vtkMRMLNode* added = nullptr;
+    if (files.size() == 1)
+    {
+      const std::string path = files[0].toStdString();
+      // A 4D file becomes a sequence of its volumes, a 3D file a volume.
+      const bool series = QFileInfo(files[0]).isFile() && meshseg::ReadVolumeSeries(path).size() > 1;
+      added = series ? static_cast<vtkMRMLNode*>(meshseg::AddVolumeSequenceFromFile(this->Scene, path, "time"))
+                     : static_cast<vtkMRMLNode*>(meshseg::AddVolumeFromFile(this->Scene, path));
+    }
+    else
+    {
+      QString kind = "time";
+      if (!this->Headless)
+      {
+        bool ok = false;
+        kind = QInputDialog::getItem(this, "Open Volume", QString("The %1 volumes are a 4D data set of").arg(files.size()),
+                                     { "time", "modality" }, 0, false, &ok);
+        if (!ok)
+          return false;
+      }
+      std::vector<std::string> paths;
+      for (const QString& f : files)
+        paths.push_back(f.toStdString());
+      added = meshseg::AddVolumeSequenceFromFiles(this->Scene, paths, kind.toStdString());
+    }
+    for (const QString& f : files)
+      this->addRecentFile(f);
+    this->setDisplayedVolume(added);
+    this->showMessage(QString("Opened %1").arg(QString::fromStdString(added->GetName())), false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showMessage(QString("Cannot open %1: %2").arg(files.join(", "), e.what()), true);
+    return false;
+  }
+}
+
+bool qMeshStudioMainWindow::openMesh(const QString& file)
+{
+  try
+  {
+    meshseg::MeshCheckReport report;
+    vtkMRMLMeshNode* mesh = meshseg::AddMeshFromFile(this->Scene, file.toStdString(), &report);
+    this->addRecentFile(file);
+    double bounds[6];
+    mesh->GetPolyData()->GetBounds(bounds);
+    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
+    this->centreSlicesOn(centre);
+    this->showMessage(QString("Opened mesh %1 (%2 triangles)").arg(QString::fromStdString(mesh->GetName())).arg(mesh->GetMesh().n_faces()),
+                      false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showMessage(QString("Cannot open %1: %2").arg(file, e.what()), true);
+    return false;
+  }
+}
+
+bool qMeshStudioMainWindow::openScene(const QString& file)
+{
+  try
+  {
+    // Read into a scratch scene first: an error leaves this scene as it was.
+    vtkNew<vtkMeshSegScene> check;
+    check->Import(file.toStdString());
+    this->Scene->Clear();
+    this->DisplayedID.clear();
+    this->Displays.clear();
+    this->Scene->Import(file.toStdString());
+    this->addRecentFile(file);
+    const auto sequences = this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode");
+    const auto volumes = this->Scene->GetNodesByClass("vtkMRMLVolumeNode");
+    this->setDisplayedVolume(!sequences.empty() ? sequences[0] : (!volumes.empty() ? volumes[0] : nullptr));
+    this->showMessage(QString("Opened scene %1 (%2 nodes)").arg(file).arg(this->Scene->GetNumberOfNodes()), false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showMessage(QString("Cannot open scene %1: %2").arg(file, e.what()), true);
+    return false;
+  }
+}
+
+bool qMeshStudioMainWindow::saveScene(const QString& file)
+{
+  try
+  {
+    this->Scene->Save(file.toStdString());
+    this->addRecentFile(file);
+    this->showMessage("Saved " + file, false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showMessage(QString("Cannot save %1: %2").arg(file, e.what()), true);
+    return false;
+  }
+}
+
+bool qMeshStudioMainWindow::saveMesh(const QString& file)
+{
+  const auto meshes = this->Scene->GetNodesByClass("vtkMRMLMeshNode");
+  if (meshes.empty())
+  {
+    this->showMessage("There is no mesh to save", true);
+    return false;
+  }
+  vtkMRMLNode* chosen = meshes.back();
+  if (meshes.size() > 1 && !this->Headless)
+  {
+    QStringList names;
+    for (vtkMRMLNode* node : meshes)
+      names << QString::fromStdString(node->GetName());
+    bool ok = false;
+    const QString name = QInputDialog::getItem(this, "Save Mesh", "Mesh", names, names.size() - 1, false, &ok);
+    if (!ok)
+      return false;
+    chosen = meshes[static_cast<size_t>(names.indexOf(name))];
+  }
+  try
+  {
+    meshseg::WriteSurfaceMesh(vtkMRMLMeshNode::SafeDownCast(chosen)->GetMesh(), file.toStdString());
+    this->showMessage("Saved " + file, false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showMessage(QString("Cannot save %1: %2").arg(file, e.what()), true);
+    return false;
+  }
+}
+
+void qMeshStudioMainWindow::openDicom(const QString& folder)
+{
+  auto loaded = std::make_shared<meshseg::LoadedVolume>();
+  const std::string path = folder.toStdString();
+  this->runTask(
+    "Reading DICOM " + folder,
+    [loaded, path](const std::atomic<bool>& cancelled, const std::function<void(double)>& progress) {
+      progress(0.1);
+      *loaded = meshseg::ReadVolume(path);
+      if (cancelled)
+        throw std::runtime_error("Cancelled");
+      progress(1.0);
+    },
+    [this, loaded, folder](const QString& error) {
+      if (!error.isEmpty())
+      {
+        this->showMessage(QString("Cannot open DICOM %1: %2").arg(folder, error), error != "Cancelled");
+        return;
+      }
+      try
+      {
+        auto node = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+        node->SetName(QDir(folder).dirName().toStdString());
+        node->SetImage(loaded->image);
+        node->SetOriginalComponentType(loaded->componentType);
+        this->Scene->AddNode(node);
+        this->addRecentFile(folder);
+        this->setDisplayedVolume(node);
+      }
+      catch (const std::exception& e)
+      {
+        this->showMessage(QString("Cannot open DICOM %1: %2").arg(folder, e.what()), true);
+      }
+    });
+}
+
+bool qMeshStudioMainWindow::openDemo(const QString& folder)
+{
+  QDir dir(folder);
+  if (!QFileInfo::exists(dir.filePath("MANIFEST.txt")))
+  {
+    const QString writer = QDir(QCoreApplication::applicationDirPath()).filePath("meshseg");
+    QProcess process;
+    process.start(writer, { "demo-data", folder });
+    if (!process.waitForFinished(120000) || process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0)
+    {
+      this->showMessage(QString("Cannot write the demo data with %1: %2").arg(writer, QString::fromLocal8Bit(process.readAllStandardError())),
+                        true);
+      return false;
+    }
+  }
+  return this->openVolumes({ dir.filePath("mr_brain.nrrd") }) && this->openMesh(dir.filePath("mr_brain_start_sphere.obj"));
+}
+
+void qMeshStudioMainWindow::addRecentFile(const QString& file)
+{
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  const QString absolute = QFileInfo(file).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > MaxRecentFiles)
+    recent.removeLast();
+  settings.setValue("recentFiles", recent);
+  this->updateRecentMenu();
+}
+
+void qMeshStudioMainWindow::updateRecentMenu()
+{
+  this->RecentMenu->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& file : recent)
+    this->RecentMenu->addAction(file, this, [this, file] {
+      if (QFileInfo(file).isDir())
+        this->openDicom(file);
+      else
+        this->openVolumes({ file });
+    });
+  this->RecentMenu->setEnabled(!recent.isEmpty());
+}
+
+qMeshStudioVolumeDisplay* qMeshStudioMainWindow::displayFor(vtkMRMLVolumeNode* volume)
+{
+  std::unique_ptr<qMeshStudioVolumeDisplay>& display = this->Displays[volume->GetID()];
+  if (!display)
+    display = std::make_unique<qMeshStudioVolumeDisplay>(volume);
+  return display.get();
+}
+
+vtkMRMLVolumeSequenceNode* qMeshStudioMainWindow::displayedSequence() const
+{
+  return vtkMRMLVolumeSequenceNode::SafeDownCast(this->Scene->GetNodeByID(this->DisplayedID));
+}
+
+vtkMRMLVolumeNode* qMeshStudioMainWindow::displayedVolume() const
+{
+  vtkMRMLNode* node = this->Scene->GetNodeByID(this->DisplayedID);
+  if (auto* sequence = vtkMRMLVolumeSequenceNode::SafeDownCast(node))
+    return sequence->GetNumberOfItems() > 0 ? sequence->GetVolume(sequence->GetCurrentItem()) : nullptr;
+  return vtkMRMLVolumeNode::SafeDownCast(node);
+}
+
+void qMeshStudioMainWindow::setDisplayedVolume(vtkMRMLNode* node)
+{
+  this->DisplayedID = node ? node->GetID() : std::string();
+  this->updateVolumeList();
+  this->updateItemSlider();
+  this->showVolume(this->displayedVolume());
+}
+
+void qMeshStudioMainWindow::showVolume(vtkMRMLVolumeNode* volume)
+{
+  qMeshStudioVolumeDisplay* display = volume ? this->displayFor(volume) : nullptr;
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    view->setVolume(display);
+  this->ThreeDView->setVolume(display);
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    this->ThreeDView->setSlice(view->axis(), view->sliceIndex());
+  this->WindowPresets->clear();
+  if (display)
+    for (const auto& preset : display->presets())
+      this->WindowPresets->addItem(preset.name);
+  emit this->displayedVolumeChanged();
+  emit this->App->displayedVolumeChanged();
+  this->scheduleRenderAll();
+}
+
+void qMeshStudioMainWindow::setCurrentItem(int item)
+{
+  vtkMRMLVolumeSequenceNode* sequence = this->displayedSequence();
+  if (!sequence || sequence->GetNumberOfItems() == 0)
+    return;
+  item = std::clamp(item, 0, sequence->GetNumberOfItems() - 1);
+  if (item != sequence->GetCurrentItem())
+    sequence->SetCurrentItem(item); // the scene event brings the views along
+}
+
+void qMeshStudioMainWindow::updateVolumeList()
+{
+  const QSignalBlocker blocker(this->VolumeSelector);
+  this->VolumeSelector->clear();
+  std::set<std::string> inSequences;
+  for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode"))
+  {
+    auto* sequence = vtkMRMLVolumeSequenceNode::SafeDownCast(node);
+    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+      inSequences.insert(sequence->GetVolume(i)->GetID());
+    this->VolumeSelector->addItem(QString("%1 (4D, %2 %3)")
+                                    .arg(QString::fromStdString(sequence->GetName()))
+                                    .arg(sequence->GetNumberOfItems())
+                                    .arg(vtkMRMLVolumeSequenceNode::KindName(sequence->GetKind()) == std::string("time")
+                                           ? "time points" : "modalities"),
+                                  QString::fromStdString(sequence->GetID()));
+  }
+  for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLVolumeNode"))
+    if (!inSequences.count(node->GetID()))
+      this->VolumeSelector->addItem(QString::fromStdString(node->GetName()), QString::fromStdString(node->GetID()));
+  this->VolumeSelector->setCurrentIndex(this->VolumeSelector->findData(QString::fromStdString(this->DisplayedID)));
+}
+
+void qMeshStudioMainWindow::updateItemSlider()
+{
+  vtkMRMLVolumeSequenceNode* sequence = this->displayedSequence();
+  const QSignalBlocker blocker(this->ItemSlider);
+  if (!sequence || sequence->GetNumberOfItems() == 0)
+  {
+    this->ItemSlider->setEnabled(false);
+    this->ItemLabel->setText("-");
+    return;
+  }
+  this->ItemSlider->setEnabled(true);
+  this->ItemSlider->setRange(0, sequence->GetNumberOfItems() - 1);
+  this->ItemSlider->setValue(sequence->GetCurrentItem());
+  this->ItemLabel->setText(QString("%1 / %2 (%3)")
+                             .arg(sequence->GetCurrentItem())
+                             .arg(sequence->GetNumberOfItems() - 1)
+                             .arg(QString::fromStdString(sequence->GetIndexValue(sequence->GetCurrentItem()))));
+}
+
+void qMeshStudioMainWindow::centreSlicesOn(const double world[3])
+{
+  vtkMRMLVolumeNode* volume = this->displayedVolume();
+  if (!volume)
+    return;
+  const auto index = volume->PhysicalToIndex({ world[0], world[1], world[2] });
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    view->setSliceIndex(static_cast<int>(std::lround(index[view->axis()])));
+}
+
+void qMeshStudioMainWindow::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  auto* self = static_cast<qMeshStudioMainWindow*>(clientData);
+  if (QThread::currentThread() != self->thread())
+  {
+    // An event from a task's thread: the views follow on the GUI thread once the task is done.
+    self->SceneDirtyDuringTask = true;
+    return;
+  }
+  self->onSceneEvent(event, static_cast<vtkMRMLNode*>(callData));
+}
+
+void qMeshStudioMainWindow::onSceneEvent(unsigned long event, vtkMRMLNode* node)
+{
+  if (this->TaskRunning)
+  {
+    this->SceneDirtyDuringTask = true;
+    return;
+  }
+  if (this->Scene->IsBatchProcessing() && event != vtkMeshSegScene::EndBatchProcessEvent)
+  {
+    this->SceneDirtyDuringTask = true; // refreshed once at the end of the batch
+    return;
+  }
+  if (event == vtkMeshSegScene::EndBatchProcessEvent)
+  {
+    if (this->SceneDirtyDuringTask)
+      this->refreshFromScene();
+    return;
+  }
+  if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLMeshNode::SafeDownCast(node))
+  {
+    this->ThreeDView->meshesModified();
+    return;
+  }
+  if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLVolumeSequenceNode::SafeDownCast(node))
+  {
+    if (node->GetID() == this->DisplayedID)
+    {
+      this->updateItemSlider();
+      this->showVolume(this->displayedVolume());
+    }
+    else
+      this->updateVolumeList();
+    return;
+  }
+  if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLVolumeNode::SafeDownCast(node))
+  {
+    // A volume's image may have been replaced: its display is rebuilt.
+    this->Displays.erase(node->GetID());
+    if (node == this->displayedVolume())
+      this->showVolume(this->displayedVolume());
+    this->updateVolumeList();
+    return;
+  }
+  this->refreshFromScene();
+}
+
+void qMeshStudioMainWindow::refreshFromScene()
+{
+  this->SceneDirtyDuringTask = false;
+  if (!this->DisplayedID.empty() && !this->Scene->GetNodeByID(this->DisplayedID))
+    this->DisplayedID.clear();
+  for (auto it = this->Displays.begin(); it != this->Displays.end();)
+    if (!this->Scene->GetNodeByID(it->first) || this->Scene->GetNodeByID(it->first) != it->second->volume())
+      it = this->Displays.erase(it);
+    else
+      ++it;
+  if (this->DisplayedID.empty())
+  {
+    const auto sequences = this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode");
+    const auto volumes = this->Scene->GetNodesByClass("vtkMRMLVolumeNode");
+    if (!sequences.empty())
+      this->DisplayedID = sequences[0]->GetID();
+    else if (!volumes.empty())
+      this->DisplayedID = volumes[0]->GetID();
+  }
+  this->updateVolumeList();
+  this->updateItemSlider();
+  this->showVolume(this->displayedVolume());
+  this->ThreeDView->updateMeshes(this->Scene);
+}
+
+void qMeshStudioMainWindow::scheduleRenderAll()
+{
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    view->scheduleRender();
+  this->ThreeDView->scheduleRender();
+}
+
+void qMeshStudioMainWindow::renderAllNow()
+{
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    view->renderNow();
+  this->ThreeDView->renderNow();
+}
+
+bool qMeshStudioMainWindow::saveScreenshot(const QString& file)
+{
+  QApplication::processEvents();
+  this->renderAllNow();
+  QApplication::processEvents();
+  const QPixmap pixmap = this->grab();
+  if (pixmap.isNull() || !pixmap.save(file, "PNG"))
+  {
+    this->showMessage("Cannot write the screenshot " + file, true);
+    return false;
+  }
+  return true;
+}
+
+bool qMeshStudioMainWindow::runTask(const QString& title,
+                                    std::function<void(const std::atomic<bool>&, const std::function<void(double)>&)> work,
+                                    std::function<void(const QString&)> finished)
+{
+  if (this->TaskRunning)
+    return false;
+  this->TaskRunning = true;
+  this->TaskCancelled = std::make_shared<std::atomic<bool>>(false);
+  this->Progress->setValue(0);
+  this->Progress->show();
+  this->CancelButton->show();
+  this->CancelButton->setEnabled(true);
+  this->showMessage(title + "...", false);
+  emit this->App->taskRunningChanged(true);
+
+  auto* watcher = new QFutureWatcher<QString>(this);
+  std::shared_ptr<std::atomic<bool>> cancelled = this->TaskCancelled;
+  QPointer<QProgressBar> bar = this->Progress;
+  auto progress = [bar](double fraction) {
+    QMetaObject::invokeMethod(bar, [bar, fraction] {
+      if (bar)
+        bar->setValue(static_cast<int>(1000 * std::clamp(fraction, 0.0, 1.0)));
+    }, Qt::QueuedConnection);
+  };
+  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, title, finished] {
+    const QString error = watcher->result();
+    watcher->deleteLater();
+    this->TaskRunning = false;
+    this->Progress->hide();
+    this->CancelButton->hide();
+    this->showMessage(error.isEmpty() ? title + ": done" : title + ": " + error, false);
+    if (finished)
+      finished(error);
+    emit this->App->taskRunningChanged(false);
+    if (this->SceneDirtyDuringTask)
+      this->refreshFromScene();
+  });
+  watcher->setFuture(QtConcurrent::run([work = std::move(work), cancelled, progress]() -> QString {
+    try
+    {
+      work(*cancelled, progress);
+      return QString(); // finished: a Cancel that came too late changes nothing
+    }
+    catch (const std::exception& e)
+    {
+      return *cancelled ? QString("Cancelled") : QString::fromUtf8(e.what());
+    }
+  }));
+  return true;
+}
+
+void qMeshStudioMainWindow::cancelTask()
+{
+  if (this->TaskRunning && this->TaskCancelled)
+  {
+    *this->TaskCancelled = true;
+    this->CancelButton->setEnabled(false);
+    this->showMessage("Cancelling...", false);
+  }
+}
+
+void qMeshStudioMainWindow::closeEvent(QCloseEvent* event)
+{
+  if (this->TaskRunning)
+  {
+    // The task's thread uses the scene: stop it before the window goes.
+    this->cancelTask();
+    while (this->TaskRunning)
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+  }
+  event->accept();
+}

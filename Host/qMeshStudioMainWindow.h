@@ -1,0 +1,152 @@
+#pragma once
+// MeshStudio's main window (thesis sec. 5.2, figures 5.1 to 5.5): File and Plugins menus, three
+// orthogonal slice views and a 3D view, the navigation panel (displayed volume, 4D volume slider
+// and arrow keys, window/level presets, plane visibility, clipping of the mesh at a plane), the
+// loaded modules' panels, and a status bar with the progress and Cancel of long tasks.
+
+#include "vtkMeshSegScene.h"
+
+#include <vtkSmartPointer.h>
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include <array>
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QTabWidget;
+class qMeshStudioApplication;
+class qMeshStudioPluginManager;
+class qMeshStudioSliceViewWidget;
+class qMeshStudioThreeDViewWidget;
+class qMeshStudioVolumeDisplay;
+class vtkCallbackCommand;
+class vtkObject;
+
+class vtkMRMLNode;
+class vtkMRMLVolumeNode;
+class vtkMRMLVolumeSequenceNode;
+
+class qMeshStudioMainWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  explicit qMeshStudioMainWindow(QWidget* parent = nullptr);
+  ~qMeshStudioMainWindow() override;
+
+  vtkMeshSegScene* scene() const;
+  qMeshStudioApplication* application() const;
+  qMeshStudioPluginManager* pluginManager() const { return this->Plugins; }
+  qMeshStudioSliceViewWidget* sliceViewWidget(int view) const { return this->SliceViews[view]; }
+  qMeshStudioThreeDViewWidget* threeDViewWidget() const { return this->ThreeDView; }
+
+  /// Load the modules of a folder; refusals are reported in the status bar and the Plugins menu.
+  int loadPlugins(const QString& folder);
+  /// Show a loaded module's panel (the Plugins menu does this); false when there is none of that name.
+  bool activateModule(const QString& name);
+  /// The panel of an activated module, or nullptr.
+  QWidget* modulePanel(const QString& name) const;
+
+  /// Open files as the File menu does: volumes (several: a 4D data set in that order), meshes,
+  /// or a scene. Throws nothing: errors go to the status bar (and a dialog unless headless);
+  /// returns false on an error, leaving the scene as it was.
+  bool openVolumes(const QStringList& files);
+  bool openMesh(const QString& file);
+  bool openScene(const QString& file);
+  bool saveScene(const QString& file);
+  /// Save the first selected mesh (or the only one).
+  bool saveMesh(const QString& file);
+  /// Read a DICOM series folder off the GUI thread (progress, Cancel), then add it.
+  void openDicom(const QString& folder);
+  /// The demo data of `meshseg demo-data` in \p folder (written first by the meshseg command next
+  /// to this program when the folder has none): the brain MR and its start sphere.
+  bool openDemo(const QString& folder);
+
+  /// Show a volume node or the current item of a sequence.
+  void setDisplayedVolume(vtkMRMLNode* volumeOrSequence);
+  vtkMRMLVolumeNode* displayedVolume() const;
+  vtkMRMLVolumeSequenceNode* displayedSequence() const;
+  /// For a 4D data set: show item \p item (also the volume slider and the left/right arrows).
+  void setCurrentItem(int item);
+  /// Centre the slices on a world point (mm).
+  void centreSlicesOn(const double world[3]);
+
+  /// Headless: errors are not shown in dialogs (tests, --screenshot).
+  void setHeadless(bool headless) { this->Headless = headless; }
+  bool isHeadless() const { return this->Headless; }
+  /// Render every view and save the window as a PNG; false when it cannot be written.
+  bool saveScreenshot(const QString& file);
+  void renderAllNow();
+  void scheduleRenderAll();
+
+  bool isTaskRunning() const { return this->TaskRunning; }
+  QPushButton* cancelButton() const { return this->CancelButton; }
+  void showMessage(const QString& message, bool error);
+
+signals:
+  void displayedVolumeChanged();
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+
+private:
+  friend class qMeshStudioApplicationImpl;
+  void buildMenus();
+  void buildNavigation();
+  void addRecentFile(const QString& file);
+  void updateRecentMenu();
+  void updateVolumeList();
+  void updateItemSlider();
+  void onSceneEvent(unsigned long event, vtkMRMLNode* node);
+  void refreshFromScene();
+  qMeshStudioVolumeDisplay* displayFor(vtkMRMLVolumeNode* volume);
+  void showVolume(vtkMRMLVolumeNode* volume);
+  bool runTask(const QString& title,
+               std::function<void(const std::atomic<bool>&, const std::function<void(double)>&)> work,
+               std::function<void(const QString&)> finished);
+  void cancelTask();
+  static void SceneCallback(vtkObject* caller, unsigned long event, void* clientData, void* callData);
+
+  vtkSmartPointer<vtkMeshSegScene> Scene;
+  vtkSmartPointer<vtkCallbackCommand> SceneObserver;
+  std::unique_ptr<qMeshStudioApplication> App;
+  qMeshStudioPluginManager* Plugins;
+  std::array<qMeshStudioSliceViewWidget*, 3> SliceViews{};
+  qMeshStudioThreeDViewWidget* ThreeDView = nullptr;
+  std::map<std::string, std::unique_ptr<qMeshStudioVolumeDisplay>> Displays; // by volume node ID
+  std::string DisplayedID; // a volume's or a sequence's ID
+  std::map<QString, QWidget*> Panels;
+
+  QMenu* RecentMenu = nullptr;
+  QMenu* PluginsMenu = nullptr;
+  QAction* PluginsSeparator = nullptr;
+  QComboBox* VolumeSelector = nullptr;
+  QSlider* ItemSlider = nullptr;
+  QLabel* ItemLabel = nullptr;
+  QComboBox* WindowPresets = nullptr;
+  std::array<QCheckBox*, 3> PlaneCheckBoxes{};
+  QComboBox* ClipAxis = nullptr;
+  QComboBox* ClipSide = nullptr;
+  QDockWidget* ModuleDock = nullptr;
+  QTabWidget* ModuleTabs = nullptr;
+  QLabel* MessageLabel = nullptr;
+  QProgressBar* Progress = nullptr;
+  QPushButton* CancelButton = nullptr;
+  bool Headless = false;
+  bool TaskRunning = false;
+  bool SceneDirtyDuringTask = false;
+  std::shared_ptr<std::atomic<bool>> TaskCancelled;
+};

@@ -1,0 +1,386 @@
+#include "qMeshStudioSliceViewWidget.h"
+
+#include "qMeshStudioVolumeDisplay.h"
+#include "vtkMRMLVolumeNode.h"
+
+#include <QLabel>
+#include <QMouseEvent>
+#include <QSlider>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QHBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QWheelEvent>
+
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkImageProperty.h>
+#include <vtkImageSlice.h>
+#include <vtkImageSliceMapper.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using Vector3 = vtkMRMLVolumeNode::Vector3;
+
+Vector3 Column(const vtkMRMLVolumeNode::Matrix3& m, int c) { return { m[0][c], m[1][c], m[2][c] }; }
+double Dot(const Vector3& a, const Vector3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+int Dominant(const Vector3& v)
+{
+  int best = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(v[i]) > std::abs(v[best]))
+      best = i;
+  return best;
+}
+
+} // namespace
+
+qMeshStudioSliceViewWidget::qMeshStudioSliceViewWidget(int axis, QWidget* parent)
+  : qMeshStudioSliceView(parent)
+  , Axis(axis)
+{
+  this->Container = new QWidget(parent);
+  auto* layout = new QVBoxLayout(this->Container);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  auto* header = new QHBoxLayout;
+  this->TitleLabel = new QLabel(this->Container);
+  this->TitleLabel->setStyleSheet("font-weight: bold");
+  this->PositionLabel = new QLabel(this->Container);
+  this->PositionLabel->setToolTip("The slice: index / last index, and its position along the view's normal in mm");
+  header->addWidget(this->TitleLabel);
+  header->addStretch();
+  header->addWidget(this->PositionLabel);
+  layout->addLayout(header);
+
+  this->RenderWidget = new QVTKOpenGLNativeWidget(this->Container);
+  this->RenderWidget->setMinimumSize(160, 120);
+  this->RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  this->RenderWidget->setRenderWindow(this->RenderWindow);
+  this->Renderer = vtkSmartPointer<vtkRenderer>::New();
+  this->Renderer->SetBackground(0, 0, 0);
+  this->Renderer->GetActiveCamera()->ParallelProjectionOn();
+  this->RenderWindow->AddRenderer(this->Renderer);
+  // The view's interaction is ours (eventFilter) and the modules'; VTK's styles stay out of it.
+  this->RenderWindow->GetInteractor()->SetInteractorStyle(nullptr);
+  this->RenderWidget->installEventFilter(this);
+  this->RenderWidget->setFocusPolicy(Qt::StrongFocus);
+  layout->addWidget(this->RenderWidget, 1);
+
+  this->Slider = new QSlider(Qt::Horizontal, this->Container);
+  this->Slider->setToolTip("Slice (also ctrl + mouse wheel in the view)");
+  this->Slider->setEnabled(false);
+  layout->addWidget(this->Slider);
+  connect(this->Slider, &QSlider::valueChanged, this, &qMeshStudioSliceViewWidget::setSliceIndex);
+
+  this->Mapper = vtkSmartPointer<vtkImageSliceMapper>::New();
+  this->Mapper->SetOrientation(axis);
+  this->Slice = vtkSmartPointer<vtkImageSlice>::New();
+  this->Slice->SetMapper(this->Mapper);
+  this->Slice->VisibilityOff();
+  this->Renderer->AddViewProp(this->Slice);
+
+  this->RenderTimer = new QTimer(this);
+  this->RenderTimer->setSingleShot(true);
+  this->RenderTimer->setInterval(100); // coalesced renders: at most 10 per second, never a backlog
+  connect(this->RenderTimer, &QTimer::timeout, this, &qMeshStudioSliceViewWidget::renderNow);
+  this->TitleLabel->setText(this->title());
+}
+
+qMeshStudioSliceViewWidget::~qMeshStudioSliceViewWidget() = default;
+
+QString qMeshStudioSliceViewWidget::title() const
+{
+  static const char* names[3] = { "Sagittal", "Coronal", "Axial" };
+  int lps = this->Axis;
+  if (this->Display)
+    lps = Dominant(Column(this->Display->volume()->GetDirection(), this->Axis));
+  return QString("%1 (axis %2)").arg(names[lps]).arg(QChar("IJK"[this->Axis]));
+}
+
+void qMeshStudioSliceViewWidget::setVolume(qMeshStudioVolumeDisplay* display)
+{
+  const bool sameGrid = display && this->Display &&
+                        display->volume()->HasSameGeometry(this->Display->volume());
+  this->Display = display;
+  this->TitleLabel->setText(this->title());
+  if (!display)
+  {
+    this->Slice->VisibilityOff();
+    this->Slider->setEnabled(false);
+    this->updatePositionLabel();
+    this->scheduleRender();
+    return;
+  }
+  this->Mapper->SetInputData(display->image());
+  this->Slice->SetUserMatrix(display->imageToWorld());
+  this->Slice->SetProperty(display->property());
+  this->Slice->VisibilityOn();
+  const int last = static_cast<int>(display->volume()->GetDimensions()[this->Axis]) - 1;
+  {
+    const QSignalBlocker blocker(this->Slider);
+    this->Slider->setRange(0, last);
+    this->Slider->setEnabled(true);
+  }
+  if (!sameGrid)
+  {
+    this->Index = -1;
+    this->setSliceIndex(last / 2);
+    this->resetCamera();
+  }
+  else
+  {
+    const int index = std::clamp(this->Index, 0, last);
+    this->Index = -1;
+    this->setSliceIndex(index);
+  }
+}
+
+void qMeshStudioSliceViewWidget::setSliceIndex(int index)
+{
+  if (!this->Display)
+    return;
+  const int last = static_cast<int>(this->Display->volume()->GetDimensions()[this->Axis]) - 1;
+  index = std::clamp(index, 0, last);
+  if (index == this->Index)
+    return;
+  this->Index = index;
+  this->Mapper->SetSliceNumber(index);
+  {
+    const QSignalBlocker blocker(this->Slider);
+    this->Slider->setValue(index);
+  }
+  this->placeCamera(true);
+  this->updatePositionLabel();
+  emit this->sliceIndexChanged(index);
+  this->renderNow();
+}
+
+void qMeshStudioSliceViewWidget::updatePositionLabel()
+{
+  if (!this->Display)
+  {
+    this->PositionLabel->setText("no volume");
+    return;
+  }
+  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  Vector3 index{ 0, 0, 0 };
+  index[this->Axis] = this->Index;
+  const Vector3 p = volume->IndexToPhysical(index);
+  const Vector3 n = Column(volume->GetDirection(), this->Axis);
+  const int last = static_cast<int>(volume->GetDimensions()[this->Axis]) - 1;
+  this->PositionLabel->setText(QString("%1 = %2 / %3   %4 mm")
+                                 .arg(QChar("ijk"[this->Axis]))
+                                 .arg(this->Index)
+                                 .arg(last)
+                                 .arg(Dot(n, p), 0, 'f', 2));
+}
+
+void qMeshStudioSliceViewWidget::placeCamera(bool keepZoom)
+{
+  if (!this->Display)
+    return;
+  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const auto dims = volume->GetDimensions();
+  const auto spacing = volume->GetSpacing();
+  const auto direction = volume->GetDirection();
+  const Vector3 n = Column(direction, this->Axis);
+  // Radiological convention: axial seen from the feet, coronal from the front, sagittal from the
+  // patient's left (LPS: look along +z, +y, -x; up -y, +z, +z).
+  const int lps = Dominant(n);
+  Vector3 look{ 0, 0, 0 }, up{ 0, 0, 0 };
+  look[lps] = lps == 0 ? -1.0 : 1.0;
+  up[lps == 2 ? 1 : 2] = lps == 2 ? -1.0 : 1.0;
+  const double sign = Dot(n, look) >= 0 ? 1.0 : -1.0;
+  Vector3 viewDir{ sign * n[0], sign * n[1], sign * n[2] };
+  const double upAlong = Dot(up, viewDir);
+  Vector3 viewUp{ up[0] - upAlong * viewDir[0], up[1] - upAlong * viewDir[1], up[2] - upAlong * viewDir[2] };
+
+  Vector3 centreIndex{ 0.5 * (dims[0] - 1.0), 0.5 * (dims[1] - 1.0), 0.5 * (dims[2] - 1.0) };
+  centreIndex[this->Axis] = this->Index;
+  const Vector3 focal = volume->IndexToPhysical(centreIndex);
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double extent = 0.0;
+  for (int a = 0; a < 3; ++a)
+    if (a != this->Axis)
+      extent = std::max(extent, dims[a] * spacing[a]);
+  const double distance = 4.0 * extent + 100.0;
+  if (keepZoom && camera->GetParallelScale() > 0)
+  {
+    // Keep the pan and zoom: move the focal point onto the new slice only.
+    double f[3];
+    camera->GetFocalPoint(f);
+    const double along = Dot(n, { f[0] - focal[0], f[1] - focal[1], f[2] - focal[2] });
+    const double fp[3] = { f[0] - along * n[0], f[1] - along * n[1], f[2] - along * n[2] };
+    camera->SetFocalPoint(fp);
+    camera->SetPosition(fp[0] - distance * viewDir[0], fp[1] - distance * viewDir[1], fp[2] - distance * viewDir[2]);
+  }
+  else
+  {
+    camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+    camera->SetPosition(focal[0] - distance * viewDir[0], focal[1] - distance * viewDir[1], focal[2] - distance * viewDir[2]);
+    camera->SetParallelScale(0.55 * extent);
+  }
+  camera->SetViewUp(viewUp[0], viewUp[1], viewUp[2]);
+  camera->SetClippingRange(0.5 * distance, 1.5 * distance);
+}
+
+void qMeshStudioSliceViewWidget::resetCamera()
+{
+  this->placeCamera(false);
+  this->scheduleRender();
+}
+
+void qMeshStudioSliceViewWidget::renderNow()
+{
+  this->RenderTimer->stop();
+  ++this->Renders;
+  this->RenderWindow->Render();
+}
+
+void qMeshStudioSliceViewWidget::scheduleRender()
+{
+  if (!this->RenderTimer->isActive())
+    this->RenderTimer->start();
+}
+
+QPointF qMeshStudioSliceViewWidget::worldToDisplay(const double world[3]) const
+{
+  this->Renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+  this->Renderer->WorldToDisplay();
+  double display[3];
+  this->Renderer->GetDisplayPoint(display);
+  const double ratio = this->RenderWidget->devicePixelRatioF();
+  return QPointF(display[0] / ratio, this->RenderWidget->height() - display[1] / ratio);
+}
+
+bool qMeshStudioSliceViewWidget::displayToSlice(const QPoint& pixel, double world[3]) const
+{
+  if (!this->Display)
+    return false;
+  const double ratio = this->RenderWidget->devicePixelRatioF();
+  const double x = pixel.x() * ratio, y = (this->RenderWidget->height() - pixel.y()) * ratio;
+  double ends[2][4];
+  for (int e = 0; e < 2; ++e)
+  {
+    this->Renderer->SetDisplayPoint(x, y, e);
+    this->Renderer->DisplayToWorld();
+    this->Renderer->GetWorldPoint(ends[e]);
+    for (int i = 0; i < 3; ++i)
+      ends[e][i] /= ends[e][3];
+  }
+  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const Vector3 n = Column(volume->GetDirection(), this->Axis);
+  Vector3 index{ 0, 0, 0 };
+  index[this->Axis] = this->Index;
+  const double offset = Dot(n, volume->IndexToPhysical(index));
+  const Vector3 a{ ends[0][0], ends[0][1], ends[0][2] };
+  const Vector3 ray{ ends[1][0] - a[0], ends[1][1] - a[1], ends[1][2] - a[2] };
+  const double along = Dot(n, ray);
+  if (std::abs(along) < 1e-12)
+    return false;
+  const double t = (offset - Dot(n, a)) / along;
+  for (int i = 0; i < 3; ++i)
+    world[i] = a[i] + t * ray[i];
+  return true;
+}
+
+bool qMeshStudioSliceViewWidget::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched != this->RenderWidget)
+    return false;
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  switch (event->type())
+  {
+    case QEvent::Wheel:
+    {
+      auto* wheel = static_cast<QWheelEvent*>(event);
+      const int steps = wheel->angleDelta().y() / 120;
+      if (steps == 0)
+        return true;
+      if (wheel->modifiers() & Qt::ControlModifier)
+        this->setSliceIndex(this->Index + steps);
+      else if (!(wheel->modifiers() & Qt::ShiftModifier)) // shift+wheel belongs to the modules
+      {
+        camera->SetParallelScale(camera->GetParallelScale() * std::pow(0.9, steps));
+        this->renderNow();
+      }
+      return true;
+    }
+    case QEvent::MouseButtonPress:
+    {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      this->DragStart = mouse->pos();
+      if (mouse->button() == Qt::MiddleButton && this->Display)
+      {
+        this->Dragging = Drag::WindowLevel;
+        this->DragWindow = this->Display->property()->GetColorWindow();
+        this->DragLevel = this->Display->property()->GetColorLevel();
+      }
+      else if (mouse->button() == Qt::LeftButton)
+        this->Dragging = Drag::Pan;
+      return true;
+    }
+    case QEvent::MouseMove:
+    {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      const QPoint delta = mouse->pos() - this->DragStart;
+      if (this->Dragging == Drag::WindowLevel && this->Display)
+      {
+        // Right: wider window; down: higher level (as in ITK-SNAP and Slicer).
+        const double range = std::max(this->Display->maximum() - this->Display->minimum(), 1e-6);
+        const double scale = range / std::max(1, this->RenderWidget->height());
+        this->Display->property()->SetColorWindow(std::max(1e-6, this->DragWindow + delta.x() * scale));
+        this->Display->property()->SetColorLevel(this->DragLevel + delta.y() * scale);
+        emit this->windowLevelChanged();
+        this->renderNow();
+      }
+      else if (this->Dragging == Drag::Pan)
+      {
+        double a[3], b[3];
+        if (this->displayToSlice(this->DragStart, a) && this->displayToSlice(mouse->pos(), b))
+        {
+          double f[3], p[3];
+          camera->GetFocalPoint(f);
+          camera->GetPosition(p);
+          for (int i = 0; i < 3; ++i)
+          {
+            f[i] -= b[i] - a[i];
+            p[i] -= b[i] - a[i];
+          }
+          camera->SetFocalPoint(f);
+          camera->SetPosition(p);
+          this->DragStart = mouse->pos();
+          this->renderNow();
+        }
+      }
+      return true;
+    }
+    case QEvent::MouseButtonRelease:
+      this->Dragging = Drag::None;
+      return true;
+    case QEvent::MouseButtonDblClick:
+      return true;
+    case QEvent::KeyPress:
+    {
+      auto* key = static_cast<QKeyEvent*>(event);
+      if (key->key() == Qt::Key_Up || key->key() == Qt::Key_PageUp)
+        this->setSliceIndex(this->Index + 1);
+      else if (key->key() == Qt::Key_Down || key->key() == Qt::Key_PageDown)
+        this->setSliceIndex(this->Index - 1);
+      else if (key->key() == Qt::Key_R && key->modifiers() == Qt::NoModifier)
+        this->resetCamera();
+      else
+        return false; // e.g. left/right: the host switches volumes
+      return true;
+    }
+    default:
+      return false;
+  }
+}

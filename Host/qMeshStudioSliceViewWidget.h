@@ -1,0 +1,83 @@
+#pragma once
+// A slice view of MeshStudio (sec. 5.2, figure 5.1): one of the three orthogonal slices of the
+// displayed volume, seen as radiologists see it (axial from the feet, coronal from the front,
+// sagittal from the patient's left), with a slider and ctrl+wheel for the slice, wheel to zoom,
+// left drag to pan, middle drag for window/level, and the slice position in mm and as an index.
+
+#include "qMeshStudioModuleInterface.h"
+
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include <QPoint>
+#include <QPointer>
+
+class QLabel;
+class QSlider;
+class QTimer;
+class QWidget;
+class qMeshStudioVolumeDisplay;
+class vtkGenericOpenGLRenderWindow;
+class vtkImageSlice;
+class vtkImageSliceMapper;
+class vtkRenderer;
+
+class qMeshStudioSliceViewWidget : public qMeshStudioSliceView
+{
+  Q_OBJECT
+public:
+  /// \p axis: the volume axis the view looks along (0, 1, 2).
+  qMeshStudioSliceViewWidget(int axis, QWidget* parent);
+  ~qMeshStudioSliceViewWidget() override;
+
+  /// The whole view (title, render widget, slider) for the layout.
+  QWidget* widget() const { return this->Container; }
+  /// Show a volume (nullptr: none). Keeps the slice index when the new volume has the same grid.
+  void setVolume(qMeshStudioVolumeDisplay* display);
+  /// Fit the camera to the volume's slice.
+  void resetCamera();
+  /// "Axial", "Coronal" or "Sagittal" after the LPS axis closest to the view's normal.
+  QString title() const;
+
+  QVTKOpenGLNativeWidget* renderWidget() const override { return this->RenderWidget; }
+  vtkRenderer* renderer() const override { return this->Renderer; }
+  void renderNow() override;
+  void scheduleRender() override;
+  QPointF worldToDisplay(const double world[3]) const override;
+  int axis() const override { return this->Axis; }
+  int sliceIndex() const override { return this->Index; }
+  void setSliceIndex(int index) override;
+  bool displayToSlice(const QPoint& pixel, double world[3]) const override;
+
+  /// Renders so far (tests and benchmarks count them).
+  int renderCount() const { return this->Renders; }
+
+signals:
+  /// A middle-button drag changed the volume's window or level.
+  void windowLevelChanged();
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+  void updatePositionLabel();
+  void placeCamera(bool keepZoom);
+
+  int Axis;
+  int Index = 0;
+  int Renders = 0;
+  QWidget* Container;
+  QLabel* TitleLabel;
+  QLabel* PositionLabel;
+  QSlider* Slider;
+  QVTKOpenGLNativeWidget* RenderWidget;
+  QTimer* RenderTimer;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkImageSliceMapper> Mapper;
+  vtkSmartPointer<vtkImageSlice> Slice;
+  qMeshStudioVolumeDisplay* Display = nullptr;
+  enum class Drag { None, Pan, WindowLevel } Dragging = Drag::None;
+  QPoint DragStart;
+  double DragWindow = 1, DragLevel = 0;
+};

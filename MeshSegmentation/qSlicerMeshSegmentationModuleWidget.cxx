@@ -1,0 +1,588 @@
+#include "qSlicerMeshSegmentationModuleWidget.h"
+
+#include "MeshSegIcosphere.h"
+#include "MeshSegMeshIO.h"
+#include "MeshSegSceneLoading.h"
+#include "qMeshSegEdgeDetectionWidget.h"
+#include "qMeshSegEditSettings.h"
+#include "qMeshSegHistoryWidget.h"
+#include "qMeshSegOptimisationWidget.h"
+#include "qMeshSegSliceCutEditor.h"
+#include "qMeshSegThreeDEditor.h"
+#include "qMeshSegTransformDeformWidget.h"
+#include "qMeshStudioModuleInterface.h"
+#include "vtkMRMLEdgeMapNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QThread>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkCallbackCommand.h>
+
+#include <set>
+#include <stdexcept>
+
+namespace {
+const char* const MeshFilter = "Meshes (*.obj *.stl *.ply *.off *.vtk *.vtp)";
+}
+
+qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshStudioApplication* app, QWidget* parent)
+  : QWidget(parent)
+  , App(app)
+{
+  this->Logic = vtkSmartPointer<vtkSlicerMeshSegmentationLogic>::New();
+  this->Logic->SetScene(app->scene());
+  this->Settings = new qMeshSegEditSettings(this);
+
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* content = new QWidget(scroll);
+  auto* layout = new QVBoxLayout(content);
+  scroll->setWidget(content);
+  outer->addWidget(scroll);
+
+  this->buildMeshArea();
+  layout->addWidget(this->MeshSelector->parentWidget());
+  this->TransformDeform = new qMeshSegTransformDeformWidget(this->Settings, content);
+  this->Optimisation = new qMeshSegOptimisationWidget(this->Settings, content);
+  this->EdgeDetection = new qMeshSegEdgeDetectionWidget(content);
+  this->History = new qMeshSegHistoryWidget(content);
+  layout->addWidget(this->TransformDeform);
+  layout->addWidget(this->Optimisation);
+  layout->addWidget(this->EdgeDetection);
+  layout->addWidget(this->History);
+  this->Status = new QLabel(content);
+  this->Status->setWordWrap(true);
+  layout->addWidget(this->Status);
+  layout->addStretch();
+
+  // The editors in the host's views.
+  for (int v = 0; v < app->sliceViewCount(); ++v)
+  {
+    qMeshStudioSliceView* view = app->sliceView(v);
+    qMeshSegSliceViewHooks hooks;
+    hooks.eventWidget = view->renderWidget();
+    hooks.renderer = view->renderer();
+    hooks.axis = [view] { return view->axis(); };
+    hooks.sliceIndex = [view] { return view->sliceIndex(); };
+    hooks.displayToSlice = [view](const QPoint& pixel, double world[3]) { return view->displayToSlice(pixel, world); };
+    hooks.renderNow = [view] { view->renderNow(); };
+    auto* editor = new qMeshSegSliceCutEditor(this->Logic, this->Settings, hooks, this);
+    this->SliceEditors.push_back(editor);
+    connect(view, &qMeshStudioSliceView::sliceIndexChanged, editor, [editor] { editor->refresh(); });
+    connect(editor, &qMeshSegSliceCutEditor::meshMoved, this, [this, editor] {
+      // The dragged view rendered itself; the others follow, coalesced.
+      for (qMeshSegSliceCutEditor* other : this->SliceEditors)
+        if (other != editor)
+          other->scheduleFollow();
+      this->ThreeDEditor->refresh();
+      this->App->threeDView()->scheduleRender();
+    });
+    connect(editor, &qMeshSegSliceCutEditor::operationFinished, this, [this](const QString& label) {
+      if (!label.isEmpty())
+        this->showStatus(label, false);
+      this->refreshAll();
+    });
+    connect(editor, &qMeshSegSliceCutEditor::areaChanged, this, [this](const std::vector<int>& area) {
+      this->ThreeDEditor->setArea(area);
+      this->App->threeDView()->scheduleRender();
+    });
+    connect(editor, &qMeshSegSliceCutEditor::message, this, &qSlicerMeshSegmentationModuleWidget::showStatus);
+    connect(editor, &qMeshSegSliceCutEditor::sphereRequested, this, &qSlicerMeshSegmentationModuleWidget::addStartSphere);
+  }
+  qMeshStudioView* threeD = app->threeDView();
+  this->ThreeDEditor = new qMeshSegThreeDEditor(this->Logic, this->Settings, threeD->renderWidget(), threeD->renderer(),
+                                                [threeD] { threeD->renderNow(); }, this);
+  connect(this->ThreeDEditor, &qMeshSegThreeDEditor::meshMoved, this, [this] {
+    for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
+      editor->scheduleFollow();
+  });
+  connect(this->ThreeDEditor, &qMeshSegThreeDEditor::operationFinished, this, [this](const QString& label) {
+    if (!label.isEmpty())
+      this->showStatus(label, false);
+    this->refreshAll();
+  });
+  connect(this->ThreeDEditor, &qMeshSegThreeDEditor::message, this, &qSlicerMeshSegmentationModuleWidget::showStatus);
+
+  // The panel's requests.
+  connect(this->Optimisation, &qMeshSegOptimisationWidget::smoothRequested, this,
+          [this](meshseg::SmoothingMethod method, int iterations) {
+            this->runOperation("Smoothing", [this, method, iterations] {
+              return QString::fromStdString(this->Logic->Smooth(method, iterations).label);
+            });
+          });
+  connect(this->Optimisation, &qMeshSegOptimisationWidget::decimateRequested, this, [this](double threshold) {
+    this->runOperation("Decimation", [this, threshold] {
+      const auto result = this->Logic->Decimate(threshold);
+      return QString("%1: %2 -> %3 triangles").arg(QString::fromStdString(result.label)).arg(result.facesBefore).arg(result.facesAfter);
+    });
+  });
+  connect(this->Optimisation, &qMeshSegOptimisationWidget::subdivideRequested, this, [this] {
+    const std::vector<int> faces(this->Settings->markedFaces().begin(), this->Settings->markedFaces().end());
+    this->runOperation("Subdivision", [this, faces] {
+      const auto result = this->Logic->Subdivide(faces);
+      return QString("%1: %2 -> %3 triangles").arg(QString::fromStdString(result.label)).arg(result.facesBefore).arg(result.facesAfter);
+    });
+  });
+  connect(this->Optimisation, &qMeshSegOptimisationWidget::interpolateRequested, this, [this] {
+    vtkMRMLMeshNode* node = this->Logic->GetActiveMesh();
+    const int vertex = this->Settings->interpolationVertex();
+    if (!node || vertex < 0)
+      return;
+    // Sec. 5.4.5: every vertex of a marked triangle samples the surface.
+    const meshseg::SurfaceMesh& mesh = node->GetMesh();
+    std::set<int> sampling;
+    for (int f : this->Settings->markedFaces())
+      if (f >= 0 && static_cast<size_t>(f) < mesh.n_faces())
+        for (const auto vh : mesh.fv_range(mesh.face_handle(f)))
+          if (vh.idx() != vertex)
+            sampling.insert(vh.idx());
+    const std::vector<int> samples(sampling.begin(), sampling.end());
+    this->runOperation("Interpolation", [this, vertex, samples] {
+      return QString::fromStdString(this->Logic->Interpolate(vertex, samples).label);
+    });
+  });
+  connect(this->EdgeDetection, &qMeshSegEdgeDetectionWidget::detectRequested, this, &qSlicerMeshSegmentationModuleWidget::detectEdges);
+  connect(this->EdgeDetection, &qMeshSegEdgeDetectionWidget::overlayChanged, this, [this](bool visible, bool byClass) {
+    for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
+      editor->setEdgeOverlay(visible, byClass);
+  });
+  connect(this->History, &qMeshSegHistoryWidget::undoRequested, this, &qSlicerMeshSegmentationModuleWidget::undo);
+  connect(this->History, &qMeshSegHistoryWidget::redoRequested, this, &qSlicerMeshSegmentationModuleWidget::redo);
+  connect(this->History, &qMeshSegHistoryWidget::goToRequested, this, [this](int done) {
+    while (static_cast<int>(this->Logic->GetHistoryLabels().size()) > done && this->Logic->CanUndo())
+      this->undo();
+    while (static_cast<int>(this->Logic->GetHistoryLabels().size()) < done && this->Logic->CanRedo())
+      this->redo();
+  });
+  connect(this->Settings, &qMeshSegEditSettings::modeChanged, this, [this](qMeshSegEditSettings::Mode mode) {
+    // Sec. 5.4.3: a deformation method edits in the slice views.
+    if (mode == qMeshSegEditSettings::Mode::SimpleDeformation || mode == qMeshSegEditSettings::Mode::NormalsDeformation)
+      this->showStatus("Click on or near the pink cut in a slice view to set the centre, shift+wheel for the kernel "
+                       "size, right drag to deform",
+                       false);
+    else if (mode != qMeshSegEditSettings::Mode::Navigate)
+      this->showStatus("Right drag in a view to transform the mesh", false);
+  });
+
+  // Undo and redo for the whole window.
+  this->UndoAction = new QAction("Undo", this);
+  this->UndoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+  this->UndoAction->setShortcutContext(Qt::WindowShortcut);
+  connect(this->UndoAction, &QAction::triggered, this, &qSlicerMeshSegmentationModuleWidget::undo);
+  this->RedoAction = new QAction("Redo", this);
+  this->RedoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+  this->RedoAction->setShortcutContext(Qt::WindowShortcut);
+  connect(this->RedoAction, &QAction::triggered, this, &qSlicerMeshSegmentationModuleWidget::redo);
+  this->addAction(this->UndoAction);
+  this->addAction(this->RedoAction);
+
+  // Follow the host and the scene.
+  connect(app, &qMeshStudioApplication::displayedVolumeChanged, this, [this] { this->syncActive(); });
+  connect(app, &qMeshStudioApplication::taskRunningChanged, this, [this](bool running) {
+    this->TaskRunning = running;
+    this->setEditingEnabled(!running);
+  });
+  this->FollowTimer = new QTimer(this);
+  this->FollowTimer->setSingleShot(true);
+  this->FollowTimer->setInterval(50);
+  connect(this->FollowTimer, &QTimer::timeout, this, &qSlicerMeshSegmentationModuleWidget::refreshAll);
+  this->SceneObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->SceneObserver->SetClientData(this);
+  this->SceneObserver->SetCallback(&qSlicerMeshSegmentationModuleWidget::SceneCallback);
+  for (unsigned long event : { vtkMeshSegScene::NodeAddedEvent, vtkMeshSegScene::NodeRemovedEvent,
+                               vtkMeshSegScene::NodeModifiedEvent })
+    app->scene()->AddObserver(event, this->SceneObserver);
+
+  this->updateMeshList();
+  this->syncActive();
+}
+
+qSlicerMeshSegmentationModuleWidget::~qSlicerMeshSegmentationModuleWidget()
+{
+  this->App->scene()->RemoveObserver(this->SceneObserver);
+  // The editors cancel a live drag (mesh restored) before the logic goes.
+  for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
+    delete editor;
+  delete this->ThreeDEditor;
+}
+
+void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
+{
+  auto* box = new QGroupBox("Mesh", this);
+  auto* grid = new QGridLayout(box);
+  this->MeshSelector = new QComboBox(box);
+  this->MeshSelector->setToolTip("The mesh being segmented (for a 4D data set, the displayed volume's own mesh)");
+  auto* load = new QPushButton("Load...", box);
+  load->setToolTip("Load a mesh (OBJ, STL, PLY, OFF, VTK, VTP; millimetres, LPS) and edit it");
+  auto* save = new QPushButton("Save...", box);
+  save->setToolTip("Save the mesh being segmented");
+  this->SphereRadius = new QDoubleSpinBox(box);
+  this->SphereRadius->setRange(0.5, 500.0);
+  this->SphereRadius->setValue(10.0);
+  this->SphereRadius->setSuffix(" mm");
+  this->SphereRadius->setToolTip("Radius of the start sphere (20480 triangles, sec. 6.2.2)");
+  this->PlaceSphere = new QPushButton("Place start sphere", box);
+  this->PlaceSphere->setCheckable(true);
+  this->PlaceSphere->setToolTip("Then click in a slice view: a start sphere is placed at that point");
+  grid->addWidget(new QLabel("Mesh", box), 0, 0);
+  grid->addWidget(this->MeshSelector, 0, 1, 1, 2);
+  grid->addWidget(load, 1, 1);
+  grid->addWidget(save, 1, 2);
+  grid->addWidget(this->SphereRadius, 2, 1);
+  grid->addWidget(this->PlaceSphere, 2, 2);
+  connect(load, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, "Load Mesh", QString(), MeshFilter);
+    if (!file.isEmpty())
+      this->loadMesh(file);
+  });
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getSaveFileName(this, "Save Mesh", QString(), MeshFilter);
+    if (!file.isEmpty())
+      this->saveMesh(file);
+  });
+  connect(this->PlaceSphere, &QPushButton::toggled, this->Settings, &qMeshSegEditSettings::setPlacingSphere);
+  connect(this->Settings, &qMeshSegEditSettings::placingSphereChanged, this->PlaceSphere, &QPushButton::setChecked);
+  connect(this->MeshSelector, QOverload<int>::of(&QComboBox::activated), this, [this](int) {
+    // The user's choice: it becomes the displayed volume's mesh.
+    vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(
+      this->App->scene()->GetNodeByID(this->MeshSelector->currentData().toString().toStdString()));
+    vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+    vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
+    if (!mesh || !volume)
+      return;
+    try
+    {
+      this->Syncing = true;
+      if (sequence)
+        this->Logic->SetActive(mesh, sequence, sequence->GetCurrentItem());
+      else
+        this->Logic->SetActive(mesh, volume);
+      this->Syncing = false;
+      this->Settings->clearMarks();
+      this->Settings->clearCentre();
+    }
+    catch (const std::exception& e)
+    {
+      this->Syncing = false;
+      this->showStatus(e.what(), true);
+    }
+    this->updateMeshList();
+    this->refreshAll();
+  });
+}
+
+QString qSlicerMeshSegmentationModuleWidget::statusText() const
+{
+  return this->Status->text();
+}
+
+void qSlicerMeshSegmentationModuleWidget::showStatus(const QString& text, bool error)
+{
+  this->Status->setText(text);
+  this->Status->setStyleSheet(error ? "color: #c0392b" : "");
+  if (error)
+    this->App->showMessage(text, false);
+}
+
+void qSlicerMeshSegmentationModuleWidget::updateMeshList()
+{
+  const QSignalBlocker blocker(this->MeshSelector);
+  this->MeshSelector->clear();
+  for (vtkMRMLNode* node : this->App->scene()->GetNodesByClass("vtkMRMLMeshNode"))
+    this->MeshSelector->addItem(QString::fromStdString(node->GetName()), QString::fromStdString(node->GetID()));
+  if (vtkMRMLMeshNode* active = this->Logic->GetActiveMesh())
+    this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(active->GetID())));
+}
+
+void qSlicerMeshSegmentationModuleWidget::syncActive()
+{
+  if (this->Syncing || this->TaskRunning || this->Logic->IsDragging() || this->Logic->IsTransforming())
+    return;
+  vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+  vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
+  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  if (sequence && sequence->GetMesh(sequence->GetCurrentItem()))
+    mesh = sequence->GetMesh(sequence->GetCurrentItem()); // the item's own mesh (sec. 4.15.1)
+  if (!mesh)
+  {
+    const auto meshes = this->App->scene()->GetNodesByClass("vtkMRMLMeshNode");
+    if (!meshes.empty())
+      mesh = vtkMRMLMeshNode::SafeDownCast(meshes.back());
+  }
+  if (mesh && volume && (mesh != this->Logic->GetActiveMesh() || volume != this->Logic->GetActiveVolume()))
+  {
+    this->Syncing = true;
+    try
+    {
+      if (sequence)
+        this->Logic->SetActive(mesh, sequence, sequence->GetCurrentItem());
+      else
+        this->Logic->SetActive(mesh, volume);
+      this->Settings->clearMarks();
+      this->Settings->clearCentre();
+    }
+    catch (const std::exception& e)
+    {
+      this->showStatus(e.what(), true);
+    }
+    this->Syncing = false;
+  }
+  this->updateMeshList();
+  this->refreshAll();
+}
+
+void qSlicerMeshSegmentationModuleWidget::updateHistory()
+{
+  this->History->setHistory(this->Logic->GetHistoryLabels(), this->Logic->GetRedoLabels());
+  this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->TaskRunning);
+  this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->TaskRunning);
+}
+
+void qSlicerMeshSegmentationModuleWidget::refreshAll()
+{
+  this->FollowTimer->stop();
+  if (this->TaskRunning)
+    return;
+  for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
+    editor->refresh();
+  this->ThreeDEditor->refresh();
+  this->updateHistory();
+  if (vtkMRMLEdgeMapNode* map = this->Logic->GetEdgeMap())
+    this->EdgeDetection->setStatus(QString("%1 edge voxels in %2 classes (%3)")
+                                     .arg(map->GetEdges().size())
+                                     .arg(map->GetNumberOfClasses())
+                                     .arg(QString::fromStdString(map->GetDescription())));
+  for (int v = 0; v < this->App->sliceViewCount(); ++v)
+    this->App->sliceView(v)->renderNow();
+  this->App->threeDView()->renderNow();
+}
+
+void qSlicerMeshSegmentationModuleWidget::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  auto* self = static_cast<qSlicerMeshSegmentationModuleWidget*>(clientData);
+  if (QThread::currentThread() != self->thread())
+    return; // a task's thread: the panel refreshes when the task has finished
+  self->onSceneEvent(event, callData);
+}
+
+void qSlicerMeshSegmentationModuleWidget::onSceneEvent(unsigned long event, void* node)
+{
+  if (this->TaskRunning)
+    return;
+  auto* mrmlNode = static_cast<vtkMRMLNode*>(node);
+  if (event == vtkMeshSegScene::NodeModifiedEvent)
+  {
+    // A change made elsewhere (or the logic's own commit): the panel and views follow, coalesced.
+    // A live drag redraws its own view.
+    bool dragging = false;
+    for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
+      dragging = dragging || editor->isDragging();
+    if (!dragging && (mrmlNode == this->Logic->GetActiveMesh() || vtkMRMLEdgeMapNode::SafeDownCast(mrmlNode)))
+      this->FollowTimer->start();
+    if (vtkMRMLVolumeSequenceNode::SafeDownCast(mrmlNode))
+      QTimer::singleShot(0, this, [this] { this->syncActive(); });
+    return;
+  }
+  if (vtkMRMLMeshNode::SafeDownCast(mrmlNode) || event == vtkMeshSegScene::NodeRemovedEvent)
+    QTimer::singleShot(0, this, [this] { this->syncActive(); }); // after the scene's batch has finished
+}
+
+void qSlicerMeshSegmentationModuleWidget::setEditingEnabled(bool enabled)
+{
+  for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
+    editor->setEnabled(enabled);
+  this->ThreeDEditor->setEnabled(enabled);
+  for (QWidget* area : std::initializer_list<QWidget*>{ this->TransformDeform, this->Optimisation, this->EdgeDetection,
+                                                        this->History, this->MeshSelector->parentWidget() })
+    area->setEnabled(enabled);
+  this->UndoAction->setEnabled(enabled && this->Logic->CanUndo());
+  this->RedoAction->setEnabled(enabled && this->Logic->CanRedo());
+  if (enabled)
+    this->refreshAll();
+}
+
+void qSlicerMeshSegmentationModuleWidget::runOperation(const QString& title, std::function<QString()> operation)
+{
+  if (!this->Logic->GetActiveMesh())
+  {
+    this->showStatus("There is no mesh to work on: load one or place a start sphere", true);
+    return;
+  }
+  auto message = std::make_shared<QString>();
+  const unsigned long topology = this->Logic->GetActiveMesh()->GetTopologyVersion();
+  vtkSlicerMeshSegmentationLogic* logic = this->Logic;
+  const bool started = this->App->runTask(
+    title,
+    [logic, operation, message](const std::atomic<bool>& cancelled, const std::function<void(double)>& progress) {
+      // A Cancel is an exception from the logic's next stage: the operation then changes nothing.
+      int stages = 0;
+      logic->SetStageCallback([&](const std::string&) {
+        if (cancelled)
+          throw std::runtime_error("Cancelled");
+        progress(1.0 - 1.0 / (2.0 + stages++));
+      });
+      try
+      {
+        *message = operation();
+      }
+      catch (...)
+      {
+        logic->SetStageCallback({});
+        throw;
+      }
+      logic->SetStageCallback({});
+    },
+    [this, message, topology](const QString& error) {
+      if (!error.isEmpty())
+        this->showStatus(error == "Cancelled" ? QString("Cancelled: nothing changed") : error, error != "Cancelled");
+      else
+        this->showStatus(*message, false);
+      vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+      if (mesh && mesh->GetTopologyVersion() != topology)
+        this->Settings->clearMarks(); // the marked triangles' numbers no longer apply
+    });
+  if (!started)
+    this->showStatus("Another task is running", true);
+}
+
+void qSlicerMeshSegmentationModuleWidget::detectEdges()
+{
+  const meshseg::EdgeDetectionSettings settings = this->EdgeDetection->settings();
+  try
+  {
+    meshseg::ValidateEdgeDetectionSettings(settings);
+  }
+  catch (const std::exception& e)
+  {
+    this->showStatus(e.what(), true);
+    return;
+  }
+  this->runOperation("Edge detection", [this, settings] {
+    const auto result = this->Logic->DetectEdges(settings);
+    return QString("%1 edge voxels in %2 classes (%3, %4 s)")
+      .arg(result.edgeVoxels)
+      .arg(result.classes)
+      .arg(QString::fromStdString(result.method))
+      .arg(result.seconds, 0, 'f', 2);
+  });
+}
+
+void qSlicerMeshSegmentationModuleWidget::undo()
+{
+  if (this->TaskRunning || !this->Logic->CanUndo())
+    return;
+  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  const unsigned long topology = mesh ? mesh->GetTopologyVersion() : 0;
+  try
+  {
+    const std::string label = this->Logic->GetHistoryLabels().back();
+    this->Logic->Undo();
+    this->showStatus(QString("Undone: %1").arg(QString::fromStdString(label)), false);
+  }
+  catch (const std::exception& e)
+  {
+    this->showStatus(e.what(), true);
+  }
+  if (mesh && mesh->GetTopologyVersion() != topology)
+    this->Settings->clearMarks();
+  this->Settings->clearCentre();
+  this->refreshAll();
+}
+
+void qSlicerMeshSegmentationModuleWidget::redo()
+{
+  if (this->TaskRunning || !this->Logic->CanRedo())
+    return;
+  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  const unsigned long topology = mesh ? mesh->GetTopologyVersion() : 0;
+  try
+  {
+    const std::string label = this->Logic->GetRedoLabels().front();
+    this->Logic->Redo();
+    this->showStatus(QString("Redone: %1").arg(QString::fromStdString(label)), false);
+  }
+  catch (const std::exception& e)
+  {
+    this->showStatus(e.what(), true);
+  }
+  if (mesh && mesh->GetTopologyVersion() != topology)
+    this->Settings->clearMarks();
+  this->Settings->clearCentre();
+  this->refreshAll();
+}
+
+bool qSlicerMeshSegmentationModuleWidget::loadMesh(const QString& file)
+{
+  try
+  {
+    meshseg::MeshCheckReport report;
+    vtkMRMLMeshNode* mesh = meshseg::AddMeshFromFile(this->App->scene(), file.toStdString(), &report);
+    this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(mesh->GetID())));
+    emit this->MeshSelector->activated(this->MeshSelector->currentIndex());
+    this->showStatus(QString("Loaded %1 (%2 triangles)").arg(file).arg(mesh->GetMesh().n_faces()), false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showStatus(QString("Cannot load %1: %2").arg(file, e.what()), true);
+    return false;
+  }
+}
+
+bool qSlicerMeshSegmentationModuleWidget::saveMesh(const QString& file)
+{
+  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  if (!mesh)
+  {
+    this->showStatus("There is no mesh to save", true);
+    return false;
+  }
+  try
+  {
+    meshseg::WriteSurfaceMesh(mesh->GetMesh(), file.toStdString());
+    this->showStatus("Saved " + file, false);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    this->showStatus(QString("Cannot save %1: %2").arg(file, e.what()), true);
+    return false;
+  }
+}
+
+void qSlicerMeshSegmentationModuleWidget::addStartSphere(double x, double y, double z)
+{
+  this->Settings->setPlacingSphere(false);
+  try
+  {
+    vtkMRMLMeshNode* mesh = meshseg::AddIcosphere(this->App->scene(), { x, y, z }, this->SphereRadius->value(), 5, "Sphere");
+    this->updateMeshList();
+    this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(mesh->GetID())));
+    emit this->MeshSelector->activated(this->MeshSelector->currentIndex());
+    this->showStatus(QString("Start sphere at (%1, %2, %3) mm, radius %4 mm").arg(x, 0, 'f', 1).arg(y, 0, 'f', 1).arg(z, 0, 'f', 1).arg(this->SphereRadius->value()),
+                     false);
+  }
+  catch (const std::exception& e)
+  {
+    this->showStatus(e.what(), true);
+  }
+}

@@ -1,0 +1,105 @@
+#pragma once
+// The Mesh Segmentation panel (thesis figure 5.6): area 1 loads, saves and places the mesh
+// (a start sphere at a clicked point), area 2 is the Transform/Deform area, area 3 the
+// optimisation area, area 4 the edge-detection area, and the labelled undo history below. It owns
+// the module's logic, keeps the logic's active mesh and volume those on display, puts a slice-cut
+// editor into every slice view and a marking editor into the 3D view, runs long operations
+// through the host's task runner (progress, Cancel), and follows the scene: a change made
+// anywhere shows in the panel and the views.
+
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+#include <vtkSmartPointer.h>
+
+#include <QString>
+#include <QWidget>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QTimer;
+class qMeshSegEdgeDetectionWidget;
+class qMeshSegEditSettings;
+class qMeshSegHistoryWidget;
+class qMeshSegOptimisationWidget;
+class qMeshSegSliceCutEditor;
+class qMeshSegThreeDEditor;
+class qMeshSegTransformDeformWidget;
+class qMeshStudioApplication;
+class vtkCallbackCommand;
+class vtkObject;
+class vtkMRMLMeshNode;
+
+class qSlicerMeshSegmentationModuleWidget : public QWidget
+{
+  Q_OBJECT
+public:
+  qSlicerMeshSegmentationModuleWidget(qMeshStudioApplication* app, QWidget* parent = nullptr);
+  ~qSlicerMeshSegmentationModuleWidget() override;
+
+  vtkSlicerMeshSegmentationLogic* logic() const { return this->Logic; }
+  qMeshSegEditSettings* settings() const { return this->Settings; }
+  qMeshSegTransformDeformWidget* transformDeformWidget() const { return this->TransformDeform; }
+  qMeshSegOptimisationWidget* optimisationWidget() const { return this->Optimisation; }
+  qMeshSegEdgeDetectionWidget* edgeDetectionWidget() const { return this->EdgeDetection; }
+  qMeshSegHistoryWidget* historyWidget() const { return this->History; }
+  qMeshSegSliceCutEditor* sliceEditor(int view) const { return this->SliceEditors.at(static_cast<size_t>(view)); }
+  qMeshSegThreeDEditor* threeDEditor() const { return this->ThreeDEditor; }
+  QComboBox* meshSelector() const { return this->MeshSelector; }
+  /// The last message the panel showed (tests read it).
+  QString statusText() const;
+
+public slots:
+  void undo();
+  void redo();
+  /// Load a mesh file into the scene and make it the active mesh.
+  bool loadMesh(const QString& file);
+  /// Save the active mesh (OBJ, STL, PLY, OFF, VTK, VTP; through a temporary file).
+  bool saveMesh(const QString& file);
+  /// A start sphere (20480 triangles) at a point with the panel's radius, made active.
+  void addStartSphere(double x, double y, double z);
+  /// Edge detection with the area's settings, off the GUI thread.
+  void detectEdges();
+
+private:
+  void buildMeshArea();
+  /// Make the displayed volume's mesh (a sequence item's own mesh, or the chosen one) the logic's.
+  void syncActive();
+  void updateMeshList();
+  void updateHistory();
+  /// Every editor and view shows the current state now.
+  void refreshAll();
+  void onSceneEvent(unsigned long event, void* node);
+  /// Run a logic operation: off the GUI thread with progress and Cancel, which leaves the mesh as
+  /// it was. \p operation returns the message to show.
+  void runOperation(const QString& title, std::function<QString()> operation);
+  void setEditingEnabled(bool enabled);
+  void showStatus(const QString& text, bool error);
+  static void SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData);
+
+  qMeshStudioApplication* App;
+  vtkSmartPointer<vtkSlicerMeshSegmentationLogic> Logic;
+  vtkSmartPointer<vtkCallbackCommand> SceneObserver;
+  qMeshSegEditSettings* Settings;
+  qMeshSegTransformDeformWidget* TransformDeform;
+  qMeshSegOptimisationWidget* Optimisation;
+  qMeshSegEdgeDetectionWidget* EdgeDetection;
+  qMeshSegHistoryWidget* History;
+  std::vector<qMeshSegSliceCutEditor*> SliceEditors;
+  qMeshSegThreeDEditor* ThreeDEditor = nullptr;
+  QComboBox* MeshSelector = nullptr;
+  QDoubleSpinBox* SphereRadius = nullptr;
+  QPushButton* PlaceSphere = nullptr;
+  QLabel* Status = nullptr;
+  QAction* UndoAction = nullptr;
+  QAction* RedoAction = nullptr;
+  QTimer* FollowTimer = nullptr;
+  bool Syncing = false;
+  bool TaskRunning = false;
+};

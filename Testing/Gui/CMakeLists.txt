@@ -1,0 +1,29 @@
+# GUI tests (QTest) of MeshStudio with the MeshSegmentation plugin, run under xvfb-run (label gui),
+# and the GUI benchmark meshseg_gui_bench.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+
+# A plugin built for another module interface version, which the host must refuse unloaded.
+add_library(WrongVersionTestPlugin MODULE WrongVersionPlugin.cxx)
+set_target_properties(WrongVersionTestPlugin PROPERTIES AUTOMOC ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/wrong-version-plugins)
+target_link_libraries(WrongVersionTestPlugin PRIVATE Qt5::Core)
+
+add_executable(MeshStudioGuiTest MeshStudioGuiTest.cxx)
+set_target_properties(MeshStudioGuiTest PROPERTIES AUTOMOC ON)
+target_link_libraries(MeshStudioGuiTest PRIVATE MeshStudioApp MeshSegWidgets MeshSegLogic Qt5::Test VTK::RenderingCore)
+add_dependencies(MeshStudioGuiTest qSlicerMeshSegmentationModule WrongVersionTestPlugin meshseg)
+
+foreach(test_function
+    pluginIsListedInThePluginsMenu
+    aPluginOfAnotherInterfaceVersionIsRefused
+    rightDragInASliceViewDeformsAsTheLogicDoes
+    rightDragTranslatesInTranslateMode
+    shiftWheelAndTheKernelSliderAgree
+    clicksInTheThreeDViewMarkTriangles
+    cancelDuringEdgeDetectionLeavesTheSceneUnchanged
+    screenshotsShowTheCutsAndTheArea)
+  add_test(NAME gui.${test_function}
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioGuiTest> ${test_function}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(gui.${test_function} PROPERTIES LABELS gui TIMEOUT 300)
+endforeach()

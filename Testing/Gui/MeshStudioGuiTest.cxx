@@ -1,0 +1,463 @@
+// MeshStudio as a user uses it (QTest, under xvfb-run): the host loads the MeshSegmentation plugin
+// from its directory, opens the demo data, and the user clicks near the cut, right-drags in a
+// slice view, undoes, changes the kernel and the slice with the wheel, marks triangles in the 3D
+// view, cancels an edge detection. Every result is compared with what the logic (the API Python
+// scripts use) does with the same input, and the rendered views are checked for the overlay
+// colours so that a broken render fails.
+
+#include "MeshSegSceneLoading.h"
+#include "qMeshSegEditSettings.h"
+#include "qMeshSegSliceCutEditor.h"
+#include "qMeshSegThreeDEditor.h"
+#include "qMeshStudioMainWindow.h"
+#include "qMeshStudioPluginManager.h"
+#include "qMeshStudioSliceViewWidget.h"
+#include "qMeshStudioThreeDViewWidget.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMeshSegScene.h"
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+namespace {
+
+using Vec3 = meshseg::Vec3;
+
+std::vector<meshseg::SurfaceMesh::Point> Points(const vtkMRMLMeshNode* node)
+{
+  std::vector<meshseg::SurfaceMesh::Point> points;
+  for (const auto vh : node->GetMesh().vertices())
+    points.push_back(node->GetMesh().point(vh));
+  return points;
+}
+
+double MaxDifference(const std::vector<meshseg::SurfaceMesh::Point>& a, const std::vector<meshseg::SurfaceMesh::Point>& b)
+{
+  if (a.size() != b.size())
+    return INFINITY;
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, (a[i] - b[i]).norm());
+  return worst;
+}
+
+void SendMove(QWidget* widget, const QPoint& pos, Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+  QMouseEvent move(QEvent::MouseMove, pos, widget->mapToGlobal(pos), Qt::NoButton, buttons, modifiers);
+  QApplication::sendEvent(widget, &move);
+}
+
+void SendWheel(QWidget* widget, const QPoint& pos, int steps, Qt::KeyboardModifiers modifiers)
+{
+  QWheelEvent wheel(QPointF(pos), QPointF(widget->mapToGlobal(pos)), QPoint(), QPoint(0, 120 * steps), Qt::NoButton,
+                    modifiers, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(widget, &wheel);
+}
+
+/// The view's last rendered frame.
+QImage Grab(qMeshStudioView* view)
+{
+  vtkRenderWindow* window = view->renderWidget()->renderWindow();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  capture->SetInputBufferTypeToRGB();
+  capture->Update();
+  vtkImageData* image = capture->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  QImage result(dims[0], dims[1], QImage::Format_RGB888);
+  const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)
+    std::memcpy(result.scanLine(dims[1] - 1 - y), pixels + 3 * size_t(y) * dims[0], 3 * size_t(dims[0]));
+  return result;
+}
+
+/// Pixels within a tolerance of an overlay colour.
+int CountColour(const QImage& image, const double rgb[3], int tolerance = 40, QRect region = QRect())
+{
+  if (region.isNull())
+    region = image.rect();
+  int count = 0;
+  for (int y = region.top(); y <= region.bottom(); ++y)
+    for (int x = region.left(); x <= region.right(); ++x)
+    {
+      if (!image.rect().contains(x, y))
+        continue;
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - 255 * rgb[0]) <= tolerance && std::abs(c.green() - 255 * rgb[1]) <= tolerance &&
+          std::abs(c.blue() - 255 * rgb[2]) <= tolerance)
+        ++count;
+    }
+  return count;
+}
+
+template <typename T>
+T* FindButton(QWidget* root, const QString& text)
+{
+  for (T* button : root->findChildren<T*>())
+    if (button->text() == text)
+      return button;
+  return nullptr;
+}
+
+} // namespace
+
+class MeshStudioGuiTest : public QObject
+{
+  Q_OBJECT
+
+private:
+  QTemporaryDir Demo;
+  QString Output;
+  std::unique_ptr<qMeshStudioMainWindow> Window;
+  QWidget* Panel = nullptr;
+
+  QString pluginFolder() const { return QDir(QCoreApplication::applicationDirPath()).filePath("plugins"); }
+  vtkMRMLMeshNode* mesh() const
+  {
+    return vtkMRMLMeshNode::SafeDownCast(this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode").back());
+  }
+  qMeshSegEditSettings* settings() const { return this->Panel->findChild<qMeshSegEditSettings*>(); }
+  QListWidget* historyList() const { return this->Panel->findChild<QListWidget*>(); }
+  void chooseMode(const QString& text)
+  {
+    QRadioButton* button = FindButton<QRadioButton>(this->Panel, text);
+    QVERIFY2(button, qPrintable("no mode button " + text));
+    button->click();
+  }
+  /// A reference scene with the same files, edited through the logic directly.
+  struct Reference
+  {
+    vtkNew<vtkMeshSegScene> scene;
+    vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+    vtkMRMLMeshNode* mesh = nullptr;
+  };
+  std::unique_ptr<Reference> reference() const
+  {
+    auto ref = std::make_unique<Reference>();
+    vtkMRMLVolumeNode* volume = meshseg::AddVolumeFromFile(ref->scene, QDir(this->Demo.path()).filePath("mr_brain.nrrd").toStdString());
+    ref->mesh = meshseg::AddMeshFromFile(ref->scene, QDir(this->Demo.path()).filePath("mr_brain_start_sphere.obj").toStdString());
+    ref->logic->SetScene(ref->scene);
+    ref->logic->SetActive(ref->mesh, volume);
+    return ref;
+  }
+  /// The pixel of the axial view where the cut's rightmost point is.
+  QPoint rightmostCutPixel(Reference& ref) const
+  {
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    const meshseg::SliceCut cut = ref.logic->CutSlice(view->axis(), view->sliceIndex());
+    int best = 0;
+    for (size_t p = 0; p < cut.points.size(); ++p)
+      if (cut.points[p].position[0] > cut.points[best].position[0])
+        best = static_cast<int>(p);
+    const Vec3 w = cut.points[static_cast<size_t>(best)].position;
+    const double world[3] = { w[0], w[1], w[2] };
+    return view->worldToDisplay(world).toPoint();
+  }
+
+private slots:
+  void initTestCase()
+  {
+    QVERIFY(this->Demo.isValid());
+    this->Output = QDir::current().filePath("gui-output");
+    QDir().mkpath(this->Output);
+  }
+
+  void init()
+  {
+    this->Window = std::make_unique<qMeshStudioMainWindow>();
+    this->Window->setHeadless(true);
+    this->Window->resize(1400, 950);
+    QCOMPARE(this->Window->loadPlugins(this->pluginFolder()), 1);
+    this->Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(this->Window.get()));
+    this->Window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(this->Window.get())); // keyboard shortcuts need an active window
+    QVERIFY(this->Window->openDemo(this->Demo.path()));
+    QVERIFY(this->Window->activateModule("MeshSegmentation"));
+    this->Panel = this->Window->modulePanel("MeshSegmentation");
+    QVERIFY(this->Panel);
+    QApplication::processEvents();
+    this->Window->renderAllNow();
+  }
+
+  void cleanup()
+  {
+    this->Panel = nullptr;
+    this->Window.reset();
+  }
+
+  void pluginIsListedInThePluginsMenu()
+  {
+    QMenu* plugins = nullptr;
+    for (QAction* action : this->Window->menuBar()->actions())
+      if (action->text() == "&Plugins")
+        plugins = action->menu();
+    QVERIFY(plugins);
+    QStringList names;
+    for (QAction* action : plugins->actions())
+      names << action->text();
+    QVERIFY2(names.contains("MeshSegmentation"), qPrintable(names.join(", ")));
+    QCOMPARE(this->Window->pluginManager()->modules().size(), size_t(1));
+    QVERIFY(this->Window->pluginManager()->refusals().isEmpty());
+  }
+
+  void aPluginOfAnotherInterfaceVersionIsRefused()
+  {
+    const QString folder = QDir(QCoreApplication::applicationDirPath()).filePath("../Testing/Gui/wrong-version-plugins");
+    QVERIFY(QDir(folder).exists());
+    // Loading its code would abort this process: it is refused from its metadata.
+    QCOMPARE(this->Window->loadPlugins(folder), 0);
+    const QStringList refusals = this->Window->pluginManager()->refusals();
+    QCOMPARE(refusals.size(), 1);
+    QVERIFY2(refusals[0].contains("Module/0") && refusals[0].contains("Module/1"), qPrintable(refusals[0]));
+    QCOMPARE(this->Window->pluginManager()->modules().size(), size_t(1));
+  }
+
+  void rightDragInASliceViewDeformsAsTheLogicDoes()
+  {
+    auto ref = this->reference();
+    const auto before = Points(this->mesh());
+    QCOMPARE(MaxDifference(before, Points(ref->mesh)), 0.0);
+    this->chooseMode("Simple deformation");
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    QWidget* widget = view->renderWidget();
+    const QPoint start = this->rightmostCutPixel(*ref);
+
+    // A click near the cut sets the centre and shows the area.
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, start + QPoint(2, 1));
+    QVERIFY(this->settings()->centre().has_value());
+    const auto centre = this->settings()->centre()->position;
+    auto* editor = this->Panel->findChildren<qMeshSegSliceCutEditor*>().at(0);
+    QVERIFY(!editor->areaVertices().empty());
+
+    // Right drag 24 pixels to the right in 6 moves.
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
+    QPoint end = start;
+    for (int step = 1; step <= 6; ++step)
+    {
+      end = start + QPoint(4 * step, 0);
+      SendMove(widget, end, Qt::RightButton);
+    }
+    QVERIFY(this->mesh()->IsLocked()); // a drag in progress
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, end);
+    QVERIFY(!this->mesh()->IsLocked());
+    double release[3];
+    QVERIFY(view->displayToSlice(end, release));
+
+    // The same drag through the logic.
+    meshseg::DeformationSettings settings = this->settings()->deformationSettings();
+    const auto result = ref->logic->Deform(view->axis(), view->sliceIndex(), Vec3(centre[0], centre[1], centre[2]),
+                                           Vec3(release[0], release[1], release[2]), settings);
+    const auto after = Points(this->mesh());
+    QVERIFY(MaxDifference(after, before) > 1.0); // it moved
+    QVERIFY2(MaxDifference(after, Points(ref->mesh)) < 1e-9, qPrintable(QString::number(MaxDifference(after, Points(ref->mesh)))));
+
+    // One labelled step in the history; ctrl+z undoes it.
+    QCOMPARE(this->historyList()->count(), 1);
+    QCOMPARE(this->historyList()->item(0)->text(), QString::fromStdString(result.label));
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0);
+    QCOMPARE(this->historyList()->count(), 1); // now greyed, to redo
+    QVERIFY(this->historyList()->item(0)->font().italic());
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(MaxDifference(Points(this->mesh()), Points(ref->mesh)) < 1e-9);
+  }
+
+  void rightDragTranslatesInTranslateMode()
+  {
+    this->chooseMode("Translate");
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    QWidget* widget = view->renderWidget();
+    const auto before = Points(this->mesh());
+    const QPoint a(widget->width() / 2, widget->height() / 2), b = a + QPoint(-30, 12);
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, a);
+    SendMove(widget, a + QPoint(-10, 4), Qt::RightButton);
+    QVERIFY(MaxDifference(Points(this->mesh()), before) > 0.5); // the mesh follows the mouse
+    SendMove(widget, b, Qt::RightButton);
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, b);
+    double wa[3], wb[3];
+    QVERIFY(view->displayToSlice(a, wa) && view->displayToSlice(b, wb));
+    const Vec3 shift(wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]);
+    const auto after = Points(this->mesh());
+    for (size_t i = 0; i < after.size(); ++i)
+      QVERIFY((after[i] - before[i] - shift).norm() < 1e-9);
+    QCOMPARE(this->historyList()->count(), 1);
+    QVERIFY(this->historyList()->item(0)->text().startsWith("Translate"));
+  }
+
+  void shiftWheelAndTheKernelSliderAgree()
+  {
+    this->chooseMode("Simple deformation");
+    auto* spin = FindButton<QRadioButton>(this->Panel, "Simple deformation")->parentWidget()->findChild<QDoubleSpinBox*>();
+    QVERIFY(spin);
+    QSlider* slider = nullptr;
+    for (QSlider* s : this->Panel->findChildren<QSlider*>())
+      if (s->toolTip().startsWith("Kernel size"))
+        slider = s;
+    QVERIFY(slider);
+    const double k = this->settings()->kernelSize();
+    QWidget* widget = this->Window->sliceViewWidget(0)->renderWidget();
+    const int slice = this->Window->sliceViewWidget(0)->sliceIndex();
+    SendWheel(widget, QPoint(50, 50), 3, Qt::ShiftModifier);
+    QCOMPARE(this->settings()->kernelSize(), k + 3.0);
+    QCOMPARE(spin->value(), k + 3.0);
+    QCOMPARE(slider->value(), static_cast<int>(std::lround((k + 3.0) * 10)));
+    QCOMPARE(this->Window->sliceViewWidget(0)->sliceIndex(), slice); // shift+wheel is not the slice
+    slider->setValue(55);
+    QCOMPARE(this->settings()->kernelSize(), 5.5);
+    QCOMPARE(spin->value(), 5.5);
+    // ctrl+wheel changes the slice (and the slider under the view).
+    SendWheel(widget, QPoint(50, 50), 2, Qt::ControlModifier);
+    QCOMPARE(this->Window->sliceViewWidget(0)->sliceIndex(), slice + 2);
+    QCOMPARE(this->settings()->kernelSize(), 5.5);
+
+    // The area follows the kernel: a larger kernel, a larger area.
+    auto ref = this->reference();
+    this->Window->sliceViewWidget(0)->setSliceIndex(slice);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, this->rightmostCutPixel(*ref));
+    auto* editor = this->Panel->findChildren<qMeshSegSliceCutEditor*>().at(0);
+    const size_t small = editor->areaVertices().size();
+    QVERIFY(small > 0);
+    SendWheel(widget, QPoint(50, 50), 4, Qt::ShiftModifier);
+    QVERIFY(editor->areaVertices().size() > small);
+  }
+
+  void clicksInTheThreeDViewMarkTriangles()
+  {
+    qMeshStudioThreeDViewWidget* view = this->Window->threeDViewWidget();
+    // Hide the planes so that the mesh is what the click hits.
+    for (QCheckBox* box : this->Window->findChildren<QCheckBox*>())
+      if (box->toolTip().startsWith("Show or hide this slice plane"))
+        box->setChecked(false);
+    view->renderNow();
+    double bounds[6];
+    this->mesh()->GetPolyData()->GetBounds(bounds);
+    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
+    const QPoint middle = view->worldToDisplay(centre).toPoint();
+    QWidget* widget = view->renderWidget();
+    QCOMPARE(CountColour(Grab(view), qMeshSegThreeDEditor::MarkColour, 8), 0);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, middle);
+    QCOMPARE(this->settings()->markedFaces().size(), size_t(1));
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::ShiftModifier, middle + QPoint(6, 0));
+    QCOMPARE(this->settings()->markedFaces().size(), size_t(2));
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::ShiftModifier, middle + QPoint(6, 0)); // again: unmarked
+    QCOMPARE(this->settings()->markedFaces().size(), size_t(1));
+    const QImage image = Grab(view);
+    image.save(QDir(this->Output).filePath("threeD-marked.png"));
+    QVERIFY(CountColour(image, qMeshSegThreeDEditor::MarkColour, 8) > 0);
+    QTest::keyPress(widget, Qt::Key_I);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, middle + QPoint(0, 30));
+    QTest::keyRelease(widget, Qt::Key_I);
+    QVERIFY(this->settings()->interpolationVertex() >= 0);
+    QCOMPARE(this->settings()->markedFaces().size(), size_t(1)); // i+click marks the vertex only
+
+    // Subdivide uses the marked triangle.
+    const size_t faces = this->mesh()->GetMesh().n_faces();
+    FindButton<QPushButton>(this->Panel, "Subdivide 1")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 20000);
+    QVERIFY(this->mesh()->GetMesh().n_faces() > faces);
+    QVERIFY(this->mesh()->GetMesh().n_faces() < faces + 20); // only around the marked one
+    QVERIFY(this->settings()->markedFaces().empty()); // the numbers no longer apply
+  }
+
+  void cancelDuringEdgeDetectionLeavesTheSceneUnchanged()
+  {
+    const size_t nodes = this->Window->scene()->GetNumberOfNodes();
+    const auto before = Points(this->mesh());
+    QPushButton* detect = FindButton<QPushButton>(this->Panel, "Detect");
+    QVERIFY(detect);
+    detect->click();
+    QVERIFY(this->Window->isTaskRunning());
+    QVERIFY(this->Window->cancelButton()->isVisible());
+    QVERIFY(!detect->isEnabled()); // editing waits for the task
+    this->Window->cancelButton()->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    QCOMPARE(this->Window->scene()->GetNumberOfNodes(), nodes);
+    QVERIFY(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").empty());
+    QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0);
+    QVERIFY(detect->isEnabled());
+
+    // Without the Cancel the same button finds the edges.
+    detect->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").size(), size_t(1));
+  }
+
+  void screenshotsShowTheCutsAndTheArea()
+  {
+    auto ref = this->reference();
+    this->chooseMode("Simple deformation");
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    QWidget* widget = view->renderWidget();
+    const QPoint start = this->rightmostCutPixel(*ref);
+    // One slice off the sphere's equator, so that the cuts two slices above and below differ.
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, start);
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
+    SendMove(widget, start + QPoint(12, 0), Qt::RightButton);
+    SendMove(widget, start + QPoint(25, 0), Qt::RightButton);
+    const QImage during = Grab(view);
+    during.save(QDir(this->Output).filePath("slice-view-during-drag.png"));
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, start + QPoint(25, 0));
+
+    // Pink (the cut), green (the neighbours' cuts) and yellow (the area) are drawn, the yellow
+    // around the dragged point.
+    const int pink = CountColour(during, qMeshSegSliceCutEditor::CurrentCutColour);
+    const int green = CountColour(during, qMeshSegSliceCutEditor::NeighbourCutColour);
+    const int yellow = CountColour(during, qMeshSegSliceCutEditor::AreaColour);
+    const QRect aroundDrop(start.x() - 20, start.y() - 40, 70, 80);
+    const int yellowNearDrop = CountColour(during, qMeshSegSliceCutEditor::AreaColour, 40, aroundDrop);
+    QVERIFY2(pink > 100 && green > 20 && yellow > 30 && yellowNearDrop > 0.5 * yellow,
+             qPrintable(QString("pink %1 green %2 yellow %3 near the drop %4").arg(pink).arg(green).arg(yellow).arg(yellowNearDrop)));
+    // After the release there is no area any more, and the cut is still drawn.
+    const QImage after = Grab(view);
+    QCOMPARE(CountColour(after, qMeshSegSliceCutEditor::AreaColour), 0);
+    QVERIFY(CountColour(after, qMeshSegSliceCutEditor::CurrentCutColour) > 100);
+
+    const QString file = QDir(this->Output).filePath("main-window.png");
+    QVERIFY(this->Window->saveScreenshot(file));
+    const QImage window(file);
+    QVERIFY(window.width() >= 1000);
+    QVERIFY(CountColour(window, qMeshSegSliceCutEditor::CurrentCutColour) > 100);
+  }
+};
+
+int main(int argc, char* argv[])
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true); // recent files go to a test location
+  QCoreApplication::setOrganizationName("MeshSegmentation");
+  QCoreApplication::setApplicationName("MeshStudioGuiTest");
+  MeshStudioGuiTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "MeshStudioGuiTest.moc"

@@ -1,0 +1,539 @@
+#include "qMeshSegSliceCutEditor.h"
+
+#include "qMeshSegEditSettings.h"
+#include "vtkMRMLEdgeMapNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QTimer>
+#include <QWheelEvent>
+#include <QWidget>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using Vec3 = meshseg::Vec3;
+
+vtkSmartPointer<vtkActor> MakeOverlay(const double colour[3], double lineWidth, double pointSize)
+{
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkPolyData> empty;
+  mapper->SetInputData(empty);
+  mapper->ScalarVisibilityOff();
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetColor(colour[0], colour[1], colour[2]);
+  property->SetLineWidth(static_cast<float>(lineWidth));
+  property->SetPointSize(static_cast<float>(pointSize));
+  property->LightingOff(); // flat colours: what the user (and the screenshot test) sees is the colour
+  actor->PickableOff();
+  actor->VisibilityOff();
+  return actor;
+}
+
+void SetPolyData(vtkActor* actor, vtkPolyData* data)
+{
+  vtkPolyDataMapper::SafeDownCast(actor->GetMapper())->SetInputData(data);
+  actor->SetVisibility(data->GetNumberOfCells() > 0);
+}
+
+/// The cut's polylines, projected onto the plane n . p = offset, as VTK lines.
+void AppendCut(const meshseg::SliceCut& cut, const Vec3& n, double offset, vtkPoints* points, vtkCellArray* lines)
+{
+  for (const meshseg::CutPolyline& polyline : cut.polylines)
+  {
+    const vtkIdType first = points->GetNumberOfPoints();
+    int p = polyline.first;
+    for (int i = 0; i < polyline.size; ++i, p = cut.points[p].next)
+    {
+      const Vec3 q = cut.points[p].position - n * ((n | cut.points[p].position) - offset);
+      points->InsertNextPoint(q[0], q[1], q[2]);
+    }
+    const vtkIdType count = points->GetNumberOfPoints() - first;
+    lines->InsertNextCell(count + (polyline.closed ? 1 : 0));
+    for (vtkIdType i = 0; i < count; ++i)
+      lines->InsertCellPoint(first + i);
+    if (polyline.closed)
+      lines->InsertCellPoint(first);
+  }
+}
+
+} // namespace
+
+qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* logic, qMeshSegEditSettings* settings,
+                                               qMeshSegSliceViewHooks hooks, QObject* parent)
+  : QObject(parent)
+  , Logic(logic)
+  , Settings(settings)
+  , Hooks(std::move(hooks))
+{
+  this->NeighbourCuts = MakeOverlay(NeighbourCutColour, 1.5, 1);
+  this->CurrentCut = MakeOverlay(CurrentCutColour, 2.5, 1);
+  this->AreaCut = MakeOverlay(AreaColour, 4.0, 1);
+  this->CentreMark = MakeOverlay(AreaColour, 1, 9);
+  this->Edges = MakeOverlay(NeighbourCutColour, 1, 3);
+  this->Edges->GetProperty()->SetColor(0.0, 0.8, 1.0);
+  this->Edges->GetProperty()->SetOpacity(0.8);
+  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
+                           this->CentreMark.Get() })
+    this->Hooks.renderer->AddActor(actor);
+  this->Hooks.eventWidget->installEventFilter(this);
+
+  this->FollowTimer = new QTimer(this);
+  this->FollowTimer->setSingleShot(true);
+  this->FollowTimer->setInterval(100);
+  connect(this->FollowTimer, &QTimer::timeout, this, [this] {
+    this->refresh();
+    this->Hooks.renderNow();
+  });
+  connect(settings, &qMeshSegEditSettings::centreChanged, this, &qMeshSegSliceCutEditor::updatePreview);
+  connect(settings, &qMeshSegEditSettings::kernelSizeChanged, this, &qMeshSegSliceCutEditor::updatePreview);
+  connect(settings, &qMeshSegEditSettings::modeChanged, this, [this] {
+    this->updatePreview();
+  });
+}
+
+qMeshSegSliceCutEditor::~qMeshSegSliceCutEditor()
+{
+  this->cancelAll();
+  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
+                           this->CentreMark.Get() })
+    this->Hooks.renderer->RemoveActor(actor);
+}
+
+void qMeshSegSliceCutEditor::setEnabled(bool enabled)
+{
+  if (!enabled)
+    this->cancelAll();
+  this->Enabled = enabled;
+  if (enabled)
+    this->scheduleFollow();
+}
+
+void qMeshSegSliceCutEditor::setEdgeOverlay(bool visible, bool byClass)
+{
+  this->ShowEdges = visible;
+  this->EdgesByClass = byClass;
+  this->EdgesShownFor = -1;
+  this->scheduleFollow();
+}
+
+void qMeshSegSliceCutEditor::scheduleFollow()
+{
+  if (!this->FollowTimer->isActive())
+    this->FollowTimer->start();
+}
+
+void qMeshSegSliceCutEditor::refresh()
+{
+  this->FollowTimer->stop();
+  vtkMRMLMeshNode* meshNode = this->Logic->GetActiveMesh();
+  vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
+  if (!this->Enabled || !meshNode || !volume)
+  {
+    for (vtkActor* actor : { this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
+      actor->VisibilityOff();
+    this->updateEdgeOverlay();
+    return;
+  }
+  const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
+  const int slices = static_cast<int>(volume->GetDimensions()[axis]);
+  const auto d = volume->GetDirection();
+  const Vec3 n(d[0][axis], d[1][axis], d[2][axis]);
+  vtkMRMLVolumeNode::Vector3 at{ 0, 0, 0 };
+  at[axis] = index;
+  const auto p = volume->IndexToPhysical(at);
+  const double offset = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+
+  // Nudge the overlays towards the camera by a tenth of a voxel: on the image, never under it.
+  double towards[3];
+  this->Hooks.renderer->GetActiveCamera()->GetDirectionOfProjection(towards);
+  const double nudge = 0.1 * volume->GetSpacing()[axis];
+  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
+    actor->SetPosition(-nudge * towards[0], -nudge * towards[1], -nudge * towards[2]);
+
+  const meshseg::SliceCut cut = this->Logic->CutSlice(axis, index);
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    AppendCut(cut, n, offset, points, lines);
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetLines(lines);
+    SetPolyData(this->CurrentCut, data);
+  }
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    for (int s = index - NeighbourSlices; s <= index + NeighbourSlices; ++s)
+      if (s != index && s >= 0 && s < slices)
+        AppendCut(this->Logic->CutSlice(axis, s), n, offset, points, lines);
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetLines(lines);
+    SetPolyData(this->NeighbourCuts, data);
+  }
+
+  // The deformation area's part of the cut (figure 5.10): runs of cut points on edges that touch
+  // an area vertex.
+  {
+    const meshseg::SurfaceMesh& mesh = meshNode->GetMesh();
+    std::vector<char> inArea(mesh.n_vertices(), 0);
+    for (int v : this->Area)
+      if (v >= 0 && static_cast<size_t>(v) < inArea.size())
+        inArea[static_cast<size_t>(v)] = 1;
+    auto touches = [&](const meshseg::CutPoint& point) {
+      if (point.vertex >= 0)
+        return inArea[static_cast<size_t>(point.vertex)] != 0;
+      const auto heh = mesh.halfedge_handle(mesh.edge_handle(point.edge), 0);
+      return inArea[static_cast<size_t>(mesh.to_vertex_handle(heh).idx())] ||
+             inArea[static_cast<size_t>(mesh.from_vertex_handle(heh).idx())];
+    };
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    if (!this->Area.empty())
+      for (const meshseg::CutPolyline& polyline : cut.polylines)
+      {
+        std::vector<vtkIdType> run;
+        auto flush = [&] {
+          if (run.size() >= 2)
+            lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+          run.clear();
+        };
+        int q = polyline.first;
+        for (int i = 0; i <= polyline.size; ++i, q = cut.points[q].next)
+        {
+          if (q < 0)
+            break;
+          if (i == polyline.size && !polyline.closed)
+            break;
+          const meshseg::CutPoint& point = cut.points[q];
+          if (!touches(point))
+          {
+            flush();
+            continue;
+          }
+          const Vec3 r = point.position - n * ((n | point.position) - offset);
+          run.push_back(points->InsertNextPoint(r[0], r[1], r[2]));
+        }
+        flush();
+      }
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetLines(lines);
+    SetPolyData(this->AreaCut, data);
+  }
+  {
+    const auto& centre = this->Settings->centre();
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> verts;
+    if (centre && centre->axis == axis && centre->index == index && this->Settings->isDeformationMode() && !this->Dragging)
+    {
+      verts->InsertNextCell(1);
+      verts->InsertCellPoint(points->InsertNextPoint(centre->position.data()));
+    }
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetVerts(verts);
+    SetPolyData(this->CentreMark, data);
+  }
+  this->updateEdgeOverlay();
+}
+
+void qMeshSegSliceCutEditor::updateEdgeOverlay()
+{
+  vtkMRMLEdgeMapNode* map = this->Enabled && this->ShowEdges ? this->Logic->GetEdgeMap() : nullptr;
+  vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
+  if (!map || !volume)
+  {
+    this->Edges->VisibilityOff();
+    this->EdgesShownFor = -1;
+    return;
+  }
+  const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
+  if (this->EdgesShownFor == index && this->EdgesOf == map && this->EdgesVersion == map->GetMTime())
+    return;
+  this->EdgesShownFor = index;
+  this->EdgesOf = map;
+  this->EdgesVersion = map->GetMTime();
+  const auto dims = volume->GetDimensions();
+  const uint64_t nx = dims[0], ny = dims[1];
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  const auto& edges = map->GetEdges();
+  auto add = [&](const vtkMRMLEdgeMapNode::EdgeVoxel& e) {
+    const uint64_t i = e.voxel % nx, j = (e.voxel / nx) % ny, k = e.voxel / (nx * ny);
+    const auto w = volume->IndexToPhysical({ double(i), double(j), double(k) });
+    verts->InsertNextCell(1);
+    verts->InsertCellPoint(points->InsertNextPoint(w[0], w[1], w[2]));
+    if (this->EdgesByClass)
+    {
+      // A distinct hue per class (golden-ratio steps around the colour wheel).
+      const double hue = std::fmod(e.edgeClass * 0.618033988749895, 1.0) * 6.0;
+      const double f = hue - std::floor(hue);
+      const unsigned char v = 255, lo = 60, up = static_cast<unsigned char>(60 + 195 * f),
+                          down = static_cast<unsigned char>(255 - 195 * f);
+      const unsigned char rgb[6][3] = { { v, up, lo }, { down, v, lo }, { lo, v, up },
+                                        { lo, down, v }, { up, lo, v }, { v, lo, down } };
+      colours->InsertNextTypedTuple(rgb[static_cast<int>(hue) % 6]);
+    }
+  };
+  if (axis == 2)
+  {
+    // Voxels are sorted by linear index: slice k is one contiguous range.
+    const uint64_t lo = uint64_t(index) * nx * ny, hi = lo + nx * ny;
+    auto first = std::lower_bound(edges.begin(), edges.end(), lo, [](const auto& e, uint64_t v) { return e.voxel < v; });
+    for (auto it = first; it != edges.end() && it->voxel < hi; ++it)
+      add(*it);
+  }
+  else
+    for (const auto& e : edges)
+      if ((axis == 0 ? e.voxel % nx : (e.voxel / nx) % ny) == uint64_t(index))
+        add(e);
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(verts);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(this->Edges->GetMapper());
+  if (this->EdgesByClass)
+  {
+    data->GetPointData()->SetScalars(colours);
+    mapper->ScalarVisibilityOn();
+    mapper->SetColorModeToDirectScalars();
+  }
+  else
+    mapper->ScalarVisibilityOff();
+  SetPolyData(this->Edges, data);
+}
+
+void qMeshSegSliceCutEditor::updatePreview()
+{
+  const auto& centre = this->Settings->centre();
+  std::vector<int> area;
+  if (!this->Dragging && centre && this->Settings->isDeformationMode() && centre->axis == this->Hooks.axis() &&
+      centre->index == this->Hooks.sliceIndex() && this->Logic->GetActiveMesh() && this->Enabled)
+  {
+    try
+    {
+      const auto preview = this->Logic->PreviewDragArea(centre->axis, centre->index,
+                                                        Vec3(centre->position[0], centre->position[1], centre->position[2]),
+                                                        this->Settings->deformationSettings());
+      area = preview.vertices;
+    }
+    catch (const std::exception&)
+    {
+      area.clear(); // the mesh moved away from the centre: no area to show
+    }
+  }
+  if (this->Dragging)
+    return;
+  const bool changed = area != this->Area;
+  this->Area = std::move(area);
+  if (changed)
+    emit this->areaChanged(this->Area);
+  this->refresh();
+  this->Hooks.renderNow();
+}
+
+bool qMeshSegSliceCutEditor::pressDeformation(const QPoint& pixel, bool right)
+{
+  double world[3];
+  if (!this->Hooks.displayToSlice(pixel, world))
+    return false;
+  const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
+  const meshseg::DeformationSettings settings = this->Settings->deformationSettings();
+  try
+  {
+    if (!right)
+    {
+      // Sec. 5.4.3: the cut point nearest to the click becomes the centre, the area is shown.
+      const auto preview = this->Logic->PreviewDragArea(axis, index, Vec3(world[0], world[1], world[2]), settings);
+      this->Settings->setCentre(axis, index, { preview.centre[0], preview.centre[1], preview.centre[2] });
+      return true;
+    }
+    // The right press starts the drag at the clicked centre (or at the cut point under the mouse).
+    const auto& centre = this->Settings->centre();
+    const Vec3 press = centre && centre->axis == axis && centre->index == index
+                         ? Vec3(centre->position[0], centre->position[1], centre->position[2])
+                         : Vec3(world[0], world[1], world[2]);
+    this->Logic->BeginDrag(axis, index, press, settings);
+    this->Dragging = true;
+    this->Area = this->Logic->GetDragArea();
+    emit this->areaChanged(this->Area);
+    this->refresh();
+    this->Hooks.renderNow();
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    emit this->message(QString::fromUtf8(e.what()), false);
+    return false;
+  }
+}
+
+void qMeshSegSliceCutEditor::finishDrag()
+{
+  QString label;
+  try
+  {
+    if (this->Dragging)
+    {
+      this->Dragging = false;
+      label = QString::fromStdString(this->Logic->EndDrag().label);
+      this->Settings->clearCentre(); // the centre has moved with the mesh: the next drag is clicked anew
+    }
+    else if (this->Transforming)
+    {
+      this->Transforming = false;
+      label = QString::fromStdString(this->Logic->EndTransform());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->cancelAll();
+    emit this->message(QString::fromUtf8(e.what()), true);
+  }
+  this->Area.clear();
+  emit this->areaChanged(this->Area);
+  this->refresh();
+  emit this->operationFinished(label);
+}
+
+void qMeshSegSliceCutEditor::cancelAll()
+{
+  if (this->Dragging)
+    this->Logic->CancelDrag();
+  if (this->Transforming)
+    this->Logic->CancelTransform();
+  const bool was = this->Dragging || this->Transforming;
+  this->Dragging = this->Transforming = false;
+  if (was)
+    emit this->operationFinished(QString());
+}
+
+bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched != this->Hooks.eventWidget || !this->Enabled || !this->Logic->GetActiveVolume())
+    return false;
+  switch (event->type())
+  {
+    case QEvent::MouseButtonPress:
+    {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (this->isDragging())
+        return true;
+      if (mouse->button() == Qt::LeftButton && this->Settings->isPlacingSphere())
+      {
+        double world[3];
+        if (this->Hooks.displayToSlice(mouse->pos(), world))
+          emit this->sphereRequested(world[0], world[1], world[2]);
+        return true;
+      }
+      if (!this->Logic->GetActiveMesh())
+        return false;
+      if (this->Settings->isDeformationMode() && (mouse->button() == Qt::LeftButton || mouse->button() == Qt::RightButton))
+        return this->pressDeformation(mouse->pos(), mouse->button() == Qt::RightButton) || mouse->button() == Qt::RightButton;
+      if (this->Settings->isTransformMode() && mouse->button() == Qt::RightButton)
+      {
+        double world[3];
+        vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
+        const auto d = volume->GetDirection();
+        const int axis = this->Hooks.axis();
+        if (!this->Hooks.displayToSlice(mouse->pos(), world))
+          return true;
+        try
+        {
+          this->Logic->BeginTransform(this->Settings->transformName(), Vec3(world[0], world[1], world[2]),
+                                      Vec3(d[0][axis], d[1][axis], d[2][axis]));
+          this->Transforming = true;
+        }
+        catch (const std::exception& e)
+        {
+          emit this->message(QString::fromUtf8(e.what()), true);
+        }
+        return true;
+      }
+      return false;
+    }
+    case QEvent::MouseMove:
+    {
+      if (!this->isDragging())
+        return false;
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      double world[3];
+      if (!this->Hooks.displayToSlice(mouse->pos(), world))
+        return true;
+      try
+      {
+        if (this->Dragging)
+          this->Logic->UpdateDrag(Vec3(world[0], world[1], world[2]));
+        else
+          this->Logic->UpdateTransform(Vec3(world[0], world[1], world[2]));
+      }
+      catch (const std::invalid_argument&)
+      {
+        return true; // e.g. a scale factor <= 0: the mesh keeps its last valid state
+      }
+      this->refresh();
+      this->Hooks.renderNow();
+      emit this->meshMoved();
+      return true;
+    }
+    case QEvent::MouseButtonRelease:
+    {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (mouse->button() == Qt::RightButton && this->isDragging())
+      {
+        this->finishDrag();
+        return true;
+      }
+      return this->isDragging();
+    }
+    case QEvent::Wheel:
+    {
+      auto* wheel = static_cast<QWheelEvent*>(event);
+      if (!(wheel->modifiers() & Qt::ShiftModifier) || (wheel->modifiers() & Qt::ControlModifier))
+        return false;
+      // Some platforms turn shift+wheel into a horizontal wheel.
+      const int delta = wheel->angleDelta().y() != 0 ? wheel->angleDelta().y() : wheel->angleDelta().x();
+      if (!this->isDragging() && delta != 0)
+        this->Settings->setKernelSize(this->Settings->kernelSize() + (delta > 0 ? 1.0 : -1.0) * std::max(1, std::abs(delta) / 120));
+      return true;
+    }
+    case QEvent::KeyPress:
+    {
+      auto* key = static_cast<QKeyEvent*>(event);
+      if (key->key() == Qt::Key_Escape && this->isDragging())
+      {
+        this->cancelAll();
+        this->Area.clear();
+        emit this->areaChanged(this->Area);
+        this->refresh();
+        this->Hooks.renderNow();
+        return true;
+      }
+      return false;
+    }
+    default:
+      return false;
+  }
+}

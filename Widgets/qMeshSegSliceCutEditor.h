@@ -1,0 +1,102 @@
+#pragma once
+// Slice-cut editing in one slice view (sec. 5.4.3, figures 5.9, 5.10, 4.10): the view shows the
+// mesh's cut with the current slice in pink and the cuts two slices above and below in green;
+// in a deformation mode a click on or near the cut sets the deformation centre and colours the
+// deformation area's part of the cut yellow, shift+wheel changes the kernel size (the area
+// follows), and a right drag deforms (the vector from the centre to the mouse), redrawing this
+// view on every mouse move; the release runs what the logic runs after a drop. In a transform
+// mode a right drag translates, rotates or scales the mesh (sec. 5.4.2). Optionally the edge
+// voxels of the slice are overlaid, coloured by class.
+//
+// The editor knows the view only through qMeshSegSliceViewHooks (Widgets do not know the host).
+// The overlays lie on the slice plane, nudged towards the camera so that the image never hides them.
+
+#include "MeshSegWidgetsExport.h"
+
+#include <vtkSmartPointer.h>
+
+#include <QObject>
+#include <QPoint>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class QTimer;
+class QWidget;
+class qMeshSegEditSettings;
+class vtkActor;
+class vtkRenderer;
+class vtkSlicerMeshSegmentationLogic;
+
+/// How the editor reaches its slice view.
+struct qMeshSegSliceViewHooks
+{
+  QWidget* eventWidget = nullptr; ///< receives the mouse, wheel and key events
+  vtkRenderer* renderer = nullptr;
+  std::function<int()> axis;
+  std::function<int()> sliceIndex;
+  std::function<bool(const QPoint& pixel, double world[3])> displayToSlice;
+  std::function<void()> renderNow;
+};
+
+class MESHSEGWIDGETS_EXPORT qMeshSegSliceCutEditor : public QObject
+{
+  Q_OBJECT
+public:
+  /// Colours of the overlays (RGB in [0, 1]); tests look for them in screenshots.
+  static constexpr double CurrentCutColour[3] = { 1.0, 0.3, 0.75 }; ///< pink
+  static constexpr double NeighbourCutColour[3] = { 0.2, 0.95, 0.3 }; ///< green
+  static constexpr double AreaColour[3] = { 1.0, 1.0, 0.0 };        ///< yellow
+  /// The cuts shown on each side of the current slice (figure 5.9: two above, two below).
+  static constexpr int NeighbourSlices = 2;
+
+  qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* logic, qMeshSegEditSettings* settings,
+                         qMeshSegSliceViewHooks hooks, QObject* parent = nullptr);
+  ~qMeshSegSliceCutEditor() override;
+
+  /// Recompute the overlays from the logic's active mesh now (no render).
+  void refresh();
+  /// Refresh and render soon: coalesced, at most 10 per second, never a backlog.
+  void scheduleFollow();
+  /// Off while a long task runs (the mesh may be changing on its thread): events go to the host.
+  void setEnabled(bool enabled);
+  void setEdgeOverlay(bool visible, bool byClass);
+  bool isDragging() const { return this->Dragging || this->Transforming; }
+  /// The deformation area shown (the clicked centre's preview, or the live drag's area).
+  const std::vector<int>& areaVertices() const { return this->Area; }
+  int axis() const { return this->Hooks.axis(); }
+
+signals:
+  /// A drag or transformation moved the mesh (the other views follow).
+  void meshMoved();
+  /// An operation ended with one undo step (\p label), or was cancelled (empty label).
+  void operationFinished(const QString& label);
+  void areaChanged(const std::vector<int>& vertices);
+  void sphereRequested(double x, double y, double z);
+  void message(const QString& text, bool error);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+  bool pressDeformation(const QPoint& pixel, bool right);
+  void updatePreview();
+  void updateEdgeOverlay();
+  void finishDrag();
+  void cancelAll();
+
+  vtkSlicerMeshSegmentationLogic* Logic;
+  qMeshSegEditSettings* Settings;
+  qMeshSegSliceViewHooks Hooks;
+  QTimer* FollowTimer;
+  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges;
+  std::vector<int> Area;
+  bool Enabled = true;
+  bool Dragging = false;
+  bool Transforming = false;
+  bool ShowEdges = false, EdgesByClass = false;
+  int EdgesShownFor = -1;       // slice index of the edge overlay
+  const void* EdgesOf = nullptr; // edge map node of the overlay
+  unsigned long EdgesVersion = 0;
+};

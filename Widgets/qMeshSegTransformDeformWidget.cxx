@@ -1,0 +1,150 @@
+#include "qMeshSegTransformDeformWidget.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QRadioButton>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace {
+// The slider works in tenths of a millimetre.
+constexpr double SliderStep = 0.1;
+}
+
+qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSettings* settings, QWidget* parent)
+  : QWidget(parent)
+  , Settings(settings)
+{
+  using Mode = qMeshSegEditSettings::Mode;
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  auto* box = new QGroupBox("Transform / Deform", this);
+  layout->addWidget(box);
+  auto* boxLayout = new QVBoxLayout(box);
+
+  auto* kernelRow = new QHBoxLayout;
+  this->KernelSlider = new QSlider(Qt::Horizontal, box);
+  this->KernelSlider->setRange(static_cast<int>(qMeshSegEditSettings::MinimumKernelSize / SliderStep),
+                               static_cast<int>(qMeshSegEditSettings::MaximumKernelSize / 2 / SliderStep));
+  this->KernelSpinBox = new QDoubleSpinBox(box);
+  this->KernelSpinBox->setRange(qMeshSegEditSettings::MinimumKernelSize, qMeshSegEditSettings::MaximumKernelSize);
+  this->KernelSpinBox->setDecimals(1);
+  this->KernelSpinBox->setSingleStep(0.5);
+  this->KernelSpinBox->setSuffix(" mm");
+  const QString kernelTip = "Kernel size k (mm): the deformation moves the vertices within edge-path distance k of "
+                            "the deformation centre, attenuated with the distance (sec. 4.7, eq. 4.5). Also shift + "
+                            "mouse wheel in a slice view.";
+  this->KernelSlider->setToolTip(kernelTip);
+  this->KernelSpinBox->setToolTip(kernelTip);
+  kernelRow->addWidget(this->KernelSlider, 1);
+  kernelRow->addWidget(this->KernelSpinBox);
+  auto* form = new QFormLayout;
+  form->addRow("Kernel size", kernelRow);
+  boxLayout->addLayout(form);
+
+  this->Modes = new QButtonGroup(this);
+  const struct
+  {
+    Mode mode;
+    const char* text;
+    const char* tip;
+  } modes[] = {
+    { Mode::Navigate, "Navigate", "The views only navigate; nothing is edited" },
+    { Mode::Translate, "Translate", "Right drag in a view moves the whole mesh by the mouse motion (sec. 5.4.2)" },
+    { Mode::Rotate, "Rotate", "Right drag rotates the mesh about its centre by the angle between the centre-to-press "
+                              "and centre-to-mouse vectors (sec. 5.4.2)" },
+    { Mode::Scale, "Scale", "Right drag scales the mesh about its centre: 1 + the largest coordinate difference of "
+                            "the drag over the mesh extent along it (sec. 5.4.2)" },
+    { Mode::SimpleDeformation, "Simple deformation",
+      "Click on or near the pink cut in a slice view to set the deformation centre, right drag to deform: the "
+      "area's vertices move along the drag vector, attenuated (sec. 4.7.1)" },
+    { Mode::NormalsDeformation, "Deformation using the normals",
+      "As the simple deformation, but each vertex moves along its normal turned by the drag's angle (sec. 4.7.2, "
+      "eq. 4.3): the outline keeps its shape" },
+  };
+  auto* modeGrid = new QVBoxLayout;
+  for (const auto& m : modes)
+  {
+    auto* button = new QRadioButton(m.text, box);
+    button->setToolTip(m.tip);
+    this->Modes->addButton(button, static_cast<int>(m.mode));
+    this->ModeButtons[m.mode] = button;
+    modeGrid->addWidget(button);
+  }
+  boxLayout->addLayout(modeGrid);
+
+  auto* options = new QFormLayout;
+  this->AttenuationBox = new QComboBox(box);
+  this->AttenuationBox->addItem("Gaussian", "gauss");
+  this->AttenuationBox->addItem("Cubic", "cubic");
+  this->AttenuationBox->setToolTip("How the motion falls off with the distance from the centre: Gaussian with "
+                                   "sigma = k/3 (eq. 4.5, 4.6) or the cubic 2x^3 - 3x^2 + 1 of x = d/k (eq. 4.7, 4.8)");
+  options->addRow("Attenuation", this->AttenuationBox);
+  boxLayout->addLayout(options);
+  this->StickyBox = new QCheckBox("Sticky Edges", box);
+  this->StickyBox->setToolTip("After a drop, pull the dragged outline's vertices onto the nearby image edge of the class "
+                              "the drag aimed at (sec. 4.8); the edges are detected first when there are none");
+  this->AutoSmoothBox = new QCheckBox("Smooth sharp vertices after a drop", box);
+  this->AutoSmoothBox->setToolTip("After a drop, smooth the area's vertices whose curvature exceeds 0.3, at most 10 "
+                                  "passes (sec. 4.15.1)");
+  boxLayout->addWidget(this->StickyBox);
+  boxLayout->addWidget(this->AutoSmoothBox);
+  this->FourDLayout = new QVBoxLayout;
+  boxLayout->addLayout(this->FourDLayout);
+
+  connect(this->KernelSlider, &QSlider::valueChanged, this, [this](int value) {
+    if (!this->Updating)
+      this->Settings->setKernelSize(value * SliderStep);
+  });
+  connect(this->KernelSpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double value) {
+    if (!this->Updating)
+      this->Settings->setKernelSize(value);
+  });
+  connect(this->Modes, QOverload<int>::of(&QButtonGroup::idClicked), this, [this](int id) {
+    if (!this->Updating)
+      this->Settings->setMode(static_cast<Mode>(id));
+  });
+  connect(this->AttenuationBox, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) {
+    if (!this->Updating)
+      this->Settings->setAttenuation(meshseg::AttenuationFromName(this->AttenuationBox->currentData().toString().toStdString()));
+  });
+  connect(this->StickyBox, &QCheckBox::toggled, this, [this](bool on) {
+    if (!this->Updating)
+      this->Settings->setStickyEdges(on);
+  });
+  connect(this->AutoSmoothBox, &QCheckBox::toggled, this, [this](bool on) {
+    if (!this->Updating)
+      this->Settings->setAutoSmooth(on);
+  });
+  connect(settings, &qMeshSegEditSettings::kernelSizeChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
+  connect(settings, &qMeshSegEditSettings::modeChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
+  connect(settings, &qMeshSegEditSettings::deformationOptionsChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
+  this->updateFromSettings();
+}
+
+QAbstractButton* qMeshSegTransformDeformWidget::modeButton(qMeshSegEditSettings::Mode mode) const
+{
+  return this->ModeButtons.at(mode);
+}
+
+void qMeshSegTransformDeformWidget::updateFromSettings()
+{
+  if (this->Updating)
+    return;
+  this->Updating = true;
+  const double k = this->Settings->kernelSize();
+  this->KernelSlider->setValue(static_cast<int>(std::lround(k / SliderStep)));
+  this->KernelSpinBox->setValue(k);
+  this->ModeButtons.at(this->Settings->mode())->setChecked(true);
+  this->AttenuationBox->setCurrentIndex(this->Settings->attenuation() == meshseg::Attenuation::Gauss ? 0 : 1);
+  this->StickyBox->setChecked(this->Settings->stickyEdges());
+  this->AutoSmoothBox->setChecked(this->Settings->autoSmooth());
+  this->Updating = false;
+}
