@@ -90,8 +90,7 @@ qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* l
   this->AreaCut = MakeOverlay(AreaColour, 4.0, 1);
   this->CentreMark = MakeOverlay(AreaColour, 1, 9);
   this->Edges = MakeOverlay(NeighbourCutColour, 1, 3);
-  this->Edges->GetProperty()->SetColor(0.0, 0.8, 1.0);
-  this->Edges->GetProperty()->SetOpacity(0.8);
+  this->Edges->GetProperty()->SetColor(EdgeColour[0], EdgeColour[1], EdgeColour[2]);
   for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
                            this->CentreMark.Get() })
     this->Hooks.renderer->AddActor(actor);

@@ -48,6 +48,7 @@ public:
   static constexpr double CurrentCutColour[3] = { 1.0, 0.3, 0.75 }; ///< pink
   static constexpr double NeighbourCutColour[3] = { 0.2, 0.95, 0.3 }; ///< green
   static constexpr double AreaColour[3] = { 1.0, 1.0, 0.0 };        ///< yellow
+  static constexpr double EdgeColour[3] = { 0.0, 0.8, 1.0 };        ///< cyan: edge voxels (one colour)
   /// The cuts shown on each side of the current slice (figure 5.9: two above, two below).
   static constexpr int NeighbourSlices = 2;
 

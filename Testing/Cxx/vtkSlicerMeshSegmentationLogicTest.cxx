@@ -97,6 +97,135 @@ TEST(vtkSlicerMeshSegmentationLogic, TransformationsFromTheMouseFollowSection5_4
   (void)centre;
 }
 
+TEST(vtkSlicerMeshSegmentationLogic, LiveTransformCommitsWhatTransformFromMouseDoes)
+{
+  // Sec. 5.4.2: the mesh transforms with the mouse; the release is one step, equal to the
+  // one-shot transformation from the press to the last position.
+  for (const char* mode : { "translate", "rotate", "scale" })
+  {
+    LogicFixture live(3, 20.0), once(3, 20.0);
+    const auto before = live.Positions();
+    const Vec3 c = MeshCentre(live.mesh->GetMesh());
+    const Vec3 press = c + Vec3(10, 0, 0), last = c + Vec3(7, 6, 0);
+    live.logic->BeginTransform(mode, press, Vec3(0, 0, 1));
+    EXPECT_TRUE(live.logic->IsTransforming());
+    EXPECT_TRUE(live.mesh->IsLocked());
+    EXPECT_THROW(live.logic->Translate(Vec3(1, 0, 0)), std::logic_error) << "the mesh is in use";
+    live.logic->UpdateTransform(c + Vec3(12, 3, 0));
+    EXPECT_NE(live.Positions(), before) << mode << ": the mesh follows the mouse";
+    live.logic->UpdateTransform(last);
+    const std::string label = live.logic->EndTransform();
+    const std::string expected = once.logic->TransformFromMouse(mode, press, last, Vec3(0, 0, 1));
+    EXPECT_EQ(label, expected);
+    EXPECT_EQ(live.Positions(), once.Positions()) << mode;
+    EXPECT_EQ(live.logic->GetHistoryLabels(), std::vector<std::string>{ expected });
+    EXPECT_FALSE(live.mesh->IsLocked());
+    live.logic->Undo();
+    EXPECT_EQ(live.Positions(), before) << mode;
+  }
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, CancelledOrMotionlessLiveTransformChangesNothing)
+{
+  LogicFixture f(3, 20.0);
+  const auto before = f.Positions();
+  f.logic->BeginTransform("rotate", Vec3(20, 0, 0), Vec3(0, 0, 1));
+  f.logic->UpdateTransform(Vec3(0, 20, 0));
+  f.logic->CancelTransform();
+  EXPECT_EQ(f.Positions(), before);
+  EXPECT_FALSE(f.mesh->IsLocked());
+  f.logic->BeginTransform("translate", Vec3(20, 0, 0), Vec3(0, 0, 1));
+  EXPECT_EQ(f.logic->EndTransform(), "");
+  EXPECT_FALSE(f.logic->CanUndo());
+  EXPECT_THROW(f.logic->BeginTransform("shear", Vec3(0, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(f.logic->BeginTransform("scale", Vec3(NAN, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(f.logic->UpdateTransform(Vec3(1, 0, 0)), std::logic_error);
+  // A scale drag whose factor would be <= 0 keeps the last valid state.
+  f.logic->BeginTransform("scale", Vec3(0, 0, 0), Vec3(0, 0, 1));
+  f.logic->UpdateTransform(Vec3(4, 0, 0));
+  const auto scaled = f.Positions();
+  EXPECT_THROW(f.logic->UpdateTransform(Vec3(-1000, 0, 0)), std::invalid_argument);
+  EXPECT_EQ(f.Positions(), scaled);
+  f.logic->EndTransform();
+  EXPECT_EQ(f.Positions(), scaled);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, DragAreaPreviewIsTheAreaTheDragUses)
+{
+  LogicFixture f(4, 20.0);
+  DeformationSettings settings;
+  settings.kernelSize = 8.0;
+  const Vec3 press(19.5, 0.0, 0.5);
+  const auto before = f.Positions();
+  const auto preview = f.logic->PreviewDragArea(2, 32, press, settings);
+  EXPECT_EQ(f.Positions(), before);
+  EXPECT_FALSE(f.logic->CanUndo());
+  EXPECT_NEAR(preview.centre[2], 0.5, 1e-9); // on the slice plane
+  f.logic->BeginDrag(2, 32, press, settings);
+  EXPECT_EQ(preview.vertices, f.logic->GetDragArea());
+  f.logic->CancelDrag();
+  settings.kernelSize = 16.0;
+  EXPECT_GT(f.logic->PreviewDragArea(2, 32, press, settings).vertices.size(), preview.vertices.size());
+  EXPECT_THROW(f.logic->PreviewDragArea(2, 32, Vec3(0, 0, 0.5), settings), std::invalid_argument) << "too far from the cut";
+  settings.kernelSize = 0.0;
+  EXPECT_THROW(f.logic->PreviewDragArea(2, 32, press, settings), std::invalid_argument);
+}
+
+TEST(vtkSlicerMeshSegmentationLogic, RedoLabelsListTheUndoneStepsNextFirst)
+{
+  LogicFixture f(3);
+  f.logic->Translate(Vec3(1, 0, 0));
+  f.logic->Translate(Vec3(2, 0, 0));
+  f.logic->Translate(Vec3(3, 0, 0));
+  f.logic->Undo();
+  f.logic->Undo();
+  EXPECT_EQ(f.logic->GetHistoryLabels(), std::vector<std::string>{ "Translate by (1, 0, 0) mm" });
+  EXPECT_EQ(f.logic->GetRedoLabels(), (std::vector<std::string>{ "Translate by (2, 0, 0) mm", "Translate by (3, 0, 0) mm" }));
+}
+
+namespace {
+/// The fixture's volume with a bright ball where the sphere is, so that there are edges to find.
+void FillBall(LogicFixture& f)
+{
+  FloatImage3* image = f.volume->GetImage();
+  float* voxels = image->GetBufferPointer();
+  for (size_t i = 0; i < 64 * 64 * 64; ++i)
+  {
+    const double x = double(i % 64) - 31.5, y = double((i / 64) % 64) - 31.5, z = double(i / 4096) - 31.5;
+    voxels[i] = x * x + y * y + z * z < 18.0 * 18.0 ? 100.0f : 0.0f;
+  }
+}
+} // namespace
+
+TEST(vtkSlicerMeshSegmentationLogic, EdgeDetectionCancelledFromItsStagesAddsNothing)
+{
+  for (const char* stage : { "edge detection", "edge classification" })
+  {
+    LogicFixture f(3);
+    FillBall(f);
+    const size_t nodes = f.scene->GetNumberOfNodes();
+    std::vector<std::string> heard;
+    f.logic->SetStageCallback([&](const std::string& name) {
+      heard.push_back(name);
+      if (name == stage)
+        throw std::runtime_error("Cancelled");
+    });
+    EXPECT_THROW(f.logic->DetectEdges(EdgeDetectionSettings()), std::runtime_error);
+    EXPECT_EQ(f.scene->GetNumberOfNodes(), nodes) << stage;
+    EXPECT_EQ(f.logic->GetEdgeMap(), nullptr);
+    EXPECT_EQ(heard.back(), stage);
+  }
+  LogicFixture f(3);
+  FillBall(f);
+  std::vector<std::string> heard;
+  f.logic->SetStageCallback([&](const std::string& name) { heard.push_back(name); });
+  f.logic->DetectEdges(EdgeDetectionSettings());
+  ASSERT_GE(heard.size(), 3u); // before the detection, before each slab, before the classification
+  EXPECT_EQ(heard.front(), "edge detection");
+  EXPECT_EQ(heard.back(), "edge classification");
+  EXPECT_NE(f.logic->GetEdgeMap(), nullptr);
+}
+
 TEST(vtkSlicerMeshSegmentationLogic, ThousandRandomOperationsUndoBitForBit)
 {
   LogicFixture f(4, 20.0);

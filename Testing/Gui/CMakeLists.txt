@@ -21,9 +21,26 @@ foreach(test_function
     shiftWheelAndTheKernelSliderAgree
     clicksInTheThreeDViewMarkTriangles
     cancelDuringEdgeDetectionLeavesTheSceneUnchanged
+    otherViewsFollowCoalescedWhileTheDraggedViewRendersEveryMove
+    thePanelAndTheViewsFollowAChangeMadeOutside
+    edgeOverlayShowsTheDetectedEdges
+    aStartSphereIsPlacedWhereTheUserClicks
+    aClickInTheHistoryGoesBackToThatStep
+    aFourDDataSetSwitchesVolumesWithTheArrowKeys
     screenshotsShowTheCutsAndTheArea)
   add_test(NAME gui.${test_function}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioGuiTest> ${test_function}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(gui.${test_function} PROPERTIES LABELS gui TIMEOUT 300)
 endforeach()
+
+find_package(benchmark REQUIRED)
+add_executable(meshseg_gui_bench meshseg_gui_bench.cxx)
+set_target_properties(meshseg_gui_bench PROPERTIES AUTOMOC ON)
+target_link_libraries(meshseg_gui_bench PRIVATE MeshStudioApp MeshSegWidgets MeshSegLogic Qt5::Test benchmark::benchmark)
+add_dependencies(meshseg_gui_bench qSlicerMeshSegmentationModule meshseg)
+# Not timed in CI: the smoke test checks that the smallest cases run.
+add_test(NAME gui.benchmark_smoke
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 3400x1500x24" $<TARGET_FILE:meshseg_gui_bench>
+          --benchmark_filter=/20480$ --benchmark_min_time=0.001)
+set_tests_properties(gui.benchmark_smoke PROPERTIES LABELS gui TIMEOUT 300)

@@ -15,12 +15,15 @@
 #include "qMeshStudioThreeDViewWidget.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
 #include <QAbstractButton>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -409,6 +412,161 @@ private slots:
     detect->click();
     QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
     QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").size(), size_t(1));
+  }
+
+  void otherViewsFollowCoalescedWhileTheDraggedViewRendersEveryMove()
+  {
+    auto ref = this->reference();
+    this->chooseMode("Simple deformation");
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    QWidget* widget = view->renderWidget();
+    const QPoint start = this->rightmostCutPixel(*ref);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, start);
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
+    QApplication::processEvents();
+    const int dragged = view->renderCount(), other = this->Window->sliceViewWidget(2)->renderCount(),
+              threeD = this->Window->threeDViewWidget()->renderCount();
+    QElapsedTimer clock;
+    clock.start();
+    const int moves = 40;
+    for (int m = 1; m <= moves; ++m)
+    {
+      SendMove(widget, start + QPoint(m % 20, 0), Qt::RightButton);
+      QTest::qWait(10); // the user moves the mouse every 10 ms; the event loop runs between
+    }
+    const double elapsed = static_cast<double>(clock.elapsed());
+    QTest::qWait(150);
+    const int otherRenders = this->Window->sliceViewWidget(2)->renderCount() - other;
+    const int threeDRenders = this->Window->threeDViewWidget()->renderCount() - threeD;
+    QVERIFY2(view->renderCount() - dragged >= moves, "the dragged view renders every move");
+    const int allowed = static_cast<int>(elapsed / 100.0) + 3;
+    QVERIFY2(otherRenders >= 1 && otherRenders <= allowed,
+             qPrintable(QString("coronal view: %1 renders in %2 ms").arg(otherRenders).arg(elapsed)));
+    QVERIFY2(threeDRenders >= 1 && threeDRenders <= allowed,
+             qPrintable(QString("3D view: %1 renders in %2 ms").arg(threeDRenders).arg(elapsed)));
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, start + QPoint(moves % 20, 0));
+    QCOMPARE(this->historyList()->count(), 1);
+  }
+
+  void thePanelAndTheViewsFollowAChangeMadeOutside()
+  {
+    // As a Python script's mesh.set_vertices would: the views show the new mesh.
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    auto pinkCentreX = [&] {
+      const QImage image = Grab(view);
+      double sum = 0;
+      int count = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+        {
+          const QColor c = image.pixelColor(x, y);
+          if (std::abs(c.red() - 255) <= 40 && std::abs(c.green() - 76) <= 40 && std::abs(c.blue() - 191) <= 40)
+          {
+            sum += x;
+            ++count;
+          }
+        }
+      return count > 50 ? sum / count : -1.0;
+    };
+    const double before = pinkCentreX();
+    QVERIFY(before > 0);
+    const double a[3] = { 0, 36, 8 }, b[3] = { 6, 36, 8 };
+    const double pixels = view->worldToDisplay(b).x() - view->worldToDisplay(a).x(); // 6 mm to the patient's left
+    auto points = Points(this->mesh());
+    for (auto& p : points)
+      p[0] += 6.0;
+    this->mesh()->SetPoints(points);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(pinkCentreX() - (before + pixels)) < 0.2 * std::abs(pixels), 2000);
+  }
+
+  void edgeOverlayShowsTheDetectedEdges()
+  {
+    const double* cyan = qMeshSegSliceCutEditor::EdgeColour;
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    QCheckBox* show = FindButton<QCheckBox>(this->Panel, "Show edges");
+    QVERIFY(show);
+    show->setChecked(true);
+    view->renderNow();
+    QCOMPARE(CountColour(Grab(view), cyan, 30), 0); // nothing detected yet
+    FindButton<QPushButton>(this->Panel, "Detect")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(CountColour(Grab(view), cyan, 30) > 20, 2000);
+    Grab(view).save(QDir(this->Output).filePath("slice-view-edges.png"));
+    show->setChecked(false);
+    QTRY_COMPARE_WITH_TIMEOUT(CountColour(Grab(view), cyan, 30), 0, 2000);
+  }
+
+  void aStartSphereIsPlacedWhereTheUserClicks()
+  {
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    const size_t meshes = this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode").size();
+    FindButton<QPushButton>(this->Panel, "Place start sphere")->click();
+    const QPoint pixel(view->renderWidget()->width() / 3, view->renderWidget()->height() / 3);
+    double world[3];
+    QVERIFY(view->displayToSlice(pixel, world));
+    QTest::mouseClick(view->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel);
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode").size(), meshes + 1);
+    const meshseg::SurfaceMesh& sphere = this->mesh()->GetMesh();
+    QCOMPARE(sphere.n_faces(), size_t(20480));
+    meshseg::SurfaceMesh::Point sum(0, 0, 0);
+    for (const auto vh : sphere.vertices())
+      sum += sphere.point(vh);
+    sum /= static_cast<double>(sphere.n_vertices());
+    QVERIFY((sum - meshseg::SurfaceMesh::Point(world[0], world[1], world[2])).norm() < 1e-6);
+    QComboBox* selector = nullptr;
+    for (QComboBox* box : this->Panel->findChildren<QComboBox*>())
+      if (box->toolTip().startsWith("The mesh being segmented"))
+        selector = box;
+    QVERIFY(selector);
+    QCOMPARE(selector->currentText(), QString("Sphere"));
+    QVERIFY(!FindButton<QPushButton>(this->Panel, "Place start sphere")->isChecked());
+  }
+
+  void aClickInTheHistoryGoesBackToThatStep()
+  {
+    this->chooseMode("Translate");
+    QWidget* widget = this->Window->sliceViewWidget(0)->renderWidget();
+    const QPoint a(widget->width() / 2, widget->height() / 2);
+    std::vector<std::vector<meshseg::SurfaceMesh::Point>> states{ Points(this->mesh()) };
+    for (int drag = 1; drag <= 3; ++drag)
+    {
+      QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, a);
+      SendMove(widget, a + QPoint(5 * drag, 0), Qt::RightButton);
+      QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, a + QPoint(5 * drag, 0));
+      states.push_back(Points(this->mesh()));
+    }
+    QListWidget* list = this->historyList();
+    QCOMPARE(list->count(), 3);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, list->visualItemRect(list->item(0)).center());
+    QCOMPARE(MaxDifference(Points(this->mesh()), states[1]), 0.0);
+    QCOMPARE(list->count(), 3);
+    QVERIFY(!list->item(0)->font().italic() && list->item(1)->font().italic() && list->item(2)->font().italic());
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, list->visualItemRect(list->item(2)).center());
+    QCOMPARE(MaxDifference(Points(this->mesh()), states[3]), 0.0);
+  }
+
+  void aFourDDataSetSwitchesVolumesWithTheArrowKeys()
+  {
+    QVERIFY(this->Window->openVolumes({ QDir(this->Demo.path()).filePath("lv_cine.nrrd") }));
+    vtkMRMLVolumeSequenceNode* sequence = this->Window->displayedSequence();
+    QVERIFY(sequence);
+    QVERIFY(sequence->GetNumberOfItems() > 2);
+    QCOMPARE(sequence->GetCurrentItem(), 0);
+    QApplication::processEvents();
+    // Every item got a copy of the active mesh (sec. 4.15.1).
+    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+      QVERIFY(sequence->GetMesh(i));
+    QTest::keyClick(this->Window.get(), Qt::Key_Right);
+    QCOMPARE(sequence->GetCurrentItem(), 1);
+    QCOMPARE(this->Window->displayedVolume(), sequence->GetVolume(1));
+    QComboBox* selector = nullptr;
+    for (QComboBox* box : this->Panel->findChildren<QComboBox*>())
+      if (box->toolTip().startsWith("The mesh being segmented"))
+        selector = box;
+    QTRY_COMPARE(selector->currentText(), QString::fromStdString(sequence->GetMesh(1)->GetName()));
+    QTest::keyClick(this->Window.get(), Qt::Key_Left);
+    QCOMPARE(sequence->GetCurrentItem(), 0);
+    QTRY_COMPARE(selector->currentText(), QString::fromStdString(sequence->GetMesh(0)->GetName()));
   }
 
   void screenshotsShowTheCutsAndTheArea()
