@@ -118,7 +118,6 @@ void BM_ViewDrag(benchmark::State& state)
     session.renderWindow(session.axial)->WaitForCompletion();
   }
   session.release();
-  state.counters["triangles"] = static_cast<double>(session.window->scene()->GetNodesByClass("vtkMRMLMeshNode").size());
 }
 
 void BM_ViewDragAllViews(benchmark::State& state)
