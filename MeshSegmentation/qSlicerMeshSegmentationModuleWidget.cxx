@@ -402,6 +402,8 @@ void qSlicerMeshSegmentationModuleWidget::onSceneEvent(unsigned long event, void
       QTimer::singleShot(0, this, [this] { this->syncActive(); });
     return;
   }
+  if (event == vtkMeshSegScene::NodeRemovedEvent && vtkMRMLMeshNode::SafeDownCast(mrmlNode))
+    this->Logic->GetUndoHistory().DropMesh(mrmlNode->GetID()); // a later node may get its ID
   if (vtkMRMLMeshNode::SafeDownCast(mrmlNode) || event == vtkMeshSegScene::NodeRemovedEvent)
     QTimer::singleShot(0, this, [this] { this->syncActive(); }); // after the scene's batch has finished
 }

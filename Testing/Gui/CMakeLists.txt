@@ -27,6 +27,8 @@ foreach(test_function
     aStartSphereIsPlacedWhereTheUserClicks
     aClickInTheHistoryGoesBackToThatStep
     aFourDDataSetSwitchesVolumesWithTheArrowKeys
+    severalVolumeFilesAreOneFourDDataSetInTheirOrder
+    theMeshCanBeCutOffAtAPlaneInTheThreeDView
     screenshotsShowTheCutsAndTheArea)
   add_test(NAME gui.${test_function}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioGuiTest> ${test_function}

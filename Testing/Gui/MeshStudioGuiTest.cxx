@@ -569,6 +569,54 @@ private slots:
     QTRY_COMPARE(selector->currentText(), QString::fromStdString(sequence->GetMesh(0)->GetName()));
   }
 
+  void severalVolumeFilesAreOneFourDDataSetInTheirOrder()
+  {
+    const QString labels = QDir(this->Demo.path()).filePath("mr_brain_labels.nrrd");
+    const QString brain = QDir(this->Demo.path()).filePath("mr_brain.nrrd");
+    QVERIFY(this->Window->openVolumes({ labels, brain }));
+    vtkMRMLVolumeSequenceNode* sequence = this->Window->displayedSequence();
+    QVERIFY(sequence);
+    QCOMPARE(sequence->GetNumberOfItems(), 2);
+    QCOMPARE(QString::fromStdString(sequence->GetVolume(0)->GetName()), QString("mr_brain_labels"));
+    QCOMPARE(QString::fromStdString(sequence->GetVolume(1)->GetName()), QString("mr_brain"));
+    // A file that is not a volume: an error, and the scene as it was.
+    const size_t nodes = this->Window->scene()->GetNumberOfNodes();
+    QVERIFY(!this->Window->openVolumes({ brain, QDir(this->Demo.path()).filePath("MANIFEST.txt") }));
+    QCOMPARE(this->Window->scene()->GetNumberOfNodes(), nodes);
+  }
+
+  void theMeshCanBeCutOffAtAPlaneInTheThreeDView()
+  {
+    qMeshStudioThreeDViewWidget* view = this->Window->threeDViewWidget();
+    for (QCheckBox* box : this->Window->findChildren<QCheckBox*>())
+      if (box->toolTip().startsWith("Show or hide this slice plane"))
+        box->setChecked(false);
+    auto meshPixels = [&] {
+      view->renderNow();
+      const QImage image = Grab(view);
+      int count = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+        {
+          const QColor c = image.pixelColor(x, y);
+          count += c.red() > 120 && c.green() > 80 && c.blue() < 60 && c.red() > c.blue() + 80;
+        }
+      return count;
+    };
+    const int whole = meshPixels();
+    QVERIFY(whole > 1000);
+    QComboBox* side = nullptr;
+    for (QComboBox* box : this->Window->findChildren<QComboBox*>())
+      if (box->toolTip().startsWith("Cut the mesh off"))
+        side = box;
+    QVERIFY(side);
+    side->setCurrentIndex(1); // cut off above the axial plane, which runs through the sphere
+    const int cut = meshPixels();
+    QVERIFY2(cut < 0.8 * whole && cut > 0.2 * whole, qPrintable(QString("%1 of %2 pixels").arg(cut).arg(whole)));
+    side->setCurrentIndex(0);
+    QCOMPARE(meshPixels(), whole);
+  }
+
   void screenshotsShowTheCutsAndTheArea()
   {
     auto ref = this->reference();
