@@ -20,6 +20,7 @@ add_library(MeshSegLogic
   MeshSegNoiseEstimate.cxx
   MeshSegOperation.cxx
   MeshSegPhantoms.cxx
+  MeshSegPropagation.cxx
   MeshSegQualityMetrics.cxx
   MeshSegSelfIntersection.cxx
   MeshSegSliceCut.cxx
@@ -30,6 +31,7 @@ add_library(MeshSegLogic
   MeshSegTransforms.cxx
   MeshSegUndoHistory.cxx
   vtkSlicerMeshSegmentationLogic.cxx
+  vtkSlicerMeshSegmentationLogicFourD.cxx
 )
 # -O3 in RelWithDebInfo too: the algorithms run on OpenMesh's small vector types, whose loops GCC
 # unrolls only at -O3. Measured: Sticky Edges 5.1 -> 4.5 ms, the post-drop step 12.6 -> 7.0 ms

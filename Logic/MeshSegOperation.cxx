@@ -39,6 +39,8 @@ std::string OperationToJson(const OperationRecord& r)
   json["type"] = r.type;
   json["label"] = r.label;
   json["mesh"] = r.meshID;
+  if (r.item >= 0)
+    json["item"] = r.item;
   if (r.sliceAxis >= 0)
   {
     json["slice_axis"] = r.sliceAxis;
@@ -96,6 +98,7 @@ OperationRecord OperationFromJson(const std::string& text)
       throw std::invalid_argument("unknown operation type '" + r.type + "'");
     r.label = json.value("label", "");
     r.meshID = json.value("mesh", "");
+    r.item = json.value("item", -1);
     r.sliceAxis = json.value("slice_axis", -1);
     r.sliceIndex = json.value("slice_index", -1);
     GetPoint(json, "press", r.press);

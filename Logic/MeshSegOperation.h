@@ -24,6 +24,7 @@ struct OperationRecord
   std::string type; ///< "deform", "translate", "rotate", "scale", "smooth", "subdivide", "decimate", "interpolate"
   std::string label;         ///< e.g. "Deform (simple, k=20 mm) at axial slice 41"
   std::string meshID;        ///< the mesh node it changed
+  int item = -1;             ///< the item of the 4D data set it was made on (-1: a 3D volume)
   int sliceAxis = -1;        ///< 0, 1, 2 (I, J, K); -1 when not made in a slice view
   int sliceIndex = -1;
   std::optional<Point> press, release;

@@ -17,9 +17,22 @@ size_t MeshBytes(const SurfaceMesh* mesh)
 
 size_t UndoStep::Bytes() const
 {
-  return sizeof(UndoStep) + this->vertices.size() * sizeof(int) +
+  size_t bytes = sizeof(UndoStep) + this->vertices.size() * sizeof(int) +
     (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + this->record.label.size() +
     MeshBytes(this->meshBefore.get()) + MeshBytes(this->meshAfter.get());
+  for (const UndoStep& part : this->parts)
+    bytes += part.Bytes();
+  return bytes;
+}
+
+bool UndoStep::Touches(const std::string& mesh) const
+{
+  if (this->meshID == mesh)
+    return true;
+  for (const UndoStep& part : this->parts)
+    if (part.Touches(mesh))
+      return true;
+  return false;
 }
 
 void UndoHistory::Push(UndoStep step)
@@ -77,7 +90,7 @@ void UndoHistory::DropMesh(const std::string& meshID)
 {
   auto drop = [&](auto& steps) {
     for (auto it = steps.begin(); it != steps.end();)
-      if (it->meshID == meshID)
+      if (it->Touches(meshID))
       {
         this->MemoryUsed -= it->Bytes();
         it = steps.erase(it);

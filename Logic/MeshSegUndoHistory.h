@@ -23,7 +23,13 @@ struct UndoStep
   std::vector<int> vertices;                        ///< moved vertices
   std::vector<OpenMesh::Vec3d> before, after;       ///< their positions
   std::shared_ptr<const SurfaceMesh> meshBefore, meshAfter; ///< set when the topology changed
+  /// An operation on several meshes (Set Mesh, a propagation over the items of a 4D data set):
+  /// one step made of one part per mesh; meshID and the fields above are then unused.
+  std::vector<UndoStep> parts;
   bool ChangesTopology() const { return this->meshBefore != nullptr; }
+  bool IsGroup() const { return !this->parts.empty(); }
+  /// Does the step change this mesh (itself or one of its parts)?
+  bool Touches(const std::string& mesh) const;
   size_t Bytes() const;
 };
 

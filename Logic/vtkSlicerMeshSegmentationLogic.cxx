@@ -89,6 +89,8 @@ void vtkSlicerMeshSegmentationLogic::SetScene(vtkMeshSegScene* scene)
   this->Scene = scene;
   this->ActiveMeshID.clear();
   this->ActiveVolumeID.clear();
+  this->ActiveSequenceID.clear();
+  this->ActiveItem = -1;
   this->History.Clear();
   for (auto& cache : this->Cutters)
     cache.reset();
@@ -104,6 +106,8 @@ void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVol
     throw std::logic_error("SetActive: a drag is in progress");
   this->ActiveMeshID = mesh->GetID();
   this->ActiveVolumeID = volume->GetID();
+  this->ActiveSequenceID.clear();
+  this->ActiveItem = -1;
 }
 
 void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeSequenceNode* sequence, int item)
@@ -116,6 +120,13 @@ void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVol
   vtkMRMLVolumeNode* volume = sequence->GetVolume(item);
   this->SetActive(mesh, volume); // checks everything else before the sequence changes
   meshseg::AssignMeshToSequence(this->Scene, sequence, mesh, item);
+  this->ActiveSequenceID = sequence->GetID();
+  this->ActiveItem = item;
+}
+
+vtkMRMLVolumeSequenceNode* vtkSlicerMeshSegmentationLogic::GetActiveSequence() const
+{
+  return this->Scene ? vtkMRMLVolumeSequenceNode::SafeDownCast(this->Scene->GetNodeByID(this->ActiveSequenceID)) : nullptr;
 }
 
 vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::GetActiveMesh() const
@@ -247,6 +258,8 @@ void vtkSlicerMeshSegmentationLogic::Commit(vtkMRMLMeshNode* mesh, meshseg::Mesh
                                             OperationRecord record)
 {
   record.meshID = mesh->GetID();
+  if (this->GetActiveSequence())
+    record.item = this->ActiveItem;
   meshseg::UndoStep step = transaction.MakeStep();
   step.meshID = mesh->GetID();
   step.record = record;
@@ -502,6 +515,7 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
     record.sliceIndex = drag->index;
     record.press = ToPoint(drag->press);
     record.release = ToPoint(drag->release);
+    record.center = ToPoint(frame.centre); // the cut point the press picked: the vector starts there
     record.method = meshseg::DeformationMethodName(settings.method);
     record.attenuation = meshseg::AttenuationName(settings.attenuation);
     record.kernelSize = settings.kernelSize;
@@ -871,6 +885,18 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
 
 void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool forward)
 {
+  if (step.IsGroup())
+  {
+    // Parts forward in order, backward in reverse; one scene batch.
+    vtkMeshSegSceneBatch batch(this->Scene);
+    if (forward)
+      for (const meshseg::UndoStep& part : step.parts)
+        this->Restore(part, true);
+    else
+      for (auto part = step.parts.rbegin(); part != step.parts.rend(); ++part)
+        this->Restore(*part, false);
+    return;
+  }
   vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
   if (step.ChangesTopology())
   {
@@ -909,6 +935,12 @@ void vtkSlicerMeshSegmentationLogic::Redo()
 
 void vtkSlicerMeshSegmentationLogic::CheckRestorable(const meshseg::UndoStep& step) const
 {
+  if (step.IsGroup())
+  {
+    for (const meshseg::UndoStep& part : step.parts)
+      this->CheckRestorable(part);
+    return;
+  }
   vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
   if (!mesh)
     throw std::logic_error("The mesh of '" + step.record.label + "' is no longer in the scene");

@@ -60,6 +60,37 @@ public:
   void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeSequenceNode* sequence, int item);
   vtkMRMLMeshNode* GetActiveMesh() const;
   vtkMRMLVolumeNode* GetActiveVolume() const;
+  /// The sequence and item of the last SetActive(mesh, sequence, item); nullptr and -1 after
+  /// SetActive(mesh, volume).
+  vtkMRMLVolumeSequenceNode* GetActiveSequence() const;
+  int GetActiveItem() const { return this->ActiveItem; }
+
+  /// 4D (sec. 4.14, 4.15): the mesh of an item of the active sequence (nullptr when it has none).
+  /// Throws std::logic_error without an active sequence, std::out_of_range for a bad item.
+  vtkMRMLMeshNode* MeshOf(int item) const;
+  /// Set Mesh (alg. 4.16): the active item's mesh copied into the given items' meshes, one undo
+  /// step. Throws before anything changes for a bad or repeated item, the active item itself, an
+  /// item without a mesh or one in use.
+  std::string SetMeshTo(const std::vector<int>& items);
+  struct PropagationResult
+  {
+    std::string label;
+    std::vector<int> items;      ///< the targets, in order
+    std::vector<int> applied;    ///< operations applied, per target
+    std::vector<int> skipped;    ///< operations left out, per target (weight, slice missed, ...)
+    std::vector<std::string> skippedWhy;
+    double seconds = 0.0;
+  };
+  /// Propagation (alg. 4.17, 4.19; MeshSegPropagation.h): replay \p operations (recorded on
+  /// their item, or on the active item) on every target item (default: every other item), each
+  /// scaled by the Gaussian over the item distance when \p weighted (sigma in items; default a
+  /// third of the number of items). One task per target on \p threads threads (0: the machine's
+  /// cores); the result does not depend on the thread count. One undo step for all targets. The
+  /// stage callback hears "propagation" every 20 ms on the calling thread: a Cancel thrown from it
+  /// stops every task and leaves every target as it was.
+  PropagationResult Propagate(const std::vector<meshseg::OperationRecord>& operations,
+                              const std::vector<int>& targets = {}, bool weighted = true,
+                              std::optional<double> sigma = std::nullopt, int threads = 0);
 
   /// The 2D cut of the active mesh with slice (axis, index) of the active volume (sec. 4.6).
   meshseg::SliceCut CutSlice(int axis, int index);
@@ -161,6 +192,10 @@ public:
   EdgeResult DetectEdges(const meshseg::EdgeDetectionSettings& settings);
   /// The edge map of the active volume, or nullptr.
   vtkMRMLEdgeMapNode* GetEdgeMap() const;
+  /// The settings of the edge detections the logic starts by itself (the first Sticky Edges drop,
+  /// the recompute criteria of sec. 4.15.1); DetectEdges keeps its settings here too.
+  void SetEdgeDetectionSettings(const meshseg::EdgeDetectionSettings& settings);
+  const meshseg::EdgeDetectionSettings& GetEdgeDetectionSettings() const { return this->EdgeSettings; }
 
   /// Apply a recorded operation to the active mesh (batch replay, and the simulation of a user's
   /// step on another volume, sec. 4.14): a deformation is the same drag from press to release in
@@ -241,7 +276,8 @@ private:
   bool RecomputeEdgesIfNeeded();
 
   vtkSmartPointer<vtkMeshSegScene> Scene;
-  std::string ActiveMeshID, ActiveVolumeID;
+  std::string ActiveMeshID, ActiveVolumeID, ActiveSequenceID;
+  int ActiveItem = -1;
   std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis
   std::unique_ptr<DragState> Drag;
   std::unique_ptr<TransformState> LiveTransform;

@@ -530,7 +530,10 @@ PYBIND11_MODULE(meshseg, m)
       if (callback.is_none())
         l.SetStageCallback(nullptr);
       else
-        l.SetStageCallback([callback](const std::string& stage) { callback(stage); });
+        l.SetStageCallback([callback](const std::string& stage) {
+          py::gil_scoped_acquire gil; // a propagation calls it with the GIL released
+          callback(stage);
+        });
     }, py::arg("callback"),
        "callback(stage) runs before each stage of an operation ('deform', 'guard', 'edge detection',\n"
        "'sticky edges', 'smoothing', 'verify', ...); an exception from it aborts the operation, which\n"
@@ -546,5 +549,39 @@ PYBIND11_MODULE(meshseg, m)
       for (const auto& record : l.StopRecording())
         records.append(RecordToDict(record));
       return records;
-    }, "The operations since start_recording, as JSON-serialisable dicts.");
+    }, "The operations since start_recording, as JSON-serialisable dicts.")
+    .def("mesh_of", [](Logic& l, int item) { return Holder<vtkMRMLMeshNode>(l.MeshOf(item)); }, py::arg("item"),
+         "The MeshNode of an item of the active sequence (None when it has none).")
+    .def("set_mesh_to", [](Logic& l, const std::vector<int>& targets) { return l.SetMeshTo(targets); },
+         py::arg("targets"), "Copy the active item's mesh into those items (alg. 4.16); one undo step. Returns its label.")
+    .def("propagate", [](Logic& l, py::list ops, py::object targets, bool weighted, py::object sigma, int threads) {
+      std::vector<meshseg::OperationRecord> records;
+      py::object dumps = py::module_::import("json").attr("dumps");
+      for (py::handle op : ops)
+      {
+        if (!py::isinstance<py::dict>(op))
+          throw std::invalid_argument("propagate: every operation must be a dict as stop_recording returns them");
+        records.push_back(meshseg::OperationFromJson(dumps(op).cast<std::string>()));
+      }
+      const std::vector<int> items = targets.is_none() ? std::vector<int>() : targets.cast<std::vector<int>>();
+      const std::optional<double> s = sigma.is_none() ? std::nullopt : std::optional<double>(sigma.cast<double>());
+      vtkSlicerMeshSegmentationLogic::PropagationResult result;
+      {
+        py::gil_scoped_release release; // the tasks run in C++; the stage callback takes the GIL back
+        result = l.Propagate(records, items, weighted, s, threads);
+      }
+      py::dict d;
+      d["label"] = result.label;
+      d["items"] = result.items;
+      d["applied"] = result.applied;
+      d["skipped"] = result.skipped;
+      d["skipped_why"] = result.skippedWhy;
+      d["seconds"] = result.seconds;
+      return d;
+    }, py::arg("ops"), py::arg("targets") = py::none(), py::arg("weighted") = true, py::arg("sigma") = py::none(),
+       py::arg("threads") = 0,
+       "Replay recorded operations on other items of the active sequence (alg. 4.17, 4.19), each weighted by\n"
+       "the Gaussian over the item distance (sigma in items; default a third of the items); one task per\n"
+       "target on `threads` threads (0: all cores); one undo step. targets=None: every other item.\n"
+       "-> dict(label, items, applied, skipped, skipped_why, seconds)");
 }

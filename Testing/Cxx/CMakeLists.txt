@@ -32,6 +32,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegInterpolationTest.cxx
     MeshSegMeshInvariantsTest.cxx
     MeshSegPhantomsTest.cxx
+    MeshSegPropagationTest.cxx
     MeshSegQualityMetricsTest.cxx
     MeshSegSafeEditsTest.cxx
     MeshSegSceneLoadingTest.cxx

@@ -1,0 +1,245 @@
+// The logic facade's 4D operations (sec. 4.14, 4.15.2): the mesh of an item, Set Mesh (alg. 4.16)
+// and the propagation of recorded operations (alg. 4.17, 4.19; MeshSegPropagation.h), each one
+// undo step over several meshes.
+
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+#include "MeshSegPropagation.h"
+#include "vtkMRMLEdgeMapNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace {
+
+vtkMRMLVolumeSequenceNode* RequireSequence(vtkMRMLVolumeSequenceNode* sequence, const char* what)
+{
+  if (!sequence)
+    throw std::logic_error(std::string(what) + " needs a 4D data set: call SetActive(mesh, sequence, item) first");
+  return sequence;
+}
+
+/// A whole-mesh part of a group step.
+meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, meshseg::SurfaceMesh after, const std::string& label)
+{
+  meshseg::UndoStep part;
+  part.meshID = node->GetID();
+  part.record.label = label;
+  part.meshBefore = std::make_shared<const meshseg::SurfaceMesh>(node->GetMesh());
+  part.meshAfter = std::make_shared<const meshseg::SurfaceMesh>(std::move(after));
+  return part;
+}
+
+} // namespace
+
+vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::MeshOf(int item) const
+{
+  vtkMRMLVolumeSequenceNode* sequence = RequireSequence(this->GetActiveSequence(), "MeshOf");
+  if (item < 0 || item >= sequence->GetNumberOfItems())
+    throw std::out_of_range("Item " + std::to_string(item) + " is out of range (" +
+                            std::to_string(sequence->GetNumberOfItems()) + " items)");
+  return sequence->GetMesh(item);
+}
+
+void vtkSlicerMeshSegmentationLogic::SetEdgeDetectionSettings(const meshseg::EdgeDetectionSettings& settings)
+{
+  meshseg::ValidateEdgeDetectionSettings(settings);
+  this->EdgeSettings = settings;
+}
+
+std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& items)
+{
+  vtkMRMLVolumeSequenceNode* sequence = RequireSequence(this->GetActiveSequence(), "SetMeshTo");
+  vtkMRMLMeshNode* source = this->RequireEditableMesh("Set Mesh");
+  if (items.empty())
+    throw std::invalid_argument("SetMeshTo: no items given");
+  std::set<int> seen;
+  for (int item : items)
+  {
+    vtkMRMLMeshNode* target = this->MeshOf(item); // range checked
+    if (item == this->ActiveItem)
+      throw std::invalid_argument("SetMeshTo: item " + std::to_string(item) + " is the active item");
+    if (!seen.insert(item).second)
+      throw std::invalid_argument("SetMeshTo: item " + std::to_string(item) + " is given twice");
+    if (!target || target == source)
+      throw std::invalid_argument("SetMeshTo: item " + std::to_string(item) + " has no mesh of its own");
+    if (target->IsLocked())
+      throw std::logic_error("SetMeshTo: the mesh of item " + std::to_string(item) + " is in use (" +
+                             target->GetLockReason() + ")");
+  }
+  meshseg::UndoStep step;
+  step.record.type = "set_mesh";
+  step.record.label = "Set the mesh of item " + std::to_string(this->ActiveItem) + " to " +
+                      std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
+  for (int item : items)
+    step.parts.push_back(MeshPart(this->MeshOf(item), source->GetMesh(), step.record.label));
+  {
+    vtkMeshSegSceneBatch batch(this->Scene);
+    for (const meshseg::UndoStep& part : step.parts)
+    {
+      auto* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(part.meshID));
+      node->SetMesh(*part.meshAfter);
+      this->RememberVersion(node);
+    }
+  }
+  (void)sequence;
+  const std::string label = step.record.label;
+  this->History.Push(std::move(step));
+  return label;
+}
+
+vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic::Propagate(
+  const std::vector<meshseg::OperationRecord>& operations, const std::vector<int>& targets, bool weighted,
+  std::optional<double> sigma, int threads)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkMRMLVolumeSequenceNode* sequence = RequireSequence(this->GetActiveSequence(), "Propagate");
+  if (this->Drag || this->LiveTransform)
+    throw std::logic_error("Propagate cannot start during a drag; end or cancel the drag first");
+  if (operations.empty())
+    throw std::invalid_argument("Propagate: no operations given");
+  const auto& types = meshseg::OperationTypes();
+  int recordedItem = this->ActiveItem;
+  for (const meshseg::OperationRecord& op : operations)
+  {
+    if (std::find(types.begin(), types.end(), op.type) == types.end())
+      throw std::invalid_argument("Propagate: unknown operation type '" + op.type + "'");
+    if (op.item >= 0)
+      recordedItem = op.item;
+  }
+  if (recordedItem < 0 || recordedItem >= sequence->GetNumberOfItems())
+    throw std::out_of_range("Propagate: the operations were recorded on item " + std::to_string(recordedItem) +
+                            ", which this data set does not have");
+  const double s = sigma ? *sigma : meshseg::DefaultPropagationSigma(sequence->GetNumberOfItems());
+  meshseg::PropagationWeight(0, s); // checks sigma
+  if (threads < 0)
+    throw std::invalid_argument("Propagate: the number of threads must be >= 0");
+
+  PropagationResult result;
+  result.items = targets;
+  if (result.items.empty())
+    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+      if (i != recordedItem)
+        result.items.push_back(i);
+  std::set<int> seen;
+  std::vector<meshseg::PropagationTarget> inputs;
+  for (int item : result.items)
+  {
+    vtkMRMLMeshNode* mesh = this->MeshOf(item);
+    if (!seen.insert(item).second)
+      throw std::invalid_argument("Propagate: item " + std::to_string(item) + " is given twice");
+    if (!mesh)
+      throw std::invalid_argument("Propagate: item " + std::to_string(item) + " has no mesh");
+    if (mesh->IsLocked())
+      throw std::logic_error("Propagate: the mesh of item " + std::to_string(item) + " is in use (" +
+                             mesh->GetLockReason() + ")");
+    meshseg::PropagationTarget target;
+    target.item = item;
+    target.volume = sequence->GetVolume(item);
+    target.mesh = mesh->GetMesh(); // copied here: the tasks never read the scene
+    for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLEdgeMapNode"))
+      if (vtkMRMLEdgeMapNode::SafeDownCast(node)->GetVolumeID() == target.volume->GetID())
+        target.edges = vtkMRMLEdgeMapNode::SafeDownCast(node);
+    inputs.push_back(std::move(target));
+  }
+
+  // One task per target; workers take the next target until none is left.
+  const int workers = std::max(1, std::min<int>(static_cast<int>(inputs.size()),
+                                                threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
+  std::vector<meshseg::PropagationOutcome> outcomes(inputs.size());
+  std::vector<std::exception_ptr> errors(inputs.size());
+  std::atomic<size_t> next{ 0 };
+  std::atomic<int> running{ workers };
+  std::atomic<bool> cancel{ false };
+  const meshseg::EdgeDetectionSettings edgeSettings = this->EdgeSettings;
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (size_t i = next++; i < inputs.size() && !cancel; i = next++)
+        try
+        {
+          outcomes[i] = meshseg::PropagateToItem(inputs[i], operations, recordedItem, weighted, s, edgeSettings, cancel);
+        }
+        catch (...)
+        {
+          errors[i] = std::current_exception();
+          cancel = true; // one failure fails the propagation: stop the others
+        }
+      --running;
+    });
+  std::exception_ptr stopped;
+  while (running > 0)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!stopped)
+      try
+      {
+        this->Stage("propagation");
+      }
+      catch (...)
+      {
+        stopped = std::current_exception();
+        cancel = true;
+      }
+  }
+  for (std::thread& t : pool)
+    t.join();
+  if (stopped)
+    std::rethrow_exception(stopped);
+  // The failure that stopped the others, not the Cancel they then saw.
+  std::exception_ptr cancelled;
+  for (const std::exception_ptr& error : errors)
+    if (error)
+      try
+      {
+        std::rethrow_exception(error);
+      }
+      catch (const meshseg::PropagationCancelled&)
+      {
+        cancelled = error;
+      }
+  if (cancelled)
+    std::rethrow_exception(cancelled);
+
+  // Commit: the targets' meshes and one undo step; edges the tasks found go into the scene.
+  char weighting[64];
+  std::snprintf(weighting, sizeof(weighting), weighted ? "weighted, sigma %.3g" : "unweighted", s);
+  meshseg::UndoStep step;
+  step.record.type = "propagate";
+  step.record.label = "Propagate " + std::to_string(operations.size()) + " operations from item " +
+                      std::to_string(recordedItem) + " to " + std::to_string(inputs.size()) + " items (" + weighting + ")";
+  for (size_t i = 0; i < inputs.size(); ++i)
+    step.parts.push_back(MeshPart(this->MeshOf(inputs[i].item), std::move(outcomes[i].mesh), step.record.label));
+  {
+    vtkMeshSegSceneBatch batch(this->Scene);
+    for (size_t i = 0; i < inputs.size(); ++i)
+    {
+      auto* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.parts[i].meshID));
+      node->SetMesh(*step.parts[i].meshAfter);
+      this->RememberVersion(node);
+      if (outcomes[i].edges)
+      {
+        if (inputs[i].edges)
+          this->Scene->RemoveNode(const_cast<vtkMRMLEdgeMapNode*>(inputs[i].edges));
+        outcomes[i].edges->SetName(inputs[i].volume->GetName() + " edges");
+        this->Scene->AddNode(outcomes[i].edges);
+      }
+      result.applied.push_back(outcomes[i].applied);
+      result.skipped.push_back(outcomes[i].skipped);
+      for (const std::string& why : outcomes[i].skippedWhy)
+        result.skippedWhy.push_back("item " + std::to_string(inputs[i].item) + ": " + why);
+    }
+  }
+  result.label = step.record.label;
+  this->History.Push(std::move(step));
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
