@@ -13,6 +13,7 @@
 #include "MeshSegVolumeIO.h"
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
@@ -24,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -141,18 +143,29 @@ void VolumeInfo(const std::string& path, bool json)
 
 /// `replay OPS.json --volume V [V ...] --mesh MESH --out OUT`: the recorded operations applied in
 /// order to the mesh on each volume; with several volumes, OUT_<i> is written for volume i.
+/// `replay OPS.json --sequence 4D --mesh MESH --out DIR [--weighted] [--sigma S] [--threads N]`:
+/// the operations replayed on the item they were recorded on, then propagated to every other item
+/// (sec. 4.14, 4.15.2); DIR/item_<i>.obj is written for every item.
 void Replay(const std::vector<std::string>& args)
 {
-  std::string operations, mesh, out;
+  std::string operations, mesh, out, sequencePath, sigmaText, threadsText;
+  bool weighted = false;
   std::vector<std::string> volumes;
   std::string* target = nullptr;
   for (const auto& arg : args)
   {
-    if (arg == "--volume" || arg == "--mesh" || arg == "--out")
+    if (arg == "--volume" || arg == "--mesh" || arg == "--out" || arg == "--sequence" || arg == "--sigma" ||
+        arg == "--threads")
     {
-      target = arg == "--volume" ? nullptr : arg == "--mesh" ? &mesh : &out;
+      target = arg == "--volume" ? nullptr : arg == "--mesh" ? &mesh : arg == "--out" ? &out
+             : arg == "--sequence" ? &sequencePath : arg == "--sigma" ? &sigmaText : &threadsText;
       if (arg == "--volume")
         volumes.emplace_back(); // collect from here on
+      continue;
+    }
+    if (arg == "--weighted")
+    {
+      weighted = true;
       continue;
     }
     if (target)
@@ -169,12 +182,75 @@ void Replay(const std::vector<std::string>& args)
   }
   if (!volumes.empty() && volumes.back().empty())
     volumes.pop_back();
-  if (operations.empty() || volumes.empty() || mesh.empty() || out.empty())
-    throw UsageError("replay needs OPS.json, --volume, --mesh and --out");
+  if (operations.empty() || (volumes.empty() == sequencePath.empty()) || mesh.empty() || out.empty())
+    throw UsageError("replay needs OPS.json, --volume or --sequence (one of them), --mesh and --out");
+  if (sequencePath.empty() && (weighted || !sigmaText.empty() || !threadsText.empty()))
+    throw UsageError("--weighted, --sigma and --threads belong to --sequence");
   meshseg::RequireExistingPath(operations);
   std::ifstream file(operations);
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const std::vector<meshseg::OperationRecord> records = meshseg::OperationsFromJson(text);
+
+  if (!sequencePath.empty())
+  {
+    auto number = [](const std::string& name, const std::string& value) {
+      try
+      {
+        size_t used = 0;
+        const double parsed = std::stod(value, &used);
+        if (used != value.size())
+          throw std::invalid_argument(name);
+        return parsed;
+      }
+      catch (const std::exception&)
+      {
+        throw UsageError(name + " needs a number, got '" + value + "'");
+      }
+    };
+    const std::optional<double> sigma = sigmaText.empty() ? std::nullopt : std::optional<double>(number("--sigma", sigmaText));
+    const double threads = threadsText.empty() ? 0.0 : number("--threads", threadsText);
+    if (threads < 0 || threads != std::floor(threads))
+      throw UsageError("--threads needs a whole number >= 0");
+    vtkNew<vtkMeshSegScene> scene;
+    vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+    logic->SetScene(scene);
+    auto* sequence = meshseg::AddVolumeSequenceFromFile(scene, sequencePath, "time");
+    auto* meshNode = meshseg::AddMeshFromFile(scene, mesh);
+    int recordedItem = 0;
+    for (const auto& record : records)
+      if (record.item >= 0)
+        recordedItem = record.item;
+    if (recordedItem >= sequence->GetNumberOfItems())
+      throw std::invalid_argument("the operations were recorded on item " + std::to_string(recordedItem) + ", but " +
+                                  sequencePath + " has " + std::to_string(sequence->GetNumberOfItems()) + " items");
+    logic->SetActive(meshNode, sequence, recordedItem);
+    for (size_t r = 0; r < records.size(); ++r)
+      try
+      {
+        std::cout << "item " << recordedItem << ": " << logic->ApplyRecorded(records[r]) << "\n";
+      }
+      catch (const std::exception& error)
+      {
+        throw std::runtime_error("operation " + std::to_string(r) + " on item " + std::to_string(recordedItem) + ": " +
+                                 error.what());
+      }
+    if (sequence->GetNumberOfItems() > 1)
+    {
+      const auto result = logic->Propagate(records, {}, weighted, sigma, static_cast<int>(threads));
+      std::cout << result.label << " in " << result.seconds << " s\n";
+      for (size_t t = 0; t < result.items.size(); ++t)
+        std::cout << "item " << result.items[t] << ": " << result.applied[t] << " applied, " << result.skipped[t]
+                  << " left out\n";
+    }
+    std::filesystem::create_directories(out);
+    for (int item = 0; item < sequence->GetNumberOfItems(); ++item)
+    {
+      const std::string path = (std::filesystem::path(out) / ("item_" + std::to_string(item) + ".obj")).string();
+      meshseg::WriteSurfaceMesh(logic->MeshOf(item)->GetMesh(), path);
+    }
+    std::cout << "wrote " << sequence->GetNumberOfItems() << " meshes to " << out << "\n";
+    return;
+  }
 
   for (size_t v = 0; v < volumes.size(); ++v)
   {
@@ -374,10 +450,17 @@ std::map<std::string, Subcommand> Subcommands()
                           "signed, 1/mm^2 and 1/mm) and triangle quality (smallest angle, degrees), each as median,\n"
                           "mean, 95th percentile and maximum. --json prints one JSON object.",
                           Metrics };
-  commands["replay"] = { "replay OPS.json --volume V [V ...] --mesh MESH --out OUT",
+  commands["replay"] = { "replay OPS.json (--volume V [V ...] | --sequence 4D) --mesh MESH --out OUT",
                          "Apply recorded operations (the JSON list Logic.stop_recording returns) in order to MESH\n"
                          "on each volume: deformations as the same drags in the same slices, transformations\n"
-                         "with their numbers. With several volumes, OUT_<i> is written for volume i.",
+                         "with their numbers. With several volumes, OUT_<i> is written for volume i.\n"
+                         "With --sequence 4D.nrrd: replayed on the item they were recorded on, then propagated to\n"
+                         "every other item (thesis sec. 4.14): each drag starts at the point of that item's own cut\n"
+                         "nearest to the recorded centre and snaps to that item's edges. OUT is a folder:\n"
+                         "OUT/item_<i>.obj for every item. Options:\n"
+                         "  --weighted     scale each operation by the Gaussian over the item distance\n"
+                         "  --sigma S      in items (default a third of the number of items)\n"
+                         "  --threads N    one task per item on N threads (default: all cores)",
                          Replay };
   return commands;
 }

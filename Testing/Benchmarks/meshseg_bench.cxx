@@ -55,7 +55,10 @@
 #include "MeshSegStickyEdges.h"
 #include "vtkMRMLEdgeMapNode.h"
 #include "MeshSegPolyDataConversion.h"
+#include "MeshSegPhantoms.h"
 #include "MeshSegSceneLoading.h"
+#include "MeshSegTransforms.h"
+#include "vtkMRMLVolumeSequenceNode.h"
 #include "MeshSegSliceCut.h"
 #include "MeshSegSmoothing.h"
 #include "MeshSegSqrt3Subdivision.h"
@@ -648,6 +651,86 @@ void BM_Smooth_vtkWindowedSinc(benchmark::State& state)
   }
 }
 
+/// Issue 11: 50 drags recorded on item 0 of a 25-item beating-ventricle phantom, Sticky Edges on,
+/// every item's edges computed beforehand; the timed step is their propagation to the 24 other
+/// items (unweighted, so that every drag runs on every item) on range(0) threads. Each iteration
+/// is undone, untimed.
+struct PropagationScene
+{
+  Phantom phantom = MakeBeatingVentriclePhantom(25);
+  vtkNew<vtkMeshSegScene> scene;
+  vtkNew<vtkMRMLVolumeSequenceNode> sequence;
+  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+  std::vector<OperationRecord> operations;
+
+  PropagationScene()
+  {
+    for (size_t f = 0; f < phantom.frames.size(); ++f)
+    {
+      auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+      volume->SetName("cine_" + std::to_string(f));
+      volume->SetImage(phantom.frames[f].image);
+      scene->AddNode(volume);
+      sequence->AddItem(volume, phantom.frames[f].indexValue);
+    }
+    scene->AddNode(sequence);
+    const SurfaceMesh& cavity = phantom.frames[0].structures[0].surface;
+    const Vec3 centre = MeshCentre(cavity), extent = MeshExtent(cavity);
+    vtkMRMLMeshNode* start = AddIcosphere(scene, { centre[0], centre[1], centre[2] },
+                                          0.35 * std::min(extent[0], extent[1]), 5, "start");
+    logic->SetScene(scene);
+    logic->SetActive(start, sequence, 0);
+    for (int item = sequence->GetNumberOfItems() - 1; item >= 0; --item)
+    {
+      logic->SetActive(sequence->GetMesh(item), sequence, item);
+      logic->DetectEdges(EdgeDetectionSettings());
+    }
+    const auto index = sequence->GetVolume(0)->PhysicalToIndex({ centre[0], centre[1], centre[2] });
+    DeformationSettings settings;
+    settings.kernelSize = 10.0;
+    logic->StartRecording();
+    for (int d = 0; d < 50; ++d)
+    {
+      // Axial drags on the middle slice, sagittal and coronal ones on slices near the middle.
+      const int axis = (d % 3 == 0) ? 2 : (d % 3 == 1 ? 0 : 1);
+      const int slice = static_cast<int>(std::lround(index[axis])) + (axis == 2 ? 0 : (d / 3) % 3 - 1);
+      const SliceCut cut = logic->CutSlice(axis, slice);
+      if (cut.points.empty())
+        throw std::runtime_error("BM_Propagate: a recorded slice misses the mesh");
+      const auto dir = sequence->GetVolume(0)->GetDirection();
+      const Vec3 normal(dir[0][axis], dir[1][axis], dir[2][axis]);
+      // A direction in the slice plane, turning from drag to drag.
+      const Vec3 a = (std::abs(normal[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)) % normal, b = normal % a;
+      const double angle = d * 2.0 * M_PI * 7.0 / 50.0;
+      const Vec3 direction = (a.normalized() * std::cos(angle) + b.normalized() * std::sin(angle)).normalized();
+      const Vec3 c = MeshCentre(start->GetMesh());
+      size_t best = 0;
+      for (size_t p = 0; p < cut.points.size(); ++p)
+        if (((cut.points[p].position - c) | direction) > ((cut.points[best].position - c) | direction))
+          best = p;
+      const Vec3 press = cut.points[best].position;
+      logic->Deform(axis, slice, press, press + direction * 1.5, settings);
+    }
+    operations = logic->StopRecording();
+  }
+};
+
+void BM_Propagate(benchmark::State& state)
+{
+  static PropagationScene propagation;
+  for (auto _ : state)
+  {
+    const auto result = propagation.logic->Propagate(propagation.operations, {}, false, std::nullopt,
+                                                     static_cast<int>(state.range(0)));
+    state.PauseTiming();
+    benchmark::DoNotOptimize(result.applied.data());
+    propagation.logic->Undo();
+    state.ResumeTiming();
+  }
+  state.counters["drags"] = static_cast<double>(propagation.operations.size());
+  state.counters["items"] = 24;
+}
+
 void Sizes(benchmark::internal::Benchmark* b)
 {
   for (int64_t triangles : { 20480, 81920, 327680, 1310720 })
@@ -676,6 +759,7 @@ BENCHMARK(BM_StickyEdges)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PostDrop)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SelfIntersectionGuard)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CountSelfIntersections)->Arg(20480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Propagate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 void OptimisationSizes(benchmark::internal::Benchmark* b)
 {

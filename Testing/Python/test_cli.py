@@ -88,6 +88,41 @@ def test_readme_example_script(tmp_path, demo):
     assert (tmp_path / "lv_cine.mseg").is_file()
 
 
+def test_replay_propagates_over_a_sequence_as_the_logic_does(tmp_path, demo):
+    import numpy as np
+    import meshseg
+
+    scene = meshseg.Scene()
+    cine = scene.add_volume_sequence_from_file(str(demo / "lv_cine.nrrd"), kind="time")
+    sphere = scene.add_mesh_from_file(str(demo / "lv_cine_start_sphere.obj"))
+    logic = meshseg.Logic(scene)
+    logic.set_active(sphere, cine, 0)
+    k = int(round(cine[0].physical_to_index(sphere.vertices.mean(axis=0))[2]))
+    logic.start_recording()
+    outline = max(logic.slice_cut(2, k), key=len)
+    press = outline[np.argmax(outline[:, 0])]
+    logic.deform(2, k, press=tuple(press), release=tuple(press + (3, 0, 0)), kernel_size=12)
+    logic.translate((0, 1, 0))
+    ops = logic.stop_recording()
+    (tmp_path / "ops.json").write_text(json.dumps(ops))
+    logic.propagate(ops, weighted=True, threads=1)
+    r = run("replay", str(tmp_path / "ops.json"), "--sequence", str(demo / "lv_cine.nrrd"),
+            "--mesh", str(demo / "lv_cine_start_sphere.obj"), "--out", str(tmp_path / "items"),
+            "--weighted", "--threads", "2")
+    assert r.returncode == 0, r.stderr
+    for item in (0, 1, 5, 24):
+        replayed = scene.add_mesh_from_file(str(tmp_path / "items" / f"item_{item}.obj"))
+        np.testing.assert_allclose(replayed.vertices, logic.mesh_of(item).vertices, rtol=0, atol=1e-12)
+    r = run("replay", str(tmp_path / "ops.json"), "--sequence", str(demo / "lv_cine.nrrd"),
+            "--volume", str(demo / "mr_brain.nrrd"), "--mesh", str(demo / "lv_cine_start_sphere.obj"),
+            "--out", str(tmp_path / "x"))
+    assert r.returncode == 2
+    (tmp_path / "bad.json").write_text('[{"type": "explode"}]')
+    r = run("replay", str(tmp_path / "bad.json"), "--sequence", str(demo / "lv_cine.nrrd"),
+            "--mesh", str(demo / "lv_cine_start_sphere.obj"), "--out", str(tmp_path / "y"))
+    assert r.returncode == 1 and "unknown operation type 'explode'" in r.stderr
+
+
 def test_replay_applies_recorded_operations(tmp_path, demo):
     import meshseg
 
