@@ -7,6 +7,7 @@
 #include "qMeshSegEditSettings.h"
 #include "qMeshSegHistoryWidget.h"
 #include "qMeshSegOptimisationWidget.h"
+#include "qMeshSegSetMeshDialog.h"
 #include "qMeshSegSliceCutEditor.h"
 #include "qMeshSegThreeDEditor.h"
 #include "qMeshSegTransformDeformWidget.h"
@@ -164,6 +165,53 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   connect(this->EdgeDetection, &qMeshSegEdgeDetectionWidget::overlayChanged, this, [this](bool visible, bool byClass) {
     for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
       editor->setEdgeOverlay(visible, byClass);
+  });
+  // 4D (sec. 5.4.4): Set Mesh, Prop. Start / Prop. End, Weight Deform.
+  connect(this->TransformDeform, &qMeshSegTransformDeformWidget::setMeshRequested, this, [this] {
+    vtkMRMLVolumeSequenceNode* sequence = this->Logic->GetActiveSequence();
+    if (!sequence)
+      return;
+    QStringList names;
+    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+      names << QString("%1: %2 (%3)").arg(i).arg(QString::fromStdString(sequence->GetIndexValue(i)),
+                                              QString::fromStdString(sequence->GetVolume(i)->GetName()));
+    qMeshSegSetMeshDialog dialog(names, this->Logic->GetActiveItem(), this);
+    if (dialog.exec() != QDialog::Accepted || dialog.chosenItems().empty())
+      return;
+    try
+    {
+      this->showStatus(QString::fromStdString(this->Logic->SetMeshTo(dialog.chosenItems())), false);
+    }
+    catch (const std::exception& e)
+    {
+      this->showStatus(e.what(), true);
+    }
+    this->refreshAll();
+  });
+  connect(this->TransformDeform, &qMeshSegTransformDeformWidget::propagationStartRequested, this, [this] {
+    this->Logic->StartRecording();
+    this->TransformDeform->setRecording(true);
+    this->showStatus("Recording: the deformations and transformations from now on are propagated at Prop. End", false);
+  });
+  connect(this->TransformDeform, &qMeshSegTransformDeformWidget::propagationEndRequested, this, [this] {
+    const std::vector<meshseg::OperationRecord> operations = this->Logic->StopRecording();
+    this->TransformDeform->setRecording(false);
+    if (operations.empty())
+    {
+      this->showStatus("Nothing was recorded: nothing to propagate", false);
+      return;
+    }
+    const bool weighted = this->TransformDeform->weightDeform();
+    this->runOperation("Propagation", [this, operations, weighted] {
+      const auto result = this->Logic->Propagate(operations, {}, weighted);
+      int skipped = 0;
+      for (int s : result.skipped)
+        skipped += s;
+      return QString("%1 in %2 s%3")
+        .arg(QString::fromStdString(result.label))
+        .arg(result.seconds, 0, 'f', 1)
+        .arg(skipped ? QString(" (%1 left out on far or missed items)").arg(skipped) : QString());
+    });
   });
   connect(this->History, &qMeshSegHistoryWidget::undoRequested, this, &qSlicerMeshSegmentationModuleWidget::undo);
   connect(this->History, &qMeshSegHistoryWidget::redoRequested, this, &qSlicerMeshSegmentationModuleWidget::redo);
@@ -355,6 +403,8 @@ void qSlicerMeshSegmentationModuleWidget::updateHistory()
   this->History->setHistory(this->Logic->GetHistoryLabels(), this->Logic->GetRedoLabels());
   this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->TaskRunning);
   this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->TaskRunning);
+  this->TransformDeform->setFourDEnabled(this->Logic->GetActiveSequence() != nullptr);
+  this->TransformDeform->setRecording(this->Logic->IsRecording());
 }
 
 void qSlicerMeshSegmentationModuleWidget::refreshAll()

@@ -5,6 +5,7 @@ add_library(MeshSegWidgets
   qMeshSegEditSettings.cxx
   qMeshSegHistoryWidget.cxx
   qMeshSegOptimisationWidget.cxx
+  qMeshSegSetMeshDialog.cxx
   qMeshSegSliceCutEditor.cxx
   qMeshSegThreeDEditor.cxx
   qMeshSegTransformDeformWidget.cxx

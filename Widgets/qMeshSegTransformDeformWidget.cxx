@@ -7,6 +7,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QPushButton>
 #include <QRadioButton>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -96,8 +97,30 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
                                   "passes (sec. 4.15.1)");
   boxLayout->addWidget(this->StickyBox);
   boxLayout->addWidget(this->AutoSmoothBox);
-  this->FourDLayout = new QVBoxLayout;
-  boxLayout->addLayout(this->FourDLayout);
+  // Sec. 5.4.4: Set Mesh copies this volume's mesh into chosen volumes; Prop. Start records the
+  // operations from now on, Prop. End propagates them to the other volumes.
+  auto* fourD = new QHBoxLayout;
+  this->SetMeshButton = new QPushButton("Set Mesh...", box);
+  this->SetMeshButton->setToolTip("Copy the mesh of the volume on display into the volumes you choose (alg. 4.16); one undo step");
+  this->PropStartButton = new QPushButton("Prop. Start", box);
+  this->PropStartButton->setToolTip("Record the deformations and transformations from now on (sec. 4.15.2)");
+  this->PropEndButton = new QPushButton("Prop. End", box);
+  this->PropEndButton->setToolTip("Stop recording and apply the recorded operations to every other volume of the 4D data "
+                                  "set, each on its own outline and edges, one task per volume (alg. 4.17); one undo step");
+  fourD->addWidget(this->SetMeshButton);
+  fourD->addWidget(this->PropStartButton);
+  fourD->addWidget(this->PropEndButton);
+  boxLayout->addLayout(fourD);
+  this->WeightDeformBox = new QCheckBox("Weight Deform", box);
+  this->WeightDeformBox->setToolTip("Scale each propagated operation by the Gaussian of the number of volumes between "
+                                    "(sigma: a third of the volumes, sec. 4.14): translations, angles, scale changes, "
+                                    "deformation vectors and kernel sizes");
+  this->WeightDeformBox->setChecked(true);
+  boxLayout->addWidget(this->WeightDeformBox);
+  connect(this->SetMeshButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::setMeshRequested);
+  connect(this->PropStartButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::propagationStartRequested);
+  connect(this->PropEndButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::propagationEndRequested);
+  this->setFourDEnabled(false);
 
   connect(this->KernelSlider, &QSlider::valueChanged, this, [this](int value) {
     if (!this->Updating)
@@ -127,6 +150,26 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
   connect(settings, &qMeshSegEditSettings::modeChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
   connect(settings, &qMeshSegEditSettings::deformationOptionsChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
   this->updateFromSettings();
+}
+
+bool qMeshSegTransformDeformWidget::weightDeform() const
+{
+  return this->WeightDeformBox->isChecked();
+}
+
+void qMeshSegTransformDeformWidget::setFourDEnabled(bool enabled)
+{
+  this->FourD = enabled;
+  this->setRecording(this->Recording);
+}
+
+void qMeshSegTransformDeformWidget::setRecording(bool recording)
+{
+  this->Recording = recording;
+  this->SetMeshButton->setEnabled(this->FourD && !recording);
+  this->PropStartButton->setEnabled(this->FourD && !recording);
+  this->PropEndButton->setEnabled(this->FourD && recording);
+  this->PropStartButton->setText(recording ? "Recording..." : "Prop. Start");
 }
 
 QAbstractButton* qMeshSegTransformDeformWidget::modeButton(qMeshSegEditSettings::Mode mode) const

@@ -2,8 +2,9 @@
 // The Transform/Deform area of the Mesh Segmentation panel (figure 5.6, area 2): the kernel size
 // slider (mm), the transformation and deformation modes, the attenuation function, Sticky Edges
 // and the automatic smoothing after a drop. It edits a qMeshSegEditSettings and follows it (the
-// kernel size also changes with shift+wheel in a slice view). The 4D buttons of figure 5.6 go
-// into fourDLayout() once their logic exists.
+// kernel size also changes with shift+wheel in a slice view). Below them the 4D buttons of
+// figure 5.6 (sec. 5.4.4): Set Mesh..., Prop. Start, Prop. End and Weight Deform, enabled for a
+// 4D data set; the panel performs what they ask for.
 
 #include "MeshSegWidgetsExport.h"
 #include "qMeshSegEditSettings.h"
@@ -13,6 +14,7 @@
 #include <map>
 
 class QAbstractButton;
+class QPushButton;
 class QButtonGroup;
 class QCheckBox;
 class QComboBox;
@@ -31,7 +33,20 @@ public:
   QAbstractButton* modeButton(qMeshSegEditSettings::Mode mode) const;
   QComboBox* attenuationComboBox() const { return this->AttenuationBox; }
   QCheckBox* stickyEdgesCheckBox() const { return this->StickyBox; }
-  QVBoxLayout* fourDLayout() const { return this->FourDLayout; }
+  QPushButton* setMeshButton() const { return this->SetMeshButton; }
+  QPushButton* propagationStartButton() const { return this->PropStartButton; }
+  QPushButton* propagationEndButton() const { return this->PropEndButton; }
+  QCheckBox* weightDeformCheckBox() const { return this->WeightDeformBox; }
+  bool weightDeform() const;
+  /// The 4D buttons work on a 4D data set only.
+  void setFourDEnabled(bool enabled);
+  /// Prop. Start was pressed and Prop. End not yet: operations are being recorded.
+  void setRecording(bool recording);
+
+signals:
+  void setMeshRequested();
+  void propagationStartRequested();
+  void propagationEndRequested();
 
 public slots:
   /// Re-read the settings (guarded against re-entry through the widgets' signals).
@@ -46,6 +61,10 @@ private:
   QComboBox* AttenuationBox;
   QCheckBox* StickyBox;
   QCheckBox* AutoSmoothBox;
-  QVBoxLayout* FourDLayout;
+  QPushButton* SetMeshButton;
+  QPushButton* PropStartButton;
+  QPushButton* PropEndButton;
+  QCheckBox* WeightDeformBox;
+  bool FourD = false, Recording = false;
   bool Updating = false;
 };

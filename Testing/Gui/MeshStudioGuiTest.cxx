@@ -7,6 +7,7 @@
 
 #include "MeshSegSceneLoading.h"
 #include "qMeshSegEditSettings.h"
+#include "qMeshSegSetMeshDialog.h"
 #include "qMeshSegSliceCutEditor.h"
 #include "qMeshSegThreeDEditor.h"
 #include "qMeshStudioMainWindow.h"
@@ -35,6 +36,7 @@
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -615,6 +617,74 @@ private slots:
     QVERIFY2(cut < 0.8 * whole && cut > 0.2 * whole, qPrintable(QString("%1 of %2 pixels").arg(cut).arg(whole)));
     side->setCurrentIndex(0);
     QCOMPARE(meshPixels(), whole);
+  }
+
+  void setMeshAndPropagationFromThePanel()
+  {
+    QVERIFY(this->Window->openVolumes({ QDir(this->Demo.path()).filePath("lv_cine.nrrd") }));
+    vtkMRMLVolumeSequenceNode* sequence = this->Window->displayedSequence();
+    QVERIFY(sequence);
+    const int items = sequence->GetNumberOfItems();
+    // The cine's start sphere becomes item 0's mesh (chosen in the panel's mesh selector).
+    QVERIFY(this->Window->openMesh(QDir(this->Demo.path()).filePath("lv_cine_start_sphere.obj")));
+    QComboBox* selector = nullptr;
+    for (QComboBox* box : this->Panel->findChildren<QComboBox*>())
+      if (box->toolTip().startsWith("The mesh being segmented"))
+        selector = box;
+    QVERIFY(selector);
+    QApplication::processEvents();
+    selector->setCurrentIndex(selector->findText("lv_cine_start_sphere"));
+    emit selector->activated(selector->currentIndex());
+    vtkMRMLMeshNode* cineSphere = sequence->GetMesh(0);
+    QCOMPARE(QString::fromStdString(cineSphere->GetName()), QString("lv_cine_start_sphere"));
+
+    // Set Mesh...: every other item gets the sphere, in one undo step.
+    QPushButton* setMesh = FindButton<QPushButton>(this->Panel, "Set Mesh...");
+    QVERIFY(setMesh && setMesh->isEnabled());
+    QTimer::singleShot(0, this, [] {
+      auto* dialog = qobject_cast<qMeshSegSetMeshDialog*>(QApplication::activeModalWidget());
+      QVERIFY(dialog);
+      for (int i = 0; i < 30; ++i)
+        dialog->setChosen(i, true);
+      dialog->accept();
+    });
+    setMesh->click();
+    for (int i = 1; i < items; ++i)
+      QCOMPARE(MaxDifference(Points(sequence->GetMesh(i)), Points(cineSphere)), 0.0);
+    QVERIFY(this->historyList()->item(this->historyList()->count() - 1)->text().startsWith("Set the mesh of item 0"));
+
+    // Prop. Start, a right drag in Translate mode, Prop. End with Weight Deform: the other items
+    // move by the Gaussian of their distance.
+    std::vector<std::vector<meshseg::SurfaceMesh::Point>> before;
+    for (int i = 0; i < items; ++i)
+      before.push_back(Points(sequence->GetMesh(i)));
+    FindButton<QPushButton>(this->Panel, "Prop. Start")->click();
+    this->chooseMode("Translate");
+    QWidget* widget = this->Window->sliceViewWidget(0)->renderWidget();
+    const QPoint a(widget->width() / 2, widget->height() / 2), b = a + QPoint(20, 0);
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, a);
+    SendMove(widget, b, Qt::RightButton);
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, b);
+    const double shift = (Points(cineSphere)[0] - before[0][0])[0];
+    QVERIFY(std::abs(shift) > 1.0);
+    QPushButton* end = FindButton<QPushButton>(this->Panel, "Prop. End");
+    QVERIFY(end && end->isEnabled());
+    QVERIFY(FindButton<QCheckBox>(this->Panel, "Weight Deform")->isChecked());
+    end->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    const double sigma = items / 3.0;
+    for (int i : { 1, 2, 5, items - 1 })
+    {
+      const double w = std::exp(-i * i / (2 * sigma * sigma));
+      const double moved = (Points(sequence->GetMesh(i))[0] - before[static_cast<size_t>(i)][0])[0];
+      QVERIFY2(std::abs(moved - (w < 0.05 ? 0.0 : w * shift)) < 1e-9,
+               qPrintable(QString("item %1 moved %2, expected %3").arg(i).arg(moved).arg(w * shift)));
+    }
+    QVERIFY(this->historyList()->item(this->historyList()->count() - 1)->text().startsWith("Propagate 1 operations"));
+    // One ctrl+z undoes the propagation on every item.
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    for (int i = 1; i < items; ++i)
+      QCOMPARE(MaxDifference(Points(sequence->GetMesh(i)), before[static_cast<size_t>(i)]), 0.0);
   }
 
   void screenshotsShowTheCutsAndTheArea()
