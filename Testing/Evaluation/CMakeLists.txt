@@ -6,3 +6,11 @@ set_tests_properties(evaluation_simulated_user PROPERTIES
   LABELS evaluation
   TIMEOUT 1800
   ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY};MESHSEG_EVALUATION_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Evaluation;PYTHONDONTWRITEBYTECODE=1")
+
+add_test(NAME evaluation_propagation
+  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_propagation_evaluation.py)
+set_tests_properties(evaluation_propagation PROPERTIES
+  LABELS evaluation
+  TIMEOUT 1800
+  FIXTURES_REQUIRED demo_data
+  ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY};MESHSEG_EVALUATION_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Evaluation;MESHSEG_DEMO_DATA=${MESHSEG_TEST_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")

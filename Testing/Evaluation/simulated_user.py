@@ -162,24 +162,17 @@ def worst_point(logic, volume, mesh, truth, taboo, steepness=0.7):
     return best
 
 
-def segment(name, method, sticky, drags=DRAGS, guard=True, keep_resolution=False, keep_mesh=False,
-            offset=STARTS[0]):
-    scene = meshseg.Scene()
-    volume = scene.add_volume_from_file(str(FIXTURE / f"{name}_t1.nrrd"))
-    label = scene.add_volume_from_file(str(FIXTURE / f"{name}_label.nrrd"))
-    truth = Truth(label)
-    z, y, x = truth.centre_index
-    centre = np.array(volume.index_to_physical((float(x), float(y), float(z)))) + np.array(offset)
-    mesh = scene.add_icosphere(center=tuple(centre), radius=truth.best_sphere_radius(), subdivisions=5)
-    logic = meshseg.Logic(scene)
-    logic.set_active(mesh, volume)
-    logic.self_intersection_guard = guard
+def drag(logic, volume, mesh, truth, drags, method, sticky, keep_resolution=False, target_dice=None):
+    """Up to `drags` drags of the worst-fitting point to the true boundary (stopping once the Dice
+    reaches `target_dice`). Returns (Dice after each drag, the first being the start's; drags the
+    guard scaled back)."""
     truth_mask = truth.inside.astype(np.uint8)
     dice = [meshseg.metrics.dice(meshseg.labelmap.from_mesh(mesh, volume), truth_mask)]
     recent, blocked = [], {}  # blocked: (axis, index) -> the drag after which it may be tried again
     prevented = 0
-    start = time.time()
     for step in range(drags):
+        if target_dice is not None and dice[-1] >= target_dice:
+            break
         taboo = set(recent[-2:]) | {key for key, until in blocked.items() if step < until}
         found = worst_point(logic, volume, mesh, truth, taboo)
         if found is None:
@@ -204,6 +197,23 @@ def segment(name, method, sticky, drags=DRAGS, guard=True, keep_resolution=False
         # A slice just edited is not picked again for the next two drags (a user moves on).
         recent.append((axis, index))
         dice.append(meshseg.metrics.dice(meshseg.labelmap.from_mesh(mesh, volume), truth_mask))
+    return dice, prevented
+
+
+def segment(name, method, sticky, drags=DRAGS, guard=True, keep_resolution=False, keep_mesh=False,
+            offset=STARTS[0]):
+    scene = meshseg.Scene()
+    volume = scene.add_volume_from_file(str(FIXTURE / f"{name}_t1.nrrd"))
+    label = scene.add_volume_from_file(str(FIXTURE / f"{name}_label.nrrd"))
+    truth = Truth(label)
+    z, y, x = truth.centre_index
+    centre = np.array(volume.index_to_physical((float(x), float(y), float(z)))) + np.array(offset)
+    mesh = scene.add_icosphere(center=tuple(centre), radius=truth.best_sphere_radius(), subdivisions=5)
+    logic = meshseg.Logic(scene)
+    logic.set_active(mesh, volume)
+    logic.self_intersection_guard = guard
+    start = time.time()
+    dice, prevented = drag(logic, volume, mesh, truth, drags, method, sticky, keep_resolution)
     check = mesh.check()
     result = {
         "structure": name, "method": method, "sticky_edges": sticky, "guard": guard, "start": list(offset),
