@@ -53,6 +53,7 @@ struct vtkSlicerMeshSegmentationLogic::TransformState
   std::string meshID;
   std::string mode;
   Vec3 press, current, viewNormal;
+  Vec3 centre, extent;                    // of the mesh at the press
   std::vector<SurfaceMesh::Point> before; // every vertex at the press
 };
 
@@ -691,6 +692,8 @@ void vtkSlicerMeshSegmentationLogic::BeginTransform(const std::string& mode, con
   state->viewNormal = viewNormal;
   for (const auto vh : mesh->GetMesh().vertices())
     state->before.push_back(mesh->GetMesh().point(vh));
+  state->centre = meshseg::MeshCentre(mesh->GetMesh());
+  state->extent = meshseg::MeshExtent(mesh->GetMesh());
   mesh->Lock("a transformation in progress");
   this->LiveTransform = std::move(state);
 }
@@ -703,28 +706,23 @@ void vtkSlicerMeshSegmentationLogic::UpdateTransform(const Vec3& current)
     throw std::invalid_argument("The mouse position must be finite");
   TransformState& state = *this->LiveTransform;
   vtkMRMLMeshNode* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(state.meshID));
-  // From the press state every time, as TransformFromMouse will compute it at the end.
-  SurfaceMesh candidate = node->GetMesh();
-  for (const auto vh : candidate.vertices())
-    candidate.set_point(vh, state.before[static_cast<size_t>(vh.idx())]);
-  if (state.mode == "translate")
-    meshseg::TranslateMesh(candidate, meshseg::TranslationFromMouse(state.press, current));
-  else if (state.mode == "rotate")
-  {
-    const Vec3 centre = meshseg::MeshCentre(candidate);
-    Vec3 axis;
-    const double angle = meshseg::RotationFromMouse(centre, state.press, current, state.viewNormal, axis);
-    meshseg::RotateMesh(candidate, axis, angle, centre);
-  }
-  else
-  {
-    // A drag that would scale by a factor <= 0 keeps the last valid state (throws before moving).
-    const double factor = meshseg::ScaleFactorFromMouse(meshseg::MeshExtent(candidate), state.press, current);
-    meshseg::ScaleMesh(candidate, factor, meshseg::MeshCentre(candidate));
-  }
+  // From the press state every time, as TransformFromMouse will compute it at the end. The
+  // numbers first: a drag that would scale by a factor <= 0 throws here and keeps the last state.
+  Vec3 axis(0, 0, 1);
+  double amount = 0.0;
+  if (state.mode == "rotate")
+    amount = meshseg::RotationFromMouse(state.centre, state.press, current, state.viewNormal, axis);
+  else if (state.mode == "scale")
+    amount = meshseg::ScaleFactorFromMouse(state.extent, state.press, current);
   SurfaceMesh& mesh = node->GetMutableMesh();
   for (const auto vh : mesh.vertices())
-    mesh.set_point(vh, candidate.point(vh));
+    mesh.set_point(vh, state.before[static_cast<size_t>(vh.idx())]);
+  if (state.mode == "translate")
+    meshseg::TranslateMesh(mesh, meshseg::TranslationFromMouse(state.press, current));
+  else if (state.mode == "rotate")
+    meshseg::RotateMesh(mesh, axis, amount, state.centre);
+  else
+    meshseg::ScaleMesh(mesh, amount, state.centre);
   state.current = current;
   node->PointsModified();
   this->RememberVersion(node);
