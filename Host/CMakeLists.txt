@@ -11,6 +11,7 @@ target_link_libraries(MeshStudioModuleInterface PUBLIC Qt5::Widgets)
 add_library(MeshStudioApp
   qMeshStudioMainWindow.cxx
   qMeshStudioPluginManager.cxx
+  qMeshStudioRenderSurface.cxx
   qMeshStudioSliceViewWidget.cxx
   qMeshStudioThreeDViewWidget.cxx
   qMeshStudioVolumeDisplay.cxx

@@ -399,8 +399,8 @@ bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
     if (files.size() == 1)
     {
       const std::string path = files[0].toStdString();
-      // A 4D file becomes a sequence of its volumes, a 3D file a volume.
-      const bool series = QFileInfo(files[0]).isFile() && meshseg::ReadVolumeSeries(path).size() > 1;
+      // A 4D file becomes a sequence of its volumes, a 3D file a volume (the header tells which).
+      const bool series = meshseg::CountVolumesInFile(path) > 1;
       added = series ? static_cast<vtkMRMLNode*>(meshseg::AddVolumeSequenceFromFile(this->Scene, path, "time"))
                      : static_cast<vtkMRMLNode*>(meshseg::AddVolumeFromFile(this->Scene, path));
     }

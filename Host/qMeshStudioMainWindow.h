@@ -147,6 +147,6 @@ private:
   QPushButton* CancelButton = nullptr;
   bool Headless = false;
   bool TaskRunning = false;
-  bool SceneDirtyDuringTask = false;
+  std::atomic<bool> SceneDirtyDuringTask{ false }; // also set from a task's thread
   std::shared_ptr<std::atomic<bool>> TaskCancelled;
 };

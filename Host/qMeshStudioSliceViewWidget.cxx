@@ -6,14 +6,13 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QSlider>
-#include <QTimer>
 #include <QVBoxLayout>
 #include <QHBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 
 #include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkImageProperty.h>
 #include <vtkImageSlice.h>
@@ -59,19 +58,13 @@ qMeshStudioSliceViewWidget::qMeshStudioSliceViewWidget(int axis, QWidget* parent
   header->addWidget(this->PositionLabel);
   layout->addLayout(header);
 
-  this->RenderWidget = new QVTKOpenGLNativeWidget(this->Container);
-  this->RenderWidget->setMinimumSize(160, 120);
-  this->RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  this->RenderWidget->setRenderWindow(this->RenderWindow);
-  this->Renderer = vtkSmartPointer<vtkRenderer>::New();
-  this->Renderer->SetBackground(0, 0, 0);
-  this->Renderer->GetActiveCamera()->ParallelProjectionOn();
-  this->RenderWindow->AddRenderer(this->Renderer);
+  this->Surface = new qMeshStudioRenderSurface(this->Container, this);
+  this->renderer()->SetBackground(0, 0, 0);
+  this->renderer()->GetActiveCamera()->ParallelProjectionOn();
   // The view's interaction is ours (eventFilter) and the modules'; VTK's styles stay out of it.
-  this->RenderWindow->GetInteractor()->SetInteractorStyle(nullptr);
-  this->RenderWidget->installEventFilter(this);
-  this->RenderWidget->setFocusPolicy(Qt::StrongFocus);
-  layout->addWidget(this->RenderWidget, 1);
+  this->renderWidget()->renderWindow()->GetInteractor()->SetInteractorStyle(nullptr);
+  this->renderWidget()->installEventFilter(this);
+  layout->addWidget(this->renderWidget(), 1);
 
   this->Slider = new QSlider(Qt::Horizontal, this->Container);
   this->Slider->setToolTip("Slice (also ctrl + mouse wheel in the view)");
@@ -84,12 +77,7 @@ qMeshStudioSliceViewWidget::qMeshStudioSliceViewWidget(int axis, QWidget* parent
   this->Slice = vtkSmartPointer<vtkImageSlice>::New();
   this->Slice->SetMapper(this->Mapper);
   this->Slice->VisibilityOff();
-  this->Renderer->AddViewProp(this->Slice);
-
-  this->RenderTimer = new QTimer(this);
-  this->RenderTimer->setSingleShot(true);
-  this->RenderTimer->setInterval(100); // coalesced renders: at most 10 per second, never a backlog
-  connect(this->RenderTimer, &QTimer::timeout, this, &qMeshStudioSliceViewWidget::renderNow);
+  this->renderer()->AddViewProp(this->Slice);
   this->TitleLabel->setText(this->title());
 }
 
@@ -205,7 +193,7 @@ void qMeshStudioSliceViewWidget::placeCamera(bool keepZoom)
   Vector3 centreIndex{ 0.5 * (dims[0] - 1.0), 0.5 * (dims[1] - 1.0), 0.5 * (dims[2] - 1.0) };
   centreIndex[this->Axis] = this->Index;
   const Vector3 focal = volume->IndexToPhysical(centreIndex);
-  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  vtkCamera* camera = this->renderer()->GetActiveCamera();
   double extent = 0.0;
   for (int a = 0; a < 3; ++a)
     if (a != this->Axis)
@@ -237,44 +225,12 @@ void qMeshStudioSliceViewWidget::resetCamera()
   this->scheduleRender();
 }
 
-void qMeshStudioSliceViewWidget::renderNow()
-{
-  this->RenderTimer->stop();
-  ++this->Renders;
-  this->RenderWindow->Render();
-}
-
-void qMeshStudioSliceViewWidget::scheduleRender()
-{
-  if (!this->RenderTimer->isActive())
-    this->RenderTimer->start();
-}
-
-QPointF qMeshStudioSliceViewWidget::worldToDisplay(const double world[3]) const
-{
-  this->Renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
-  this->Renderer->WorldToDisplay();
-  double display[3];
-  this->Renderer->GetDisplayPoint(display);
-  const double ratio = this->RenderWidget->devicePixelRatioF();
-  return QPointF(display[0] / ratio, this->RenderWidget->height() - display[1] / ratio);
-}
-
 bool qMeshStudioSliceViewWidget::displayToSlice(const QPoint& pixel, double world[3]) const
 {
   if (!this->Display)
     return false;
-  const double ratio = this->RenderWidget->devicePixelRatioF();
-  const double x = pixel.x() * ratio, y = (this->RenderWidget->height() - pixel.y()) * ratio;
-  double ends[2][4];
-  for (int e = 0; e < 2; ++e)
-  {
-    this->Renderer->SetDisplayPoint(x, y, e);
-    this->Renderer->DisplayToWorld();
-    this->Renderer->GetWorldPoint(ends[e]);
-    for (int i = 0; i < 3; ++i)
-      ends[e][i] /= ends[e][3];
-  }
+  double ends[2][3];
+  this->Surface->displayRay(pixel, ends[0], ends[1]);
   const vtkMRMLVolumeNode* volume = this->Display->volume();
   const Vector3 n = Column(volume->GetDirection(), this->Axis);
   Vector3 index{ 0, 0, 0 };
@@ -293,9 +249,9 @@ bool qMeshStudioSliceViewWidget::displayToSlice(const QPoint& pixel, double worl
 
 bool qMeshStudioSliceViewWidget::eventFilter(QObject* watched, QEvent* event)
 {
-  if (watched != this->RenderWidget)
+  if (watched != this->renderWidget())
     return false;
-  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  vtkCamera* camera = this->renderer()->GetActiveCamera();
   switch (event->type())
   {
     case QEvent::Wheel:
@@ -335,7 +291,7 @@ bool qMeshStudioSliceViewWidget::eventFilter(QObject* watched, QEvent* event)
       {
         // Right: wider window; down: higher level (as in ITK-SNAP and Slicer).
         const double range = std::max(this->Display->maximum() - this->Display->minimum(), 1e-6);
-        const double scale = range / std::max(1, this->RenderWidget->height());
+        const double scale = range / std::max(1, this->renderWidget()->height());
         this->Display->property()->SetColorWindow(std::max(1e-6, this->DragWindow + delta.x() * scale));
         this->Display->property()->SetColorLevel(this->DragLevel + delta.y() * scale);
         emit this->windowLevelChanged();

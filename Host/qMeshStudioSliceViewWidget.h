@@ -5,8 +5,8 @@
 // left drag to pan, middle drag for window/level, and the slice position in mm and as an index.
 
 #include "qMeshStudioModuleInterface.h"
+#include "qMeshStudioRenderSurface.h"
 
-#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include <QPoint>
@@ -14,13 +14,10 @@
 
 class QLabel;
 class QSlider;
-class QTimer;
 class QWidget;
 class qMeshStudioVolumeDisplay;
-class vtkGenericOpenGLRenderWindow;
 class vtkImageSlice;
 class vtkImageSliceMapper;
-class vtkRenderer;
 
 class qMeshStudioSliceViewWidget : public qMeshStudioSliceView
 {
@@ -39,18 +36,18 @@ public:
   /// "Axial", "Coronal" or "Sagittal" after the LPS axis closest to the view's normal.
   QString title() const;
 
-  QVTKOpenGLNativeWidget* renderWidget() const override { return this->RenderWidget; }
-  vtkRenderer* renderer() const override { return this->Renderer; }
-  void renderNow() override;
-  void scheduleRender() override;
-  QPointF worldToDisplay(const double world[3]) const override;
+  QVTKOpenGLNativeWidget* renderWidget() const override { return this->Surface->widget(); }
+  vtkRenderer* renderer() const override { return this->Surface->renderer(); }
+  void renderNow() override { this->Surface->renderNow(); }
+  void scheduleRender() override { this->Surface->scheduleRender(); }
+  QPointF worldToDisplay(const double world[3]) const override { return this->Surface->worldToDisplay(world); }
   int axis() const override { return this->Axis; }
   int sliceIndex() const override { return this->Index; }
   void setSliceIndex(int index) override;
   bool displayToSlice(const QPoint& pixel, double world[3]) const override;
 
   /// Renders so far (tests and benchmarks count them).
-  int renderCount() const { return this->Renders; }
+  int renderCount() const { return this->Surface->renderCount(); }
 
 signals:
   /// A middle-button drag changed the volume's window or level.
@@ -65,15 +62,11 @@ private:
 
   int Axis;
   int Index = 0;
-  int Renders = 0;
   QWidget* Container;
   QLabel* TitleLabel;
   QLabel* PositionLabel;
   QSlider* Slider;
-  QVTKOpenGLNativeWidget* RenderWidget;
-  QTimer* RenderTimer;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
-  vtkSmartPointer<vtkRenderer> Renderer;
+  qMeshStudioRenderSurface* Surface;
   vtkSmartPointer<vtkImageSliceMapper> Mapper;
   vtkSmartPointer<vtkImageSlice> Slice;
   qMeshStudioVolumeDisplay* Display = nullptr;

@@ -7,12 +7,12 @@
 #include "vtkMeshSegScene.h"
 
 #include <QKeyEvent>
-#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkImageSlice.h>
 #include <vtkImageSliceMapper.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -28,20 +28,23 @@
 qMeshStudioThreeDViewWidget::qMeshStudioThreeDViewWidget(QWidget* parent)
   : qMeshStudioView(parent)
 {
-  this->RenderWidget = new QVTKOpenGLNativeWidget(parent);
-  this->RenderWidget->setMinimumSize(160, 120);
-  this->RenderWidget->setToolTip("3D view: left drag rotates, wheel zooms, middle drag pans");
-  this->RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  this->RenderWidget->setRenderWindow(this->RenderWindow);
-  this->Renderer = vtkSmartPointer<vtkRenderer>::New();
-  this->Renderer->SetBackground(0.12, 0.12, 0.16);
-  this->Renderer->SetBackground2(0.35, 0.35, 0.45);
-  this->Renderer->GradientBackgroundOn();
-  this->RenderWindow->AddRenderer(this->Renderer);
+  this->Surface = new qMeshStudioRenderSurface(parent, this);
+  this->renderWidget()->setToolTip("3D view: left drag rotates, wheel zooms, middle drag pans");
+  this->renderer()->SetBackground(0.12, 0.12, 0.16);
+  this->renderer()->SetBackground2(0.35, 0.35, 0.45);
+  this->renderer()->GradientBackgroundOn();
   vtkNew<vtkInteractorStyleTrackballCamera> style;
-  this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
-  this->RenderWidget->installEventFilter(this);
-  this->RenderWidget->setFocusPolicy(Qt::StrongFocus);
+  this->renderWidget()->renderWindow()->GetInteractor()->SetInteractorStyle(style);
+  this->renderWidget()->installEventFilter(this);
+  // The polydata follows the mesh lazily: asking for it brings it up to date before a render.
+  this->Surface->setBeforeRender([this] {
+    if (!this->MeshesDirty || !this->Scene)
+      return;
+    for (auto& [id, actor] : this->MeshActors)
+      if (auto* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(id)))
+        vtkPolyDataMapper::SafeDownCast(actor->GetMapper())->SetInputData(mesh->GetPolyData());
+    this->MeshesDirty = false;
+  });
   for (int a = 0; a < 3; ++a)
   {
     this->Mappers[a] = vtkSmartPointer<vtkImageSliceMapper>::New();
@@ -49,20 +52,16 @@ qMeshStudioThreeDViewWidget::qMeshStudioThreeDViewWidget(QWidget* parent)
     this->Slices[a] = vtkSmartPointer<vtkImageSlice>::New();
     this->Slices[a]->SetMapper(this->Mappers[a]);
     this->Slices[a]->VisibilityOff();
-    this->Renderer->AddViewProp(this->Slices[a]);
+    this->renderer()->AddViewProp(this->Slices[a]);
   }
   this->ClipPlane = vtkSmartPointer<vtkPlane>::New();
-  this->RenderTimer = new QTimer(this);
-  this->RenderTimer->setSingleShot(true);
-  this->RenderTimer->setInterval(100); // coalesced: at most 10 renders per second, never a backlog
-  connect(this->RenderTimer, &QTimer::timeout, this, &qMeshStudioThreeDViewWidget::renderNow);
 }
 
 qMeshStudioThreeDViewWidget::~qMeshStudioThreeDViewWidget() = default;
 
 QWidget* qMeshStudioThreeDViewWidget::widget() const
 {
-  return this->RenderWidget;
+  return this->renderWidget();
 }
 
 void qMeshStudioThreeDViewWidget::setVolume(qMeshStudioVolumeDisplay* display)
@@ -148,7 +147,7 @@ void qMeshStudioThreeDViewWidget::updateMeshes(vtkMeshSegScene* scene)
       mapper->ScalarVisibilityOff();
       actor->SetMapper(mapper);
       actor->GetProperty()->SetSpecular(0.2);
-      this->Renderer->AddActor(actor);
+      this->renderer()->AddActor(actor);
     }
     vtkPolyDataMapper::SafeDownCast(actor->GetMapper())->SetInputData(mesh->GetPolyData());
     const vtkMRMLMeshDisplayNode* display = mesh->GetDisplayNode();
@@ -163,7 +162,7 @@ void qMeshStudioThreeDViewWidget::updateMeshes(vtkMeshSegScene* scene)
   for (auto it = this->MeshActors.begin(); it != this->MeshActors.end();)
     if (!present.count(it->first))
     {
-      this->Renderer->RemoveActor(it->second);
+      this->renderer()->RemoveActor(it->second);
       it = this->MeshActors.erase(it);
     }
     else
@@ -183,7 +182,7 @@ void qMeshStudioThreeDViewWidget::meshesModified()
 
 void qMeshStudioThreeDViewWidget::resetCamera()
 {
-  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  vtkCamera* camera = this->renderer()->GetActiveCamera();
   // Seen from the front (anterior, LPS -y), head up.
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(0, -1, 0);
@@ -209,47 +208,16 @@ void qMeshStudioThreeDViewWidget::resetCamera()
       bounds[2 * i] = middle - half;
       bounds[2 * i + 1] = middle + half;
     }
-    this->Renderer->ResetCamera(bounds);
+    this->renderer()->ResetCamera(bounds);
   }
   else
-    this->Renderer->ResetCamera();
+    this->renderer()->ResetCamera();
   this->scheduleRender();
-}
-
-void qMeshStudioThreeDViewWidget::renderNow()
-{
-  this->RenderTimer->stop();
-  if (this->MeshesDirty && this->Scene)
-  {
-    // The polydata follows the mesh lazily: asking for it brings it up to date.
-    for (auto& [id, actor] : this->MeshActors)
-      if (auto* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(id)))
-        vtkPolyDataMapper::SafeDownCast(actor->GetMapper())->SetInputData(mesh->GetPolyData());
-    this->MeshesDirty = false;
-  }
-  ++this->Renders;
-  this->RenderWindow->Render();
-}
-
-void qMeshStudioThreeDViewWidget::scheduleRender()
-{
-  if (!this->RenderTimer->isActive())
-    this->RenderTimer->start();
-}
-
-QPointF qMeshStudioThreeDViewWidget::worldToDisplay(const double world[3]) const
-{
-  this->Renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
-  this->Renderer->WorldToDisplay();
-  double display[3];
-  this->Renderer->GetDisplayPoint(display);
-  const double ratio = this->RenderWidget->devicePixelRatioF();
-  return QPointF(display[0] / ratio, this->RenderWidget->height() - display[1] / ratio);
 }
 
 bool qMeshStudioThreeDViewWidget::eventFilter(QObject* watched, QEvent* event)
 {
-  if (watched != this->RenderWidget)
+  if (watched != this->renderWidget())
     return false;
   // VTK's key bindings (e: exit, w: wireframe, 3: stereo, ...) do not belong to this application.
   if (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease)

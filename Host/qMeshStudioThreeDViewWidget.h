@@ -5,22 +5,19 @@
 // rotates the camera, wheel zooms; modules add their own props (the deformation area).
 
 #include "qMeshStudioModuleInterface.h"
+#include "qMeshStudioRenderSurface.h"
 
-#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include <array>
 #include <map>
 #include <string>
 
-class QTimer;
 class QWidget;
 class qMeshStudioVolumeDisplay;
 class vtkActor;
-class vtkGenericOpenGLRenderWindow;
 class vtkImageSlice;
 class vtkImageSliceMapper;
-class vtkRenderer;
 class vtkMeshSegScene;
 class vtkPlane;
 
@@ -47,12 +44,12 @@ public:
   void meshesModified();
   void resetCamera();
 
-  QVTKOpenGLNativeWidget* renderWidget() const override { return this->RenderWidget; }
-  vtkRenderer* renderer() const override { return this->Renderer; }
-  void renderNow() override;
-  void scheduleRender() override;
-  QPointF worldToDisplay(const double world[3]) const override;
-  int renderCount() const { return this->Renders; }
+  QVTKOpenGLNativeWidget* renderWidget() const override { return this->Surface->widget(); }
+  vtkRenderer* renderer() const override { return this->Surface->renderer(); }
+  void renderNow() override { this->Surface->renderNow(); }
+  void scheduleRender() override { this->Surface->scheduleRender(); }
+  QPointF worldToDisplay(const double world[3]) const override { return this->Surface->worldToDisplay(world); }
+  int renderCount() const { return this->Surface->renderCount(); }
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -60,11 +57,7 @@ protected:
 private:
   void updateClipping();
   vtkMeshSegScene* Scene = nullptr;
-  QVTKOpenGLNativeWidget* RenderWidget;
-  QTimer* RenderTimer;
-  int Renders = 0;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
-  vtkSmartPointer<vtkRenderer> Renderer;
+  qMeshStudioRenderSurface* Surface;
   std::array<vtkSmartPointer<vtkImageSliceMapper>, 3> Mappers;
   std::array<vtkSmartPointer<vtkImageSlice>, 3> Slices;
   std::array<bool, 3> PlaneVisible{ { true, true, true } };

@@ -1,6 +1,9 @@
 #include "MeshSegPhantoms.h"
 
 #include "MeshSegIcosphere.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
 
 #include <itkImage.h>
 #include <itkSmoothingRecursiveGaussianImageFilter.h>
@@ -310,6 +313,27 @@ Phantom MakeMultiModalPhantom()
     phantom.frames.push_back(std::move(frame));
   }
   return phantom;
+}
+
+vtkMRMLVolumeSequenceNode* AddPhantomSequence(vtkMeshSegScene* scene, const Phantom& phantom)
+{
+  if (!scene)
+    throw std::invalid_argument("No scene");
+  auto sequence = vtkSmartPointer<vtkMRMLVolumeSequenceNode>::New();
+  sequence->SetName(phantom.name);
+  sequence->SetKind(phantom.kind == "modality" ? vtkMRMLVolumeSequenceNode::Kind::Modality
+                                               : vtkMRMLVolumeSequenceNode::Kind::Time);
+  vtkMeshSegSceneBatch batch(scene);
+  for (size_t f = 0; f < phantom.frames.size(); ++f)
+  {
+    auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    volume->SetName(phantom.name + "_" + std::to_string(f));
+    volume->SetImage(phantom.frames[f].image);
+    scene->AddNode(volume);
+    sequence->AddItem(volume, phantom.frames[f].indexValue);
+  }
+  scene->AddNode(sequence);
+  return sequence;
 }
 
 } // namespace meshseg

@@ -22,6 +22,9 @@
 #include <string>
 #include <vector>
 
+class vtkMeshSegScene;
+class vtkMRMLVolumeSequenceNode;
+
 namespace meshseg {
 
 struct PhantomStructure
@@ -53,5 +56,9 @@ MESHSEGLOGIC_EXPORT Phantom MakeBrainTumourPhantom();
 /// \param timePoints number of time points in [1, 100]; one heart beat spans them all.
 MESHSEGLOGIC_EXPORT Phantom MakeBeatingVentriclePhantom(int timePoints = 25);
 MESHSEGLOGIC_EXPORT Phantom MakeMultiModalPhantom();
+
+/// The phantom's frames as volume nodes (named `<name>_<i>`, sharing the phantom's images) and one
+/// sequence node (time points or modalities) in the scene.
+MESHSEGLOGIC_EXPORT vtkMRMLVolumeSequenceNode* AddPhantomSequence(vtkMeshSegScene* scene, const Phantom& phantom);
 
 } // namespace meshseg

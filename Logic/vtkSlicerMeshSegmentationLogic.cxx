@@ -81,13 +81,20 @@ vtkSlicerMeshSegmentationLogic::~vtkSlicerMeshSegmentationLogic()
 {
   this->CancelDrag(); // the mesh outlives the logic: leave it as it was, and unlocked
   this->CancelTransform();
+  if (this->Scene)
+    this->Scene->RemoveObserver(this->RemovalObserver);
 }
 
 void vtkSlicerMeshSegmentationLogic::SetScene(vtkMeshSegScene* scene)
 {
   this->CancelDrag();
   this->CancelTransform();
+  if (this->Scene)
+    this->Scene->RemoveObserver(this->RemovalObserver);
   this->Scene = scene;
+  if (scene)
+    this->RemovalObserver =
+      scene->AddObserver(vtkMeshSegScene::NodeRemovedEvent, this, &vtkSlicerMeshSegmentationLogic::OnNodeRemoved);
   this->ActiveMeshID.clear();
   this->ActiveVolumeID.clear();
   this->ActiveSequenceID.clear();
@@ -229,6 +236,15 @@ void vtkSlicerMeshSegmentationLogic::Stage(const char* name) const
 void vtkSlicerMeshSegmentationLogic::RememberVersion(vtkMRMLMeshNode* mesh)
 {
   this->KnownVersions[mesh->GetID()] = { mesh->GetTopologyVersion(), mesh->GetPointsVersion() };
+}
+
+void vtkSlicerMeshSegmentationLogic::OnNodeRemoved(vtkObject*, unsigned long, void* node)
+{
+  auto* mesh = vtkMRMLMeshNode::SafeDownCast(static_cast<vtkObject*>(node));
+  if (!mesh)
+    return;
+  this->History.DropMesh(mesh->GetID());
+  this->KnownVersions.erase(mesh->GetID());
 }
 
 bool vtkSlicerMeshSegmentationLogic::ChangedOutside(vtkMRMLMeshNode* mesh) const

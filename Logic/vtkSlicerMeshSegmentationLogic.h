@@ -272,10 +272,13 @@ private:
   /// Throws std::logic_error when it was.
   void CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const;
   void RememberVersion(vtkMRMLMeshNode* mesh);
+  /// A mesh removed from the scene takes its history with it (a node added later may get its ID).
+  void OnNodeRemoved(vtkObject* scene, unsigned long event, void* node);
   /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in.
   bool RecomputeEdgesIfNeeded();
 
   vtkSmartPointer<vtkMeshSegScene> Scene;
+  unsigned long RemovalObserver = 0;
   std::string ActiveMeshID, ActiveVolumeID, ActiveSequenceID;
   int ActiveItem = -1;
   std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis

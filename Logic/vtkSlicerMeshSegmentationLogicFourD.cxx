@@ -28,12 +28,13 @@ vtkMRMLVolumeSequenceNode* RequireSequence(vtkMRMLVolumeSequenceNode* sequence, 
 }
 
 /// A whole-mesh part of a group step.
-meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, meshseg::SurfaceMesh after, const std::string& label)
+meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, meshseg::SurfaceMesh before, meshseg::SurfaceMesh after,
+                           const std::string& label)
 {
   meshseg::UndoStep part;
   part.meshID = node->GetID();
   part.record.label = label;
-  part.meshBefore = std::make_shared<const meshseg::SurfaceMesh>(node->GetMesh());
+  part.meshBefore = std::make_shared<const meshseg::SurfaceMesh>(std::move(before));
   part.meshAfter = std::make_shared<const meshseg::SurfaceMesh>(std::move(after));
   return part;
 }
@@ -57,7 +58,7 @@ void vtkSlicerMeshSegmentationLogic::SetEdgeDetectionSettings(const meshseg::Edg
 
 std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& items)
 {
-  vtkMRMLVolumeSequenceNode* sequence = RequireSequence(this->GetActiveSequence(), "SetMeshTo");
+  RequireSequence(this->GetActiveSequence(), "SetMeshTo");
   vtkMRMLMeshNode* source = this->RequireEditableMesh("Set Mesh");
   if (items.empty())
     throw std::invalid_argument("SetMeshTo: no items given");
@@ -80,7 +81,7 @@ std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& it
   step.record.label = "Set the mesh of item " + std::to_string(this->ActiveItem) + " to " +
                       std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
   for (int item : items)
-    step.parts.push_back(MeshPart(this->MeshOf(item), source->GetMesh(), step.record.label));
+    step.parts.push_back(MeshPart(this->MeshOf(item), this->MeshOf(item)->GetMesh(), source->GetMesh(), step.record.label));
   {
     vtkMeshSegSceneBatch batch(this->Scene);
     for (const meshseg::UndoStep& part : step.parts)
@@ -90,7 +91,6 @@ std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& it
       this->RememberVersion(node);
     }
   }
-  (void)sequence;
   const std::string label = step.record.label;
   this->History.Push(std::move(step));
   return label;
@@ -217,7 +217,8 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
   step.record.label = "Propagate " + std::to_string(operations.size()) + " operations from item " +
                       std::to_string(recordedItem) + " to " + std::to_string(inputs.size()) + " items (" + weighting + ")";
   for (size_t i = 0; i < inputs.size(); ++i)
-    step.parts.push_back(MeshPart(this->MeshOf(inputs[i].item), std::move(outcomes[i].mesh), step.record.label));
+    step.parts.push_back(MeshPart(this->MeshOf(inputs[i].item), std::move(inputs[i].mesh), // the tasks' copy of before
+                                  std::move(outcomes[i].mesh), step.record.label));
   {
     vtkMeshSegSceneBatch batch(this->Scene);
     for (size_t i = 0; i < inputs.size(); ++i)

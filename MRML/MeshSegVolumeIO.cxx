@@ -195,6 +195,18 @@ LoadedVolume ReadVolume(const std::string& path)
   return series.front();
 }
 
+size_t CountVolumesInFile(const std::string& path)
+{
+  RequireExistingPath(path);
+  if (fs::is_directory(path))
+    return 1;
+  itk::ImageIOBase::Pointer io = ReadHeader(path);
+  if (io->GetNumberOfDimensions() > 4)
+    throw DataError("'" + path + "' has " + std::to_string(io->GetNumberOfDimensions()) + " dimensions; 3 or 4 are supported");
+  const size_t fourth = io->GetNumberOfDimensions() == 4 ? io->GetDimensions(3) : 1;
+  return io->GetNumberOfComponents() > 1 ? io->GetNumberOfComponents() : fourth;
+}
+
 std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path)
 {
   itk::ImageIOBase::Pointer io = ReadHeader(path);

@@ -22,6 +22,10 @@ struct LoadedVolume
 /// unreadable) or DataError (corrupt, empty, 4D with more than one volume).
 MESHSEGMRML_EXPORT LoadedVolume ReadVolume(const std::string& path);
 
+/// How many 3D volumes a file holds (1 for a 3D file), from its header only; a DICOM folder is 1.
+/// Throws as ReadVolumeSeries does for a file it cannot read.
+MESHSEGMRML_EXPORT size_t CountVolumesInFile(const std::string& path);
+
 /// Read every 3D volume of a 4D file, in file order. A 3D file gives one volume.
 MESHSEGMRML_EXPORT std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path);
 

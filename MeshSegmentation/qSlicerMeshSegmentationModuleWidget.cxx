@@ -94,8 +94,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
       for (qMeshSegSliceCutEditor* other : this->SliceEditors)
         if (other != editor)
           other->scheduleFollow();
-      this->ThreeDEditor->refresh();
-      this->App->threeDView()->scheduleRender();
+      this->App->threeDView()->scheduleRender(); // the 3D highlights share the mesh's points
     });
     connect(editor, &qMeshSegSliceCutEditor::operationFinished, this, [this](const QString& label) {
       if (!label.isEmpty())
@@ -245,10 +244,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
 
   // Follow the host and the scene.
   connect(app, &qMeshStudioApplication::displayedVolumeChanged, this, [this] { this->syncActive(); });
-  connect(app, &qMeshStudioApplication::taskRunningChanged, this, [this](bool running) {
-    this->TaskRunning = running;
-    this->setEditingEnabled(!running);
-  });
+  connect(app, &qMeshStudioApplication::taskRunningChanged, this, [this](bool running) { this->setEditingEnabled(!running); });
   this->FollowTimer = new QTimer(this);
   this->FollowTimer->setSingleShot(true);
   this->FollowTimer->setInterval(50);
@@ -363,7 +359,7 @@ void qSlicerMeshSegmentationModuleWidget::updateMeshList()
 
 void qSlicerMeshSegmentationModuleWidget::syncActive()
 {
-  if (this->Syncing || this->TaskRunning || this->Logic->IsDragging() || this->Logic->IsTransforming())
+  if (this->Syncing || this->App->isTaskRunning() || this->Logic->IsDragging() || this->Logic->IsTransforming())
     return;
   vtkMRMLVolumeNode* volume = this->App->displayedVolume();
   vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
@@ -401,8 +397,8 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
 void qSlicerMeshSegmentationModuleWidget::updateHistory()
 {
   this->History->setHistory(this->Logic->GetHistoryLabels(), this->Logic->GetRedoLabels());
-  this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->TaskRunning);
-  this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->TaskRunning);
+  this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->App->isTaskRunning());
+  this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->App->isTaskRunning());
   this->TransformDeform->setFourDEnabled(this->Logic->GetActiveSequence() != nullptr);
   this->TransformDeform->setRecording(this->Logic->IsRecording());
 }
@@ -410,7 +406,7 @@ void qSlicerMeshSegmentationModuleWidget::updateHistory()
 void qSlicerMeshSegmentationModuleWidget::refreshAll()
 {
   this->FollowTimer->stop();
-  if (this->TaskRunning)
+  if (this->App->isTaskRunning())
     return;
   for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
     editor->refresh();
@@ -436,7 +432,7 @@ void qSlicerMeshSegmentationModuleWidget::SceneCallback(vtkObject*, unsigned lon
 
 void qSlicerMeshSegmentationModuleWidget::onSceneEvent(unsigned long event, void* node)
 {
-  if (this->TaskRunning)
+  if (this->App->isTaskRunning())
     return;
   auto* mrmlNode = static_cast<vtkMRMLNode*>(node);
   if (event == vtkMeshSegScene::NodeModifiedEvent)
@@ -452,8 +448,6 @@ void qSlicerMeshSegmentationModuleWidget::onSceneEvent(unsigned long event, void
       QTimer::singleShot(0, this, [this] { this->syncActive(); });
     return;
   }
-  if (event == vtkMeshSegScene::NodeRemovedEvent && vtkMRMLMeshNode::SafeDownCast(mrmlNode))
-    this->Logic->GetUndoHistory().DropMesh(mrmlNode->GetID()); // a later node may get its ID
   if (vtkMRMLMeshNode::SafeDownCast(mrmlNode) || event == vtkMeshSegScene::NodeRemovedEvent)
     QTimer::singleShot(0, this, [this] { this->syncActive(); }); // after the scene's batch has finished
 }
@@ -540,44 +534,32 @@ void qSlicerMeshSegmentationModuleWidget::detectEdges()
 
 void qSlicerMeshSegmentationModuleWidget::undo()
 {
-  if (this->TaskRunning || !this->Logic->CanUndo())
-    return;
-  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
-  const unsigned long topology = mesh ? mesh->GetTopologyVersion() : 0;
-  try
-  {
-    const std::string label = this->Logic->GetHistoryLabels().back();
-    this->Logic->Undo();
-    this->showStatus(QString("Undone: %1").arg(QString::fromStdString(label)), false);
-  }
-  catch (const std::exception& e)
-  {
-    this->showStatus(e.what(), true);
-  }
-  if (mesh && mesh->GetTopologyVersion() != topology)
-    this->Settings->clearMarks();
-  this->Settings->clearCentre();
-  this->refreshAll();
+  this->restoreStep(false);
 }
 
 void qSlicerMeshSegmentationModuleWidget::redo()
 {
-  if (this->TaskRunning || !this->Logic->CanRedo())
+  this->restoreStep(true);
+}
+
+void qSlicerMeshSegmentationModuleWidget::restoreStep(bool forward)
+{
+  if (this->App->isTaskRunning() || !(forward ? this->Logic->CanRedo() : this->Logic->CanUndo()))
     return;
   vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
   const unsigned long topology = mesh ? mesh->GetTopologyVersion() : 0;
   try
   {
-    const std::string label = this->Logic->GetRedoLabels().front();
-    this->Logic->Redo();
-    this->showStatus(QString("Redone: %1").arg(QString::fromStdString(label)), false);
+    const std::string label = forward ? this->Logic->GetRedoLabels().front() : this->Logic->GetHistoryLabels().back();
+    forward ? this->Logic->Redo() : this->Logic->Undo();
+    this->showStatus(QString(forward ? "Redone: %1" : "Undone: %1").arg(QString::fromStdString(label)), false);
   }
   catch (const std::exception& e)
   {
     this->showStatus(e.what(), true);
   }
   if (mesh && mesh->GetTopologyVersion() != topology)
-    this->Settings->clearMarks();
+    this->Settings->clearMarks(); // the marked triangles' numbers no longer apply
   this->Settings->clearCentre();
   this->refreshAll();
 }

@@ -76,6 +76,8 @@ private:
   /// Every editor and view shows the current state now.
   void refreshAll();
   void onSceneEvent(unsigned long event, void* node);
+  /// Undo (forward false) or redo one step; the marks go when the topology changed.
+  void restoreStep(bool forward);
   /// Run a logic operation: off the GUI thread with progress and Cancel, which leaves the mesh as
   /// it was. \p operation returns the message to show.
   void runOperation(const QString& title, std::function<QString()> operation);
@@ -101,5 +103,4 @@ private:
   QAction* RedoAction = nullptr;
   QTimer* FollowTimer = nullptr;
   bool Syncing = false;
-  bool TaskRunning = false;
 };

@@ -195,10 +195,9 @@ void qMeshSegSliceCutEditor::refresh()
   // an area vertex.
   {
     const meshseg::SurfaceMesh& mesh = meshNode->GetMesh();
-    std::vector<char> inArea(mesh.n_vertices(), 0);
-    for (int v : this->Area)
-      if (v >= 0 && static_cast<size_t>(v) < inArea.size())
-        inArea[static_cast<size_t>(v)] = 1;
+    if (this->AreaMask.size() != mesh.n_vertices())
+      this->setArea({}); // another mesh, or its vertices changed: the area's numbers no longer apply
+    const std::vector<char>& inArea = this->AreaMask;
     auto touches = [&](const meshseg::CutPoint& point) {
       if (point.vertex >= 0)
         return inArea[static_cast<size_t>(point.vertex)] != 0;
@@ -324,6 +323,18 @@ void qMeshSegSliceCutEditor::updateEdgeOverlay()
   SetPolyData(this->Edges, data);
 }
 
+void qMeshSegSliceCutEditor::setArea(std::vector<int> area)
+{
+  // The mask is rebuilt here, not on every mouse move: a drag's area is fixed at the press.
+  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  this->AreaMask.assign(mesh ? mesh->GetMesh().n_vertices() : 0, 0);
+  for (int v : area)
+    if (v >= 0 && static_cast<size_t>(v) < this->AreaMask.size())
+      this->AreaMask[static_cast<size_t>(v)] = 1;
+  this->Area = std::move(area);
+  emit this->areaChanged(this->Area);
+}
+
 void qMeshSegSliceCutEditor::updatePreview()
 {
   const auto& centre = this->Settings->centre();
@@ -345,10 +356,8 @@ void qMeshSegSliceCutEditor::updatePreview()
   }
   if (this->Dragging)
     return;
-  const bool changed = area != this->Area;
-  this->Area = std::move(area);
-  if (changed)
-    emit this->areaChanged(this->Area);
+  if (area != this->Area)
+    this->setArea(std::move(area));
   this->refresh();
   this->Hooks.renderNow();
 }
@@ -376,8 +385,7 @@ bool qMeshSegSliceCutEditor::pressDeformation(const QPoint& pixel, bool right)
                          : Vec3(world[0], world[1], world[2]);
     this->Logic->BeginDrag(axis, index, press, settings);
     this->Dragging = true;
-    this->Area = this->Logic->GetDragArea();
-    emit this->areaChanged(this->Area);
+    this->setArea(this->Logic->GetDragArea());
     this->refresh();
     this->Hooks.renderNow();
     return true;
@@ -411,8 +419,7 @@ void qMeshSegSliceCutEditor::finishDrag()
     this->cancelAll();
     emit this->message(QString::fromUtf8(e.what()), true);
   }
-  this->Area.clear();
-  emit this->areaChanged(this->Area);
+  this->setArea({});
   this->refresh();
   emit this->operationFinished(label);
 }
@@ -524,8 +531,7 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
       if (key->key() == Qt::Key_Escape && this->isDragging())
       {
         this->cancelAll();
-        this->Area.clear();
-        emit this->areaChanged(this->Area);
+        this->setArea({});
         this->refresh();
         this->Hooks.renderNow();
         return true;

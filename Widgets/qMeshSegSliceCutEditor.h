@@ -83,6 +83,8 @@ protected:
 private:
   bool pressDeformation(const QPoint& pixel, bool right);
   void updatePreview();
+  /// The area shown, its vertex mask, and areaChanged.
+  void setArea(std::vector<int> area);
   void updateEdgeOverlay();
   void finishDrag();
   void cancelAll();
@@ -93,6 +95,7 @@ private:
   QTimer* FollowTimer;
   vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges;
   std::vector<int> Area;
+  std::vector<char> AreaMask; // per mesh vertex: in the area
   bool Enabled = true;
   bool Dragging = false;
   bool Transforming = false;

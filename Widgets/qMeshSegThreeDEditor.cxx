@@ -108,9 +108,11 @@ void qMeshSegThreeDEditor::refresh()
       actor->VisibilityOff();
     return;
   }
+  // The highlights share the mesh's rendering points (point i is vertex i, updated in place with
+  // the mesh): a drag moves them without a rebuild here; only the marks and the area make cells.
   const meshseg::SurfaceMesh& mesh = node->GetMesh();
+  vtkPoints* points = node->GetPolyData()->GetPoints();
   {
-    vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> triangles;
     for (int f : this->Settings->markedFaces())
     {
@@ -118,10 +120,7 @@ void qMeshSegThreeDEditor::refresh()
         continue;
       triangles->InsertNextCell(3);
       for (const auto vh : mesh.fv_range(mesh.face_handle(f)))
-      {
-        const auto& p = mesh.point(vh);
-        triangles->InsertCellPoint(points->InsertNextPoint(p[0], p[1], p[2]));
-      }
+        triangles->InsertCellPoint(vh.idx());
     }
     vtkNew<vtkPolyData> data;
     data->SetPoints(points);
@@ -130,14 +129,12 @@ void qMeshSegThreeDEditor::refresh()
     this->MarkedFaces->SetVisibility(triangles->GetNumberOfCells() > 0);
   }
   auto pointsActor = [&](vtkActor* actor, const std::vector<int>& vertices) {
-    vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> verts;
     for (int v : vertices)
       if (v >= 0 && static_cast<size_t>(v) < mesh.n_vertices())
       {
-        const auto& p = mesh.point(mesh.vertex_handle(static_cast<unsigned>(v)));
         verts->InsertNextCell(1);
-        verts->InsertCellPoint(points->InsertNextPoint(p[0], p[1], p[2]));
+        verts->InsertCellPoint(v);
       }
     vtkNew<vtkPolyData> data;
     data->SetPoints(points);
@@ -271,8 +268,7 @@ bool qMeshSegThreeDEditor::eventFilter(QObject* watched, QEvent* event)
         try
         {
           this->Logic->UpdateTransform(meshseg::Vec3(world[0], world[1], world[2]));
-          this->refresh();
-          this->RenderNow();
+          this->RenderNow(); // the highlights share the mesh's points: no refresh needed
           emit this->meshMoved();
         }
         catch (const std::invalid_argument&)

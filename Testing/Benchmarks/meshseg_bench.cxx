@@ -659,21 +659,13 @@ struct PropagationScene
 {
   Phantom phantom = MakeBeatingVentriclePhantom(25);
   vtkNew<vtkMeshSegScene> scene;
-  vtkNew<vtkMRMLVolumeSequenceNode> sequence;
+  vtkMRMLVolumeSequenceNode* sequence = nullptr;
   vtkNew<vtkSlicerMeshSegmentationLogic> logic;
   std::vector<OperationRecord> operations;
 
   PropagationScene()
   {
-    for (size_t f = 0; f < phantom.frames.size(); ++f)
-    {
-      auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
-      volume->SetName("cine_" + std::to_string(f));
-      volume->SetImage(phantom.frames[f].image);
-      scene->AddNode(volume);
-      sequence->AddItem(volume, phantom.frames[f].indexValue);
-    }
-    scene->AddNode(sequence);
+    sequence = AddPhantomSequence(scene, phantom);
     const SurfaceMesh& cavity = phantom.frames[0].structures[0].surface;
     const Vec3 centre = MeshCentre(cavity), extent = MeshExtent(cavity);
     vtkMRMLMeshNode* start = AddIcosphere(scene, { centre[0], centre[1], centre[2] },

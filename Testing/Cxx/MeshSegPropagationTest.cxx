@@ -39,24 +39,13 @@ struct SequenceFixture
   explicit SequenceFixture(int items = 6)
   {
     phantom = MakeBeatingVentriclePhantom(items);
-    sequence->SetName("cine");
-    for (size_t f = 0; f < phantom.frames.size(); ++f)
-    {
-      auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
-      volume->SetName("cine_" + std::to_string(f));
-      volume->SetImage(phantom.frames[f].image);
-      scene->AddNode(volume);
-      sequence->AddItem(volume, phantom.frames[f].indexValue);
-    }
-    scene->AddNode(sequence);
+    sequence = AddPhantomSequence(scene, phantom);
     const SurfaceMesh& cavity = phantom.frames[0].structures[0].surface;
     const Vec3 centre = MeshCentre(cavity), extent = MeshExtent(cavity);
     start = AddIcosphere(scene, { centre[0], centre[1], centre[2] }, 0.3 * std::min(extent[0], extent[1]), 4, "start");
     logic->SetScene(scene);
     logic->SetActive(start, sequence, 0);
-    const auto dims = sequence->GetVolume(0)->GetDimensions();
     axialSlice = static_cast<int>(std::lround(sequence->GetVolume(0)->PhysicalToIndex({ centre[0], centre[1], centre[2] })[2]));
-    (void)dims;
   }
 
   /// Record a few operations on item 0: drags of the outline outwards and a translation.
@@ -84,7 +73,7 @@ struct SequenceFixture
 
   Phantom phantom;
   vtkNew<vtkMeshSegScene> scene;
-  vtkNew<vtkMRMLVolumeSequenceNode> sequence;
+  vtkMRMLVolumeSequenceNode* sequence = nullptr;
   vtkNew<vtkSlicerMeshSegmentationLogic> logic;
   vtkMRMLMeshNode* start = nullptr;
   int axialSlice = 0;

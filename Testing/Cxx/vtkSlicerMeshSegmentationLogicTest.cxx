@@ -171,6 +171,18 @@ TEST(vtkSlicerMeshSegmentationLogic, DragAreaPreviewIsTheAreaTheDragUses)
   EXPECT_THROW(f.logic->PreviewDragArea(2, 32, press, settings), std::invalid_argument);
 }
 
+TEST(vtkSlicerMeshSegmentationLogic, ARemovedMeshTakesItsHistoryWithIt)
+{
+  // A scene file read later may bring a node with the same ID: the old steps must not apply to it.
+  LogicFixture f(3);
+  f.logic->Translate(Vec3(1, 0, 0));
+  ASSERT_TRUE(f.logic->CanUndo());
+  vtkSmartPointer<vtkMRMLMeshNode> keep = f.mesh;
+  f.scene->RemoveNode(f.mesh);
+  EXPECT_FALSE(f.logic->CanUndo());
+  EXPECT_TRUE(f.logic->GetHistoryLabels().empty());
+}
+
 TEST(vtkSlicerMeshSegmentationLogic, RedoLabelsListTheUndoneStepsNextFirst)
 {
   LogicFixture f(3);

@@ -5,7 +5,9 @@
 // scripts use) does with the same input, and the rendered views are checked for the overlay
 // colours so that a broken render fails.
 
+#include "MeshSegMeshInvariants.h"
 #include "MeshSegSceneLoading.h"
+#include "MeshSegSelfIntersection.h"
 #include "qMeshSegEditSettings.h"
 #include "qMeshSegSetMeshDialog.h"
 #include "qMeshSegSliceCutEditor.h"
@@ -187,6 +189,19 @@ private:
     return view->worldToDisplay(world).toPoint();
   }
 
+  /// Simple deformation chosen, a click on the axial cut's rightmost point and the right button
+  /// pressed there: a drag begins. Returns that pixel.
+  QPoint beginDragAtTheCut()
+  {
+    auto ref = this->reference();
+    this->chooseMode("Simple deformation");
+    QWidget* widget = this->Window->sliceViewWidget(0)->renderWidget();
+    const QPoint start = this->rightmostCutPixel(*ref);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, start);
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
+    return start;
+  }
+
 private slots:
   void initTestCase()
   {
@@ -283,6 +298,9 @@ private slots:
                                            Vec3(release[0], release[1], release[2]), settings);
     const auto after = Points(this->mesh());
     QVERIFY(MaxDifference(after, before) > 1.0); // it moved
+    // What the user gets is a valid segmentation: closed, manifold, no self-intersection.
+    QCOMPARE(QString::fromStdString(meshseg::MeshInvariantViolation(this->mesh()->GetMesh(), true)), QString());
+    QCOMPARE(meshseg::CountSelfIntersections(this->mesh()->GetMesh()), size_t(0));
     QVERIFY2(MaxDifference(after, Points(ref->mesh)) < 1e-9, qPrintable(QString::number(MaxDifference(after, Points(ref->mesh)))));
 
     // One labelled step in the history; ctrl+z undoes it.
@@ -418,13 +436,9 @@ private slots:
 
   void otherViewsFollowCoalescedWhileTheDraggedViewRendersEveryMove()
   {
-    auto ref = this->reference();
-    this->chooseMode("Simple deformation");
     qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
     QWidget* widget = view->renderWidget();
-    const QPoint start = this->rightmostCutPixel(*ref);
-    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, start);
-    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
+    const QPoint start = this->beginDragAtTheCut();
     QApplication::processEvents();
     const int dragged = view->renderCount(), other = this->Window->sliceViewWidget(2)->renderCount(),
               threeD = this->Window->threeDViewWidget()->renderCount();
@@ -689,14 +703,9 @@ private slots:
 
   void screenshotsShowTheCutsAndTheArea()
   {
-    auto ref = this->reference();
-    this->chooseMode("Simple deformation");
     qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
     QWidget* widget = view->renderWidget();
-    const QPoint start = this->rightmostCutPixel(*ref);
-    // One slice off the sphere's equator, so that the cuts two slices above and below differ.
-    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, start);
-    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
+    const QPoint start = this->beginDragAtTheCut();
     SendMove(widget, start + QPoint(12, 0), Qt::RightButton);
     SendMove(widget, start + QPoint(25, 0), Qt::RightButton);
     const QImage during = Grab(view);
