@@ -7,6 +7,7 @@
 // <bin>/../demo-data) with its start mesh, and activates the MeshSegmentation module;
 // --screenshot renders the window, saves it as a PNG and exits (headless use, e.g. under xvfb-run).
 
+#include "MeshSegVTKMessageCapture.h"
 #include "qMeshStudioMainWindow.h"
 #include "qMeshStudioPluginManager.h"
 
@@ -21,6 +22,7 @@
 
 int main(int argc, char* argv[])
 {
+  meshseg::SilenceToolkitLogging();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName("MeshSegmentation");

@@ -24,6 +24,66 @@ void GetPoint(const Json& json, const char* key, std::optional<OperationRecord::
     point = json.at(key).get<OperationRecord::Point>();
 }
 
+/// Operations nest three levels deep (list, operation, point); a deeper text is refused while it
+/// is parsed, before it can exhaust the stack. Numbers must be finite (1e999 parses as infinity).
+constexpr int MaximumDepth = 16;
+
+Json ParseBounded(const std::string& text)
+{
+  return Json::parse(text, [](int depth, Json::parse_event_t event, Json& parsed) {
+    if (depth > MaximumDepth)
+      throw std::invalid_argument("nested more than " + std::to_string(MaximumDepth) + " levels deep");
+    if (event == Json::parse_event_t::value && parsed.is_number_float() && !std::isfinite(parsed.get<double>()))
+      throw std::invalid_argument("a number is not finite");
+    return true;
+  });
+}
+
+OperationRecord RecordFromJson(const Json& json)
+{
+  try
+  {
+    if (!json.is_object())
+      throw std::invalid_argument("expected a JSON object");
+    OperationRecord r;
+    r.type = json.at("type").get<std::string>();
+    const auto& types = OperationTypes();
+    if (std::find(types.begin(), types.end(), r.type) == types.end())
+      throw std::invalid_argument("unknown operation type '" + r.type + "'");
+    r.label = json.value("label", "");
+    r.meshID = json.value("mesh", "");
+    r.item = json.value("item", -1);
+    r.sliceAxis = json.value("slice_axis", -1);
+    r.sliceIndex = json.value("slice_index", -1);
+    GetPoint(json, "press", r.press);
+    GetPoint(json, "release", r.release);
+    r.method = json.value("method", "");
+    r.attenuation = json.value("attenuation", "");
+    r.kernelSize = json.value("kernel_size", 0.0);
+    r.stickyEdges = json.value("sticky_edges", false);
+    r.autoSmooth = json.value("auto_smooth", false);
+    r.keepResolution = json.value("keep_resolution", false);
+    GetPoint(json, "gradient_direction", r.gradientDirection);
+    GetPoint(json, "vector", r.vector);
+    GetPoint(json, "axis", r.axis);
+    r.angleDegrees = json.value("angle_degrees", 0.0);
+    r.factor = json.value("factor", 1.0);
+    GetPoint(json, "center", r.center);
+    r.smoothing = json.value("smoothing", "");
+    r.iterations = json.value("iterations", 0);
+    r.vertices = json.value("vertices", std::vector<int>());
+    r.faces = json.value("faces", std::vector<int>());
+    r.uniform = json.value("uniform", false);
+    r.threshold = json.value("threshold", 0.0);
+    r.vertex = json.value("vertex", -1);
+    return r;
+  }
+  catch (const Json::exception& error)
+  {
+    throw std::invalid_argument(std::string("Not a recorded operation: ") + error.what());
+  }
+}
+
 } // namespace
 
 const std::vector<std::string>& OperationTypes()
@@ -88,46 +148,16 @@ std::string OperationToJson(const OperationRecord& r)
 
 OperationRecord OperationFromJson(const std::string& text)
 {
+  Json json;
   try
   {
-    const Json json = Json::parse(text);
-    OperationRecord r;
-    r.type = json.at("type").get<std::string>();
-    const auto& types = OperationTypes();
-    if (std::find(types.begin(), types.end(), r.type) == types.end())
-      throw std::invalid_argument("unknown operation type '" + r.type + "'");
-    r.label = json.value("label", "");
-    r.meshID = json.value("mesh", "");
-    r.item = json.value("item", -1);
-    r.sliceAxis = json.value("slice_axis", -1);
-    r.sliceIndex = json.value("slice_index", -1);
-    GetPoint(json, "press", r.press);
-    GetPoint(json, "release", r.release);
-    r.method = json.value("method", "");
-    r.attenuation = json.value("attenuation", "");
-    r.kernelSize = json.value("kernel_size", 0.0);
-    r.stickyEdges = json.value("sticky_edges", false);
-    r.autoSmooth = json.value("auto_smooth", false);
-    r.keepResolution = json.value("keep_resolution", false);
-    GetPoint(json, "gradient_direction", r.gradientDirection);
-    GetPoint(json, "vector", r.vector);
-    GetPoint(json, "axis", r.axis);
-    r.angleDegrees = json.value("angle_degrees", 0.0);
-    r.factor = json.value("factor", 1.0);
-    GetPoint(json, "center", r.center);
-    r.smoothing = json.value("smoothing", "");
-    r.iterations = json.value("iterations", 0);
-    r.vertices = json.value("vertices", std::vector<int>());
-    r.faces = json.value("faces", std::vector<int>());
-    r.uniform = json.value("uniform", false);
-    r.threshold = json.value("threshold", 0.0);
-    r.vertex = json.value("vertex", -1);
-    return r;
+    json = ParseBounded(text);
   }
-  catch (const Json::exception& error)
+  catch (const std::exception& error) // a syntax error, or too deep, or not finite
   {
     throw std::invalid_argument(std::string("Not a recorded operation: ") + error.what());
   }
+  return RecordFromJson(json);
 }
 
 std::vector<OperationRecord> OperationsFromJson(const std::string& text)
@@ -135,9 +165,9 @@ std::vector<OperationRecord> OperationsFromJson(const std::string& text)
   Json json;
   try
   {
-    json = Json::parse(text);
+    json = ParseBounded(text);
   }
-  catch (const Json::exception& error)
+  catch (const std::exception& error) // a syntax error, or too deep, or not finite
   {
     throw std::invalid_argument(std::string("Not a list of recorded operations: ") + error.what());
   }
@@ -148,7 +178,7 @@ std::vector<OperationRecord> OperationsFromJson(const std::string& text)
   {
     try
     {
-      records.push_back(OperationFromJson(json[i].dump()));
+      records.push_back(RecordFromJson(json[i]));
     }
     catch (const std::invalid_argument& error)
     {

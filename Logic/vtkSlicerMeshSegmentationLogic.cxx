@@ -414,12 +414,30 @@ int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
   if (!Finite(onPlane))
     throw std::invalid_argument("The release position is too far away to be used");
   vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->Drag->meshID));
-  this->Drag->release = onPlane;
   // The deformation vector points from the centre to where it is dropped (sec. 5.4.3).
-  const Vec3 vector = this->Drag->release - this->Drag->frame.centre;
+  const Vec3 vector = onPlane - this->Drag->frame.centre;
+  const double reach = this->DragReach(mesh->GetMesh());
+  if (vector.norm() > reach)
+    throw std::invalid_argument(Format("The drop is %.3g mm from the centre; a drag reaches at most %.3g mm (the "
+                                       "volume's and the mesh's diagonals)", vector.norm(), reach));
+  this->Drag->release = onPlane;
   const int moved = meshseg::ApplyDeformation(this->Drag->frame, vector, mesh->GetMutableMesh());
   this->VerticesMoved(mesh, this->Drag->frame.vertices);
   return moved;
+}
+
+double vtkSlicerMeshSegmentationLogic::DragReach(const SurfaceMesh& mesh) const
+{
+  double reach = meshseg::MeshExtent(mesh).norm();
+  if (const vtkMRMLVolumeNode* volume = this->GetActiveVolume())
+  {
+    const auto dimensions = volume->GetDimensions();
+    const auto first = volume->IndexToPhysical({ 0.0, 0.0, 0.0 });
+    const auto last = volume->IndexToPhysical({ static_cast<double>(dimensions[0]), static_cast<double>(dimensions[1]),
+                                                static_cast<double>(dimensions[2]) });
+    reach += (Vec3(last[0], last[1], last[2]) - Vec3(first[0], first[1], first[2])).norm();
+  }
+  return reach;
 }
 
 const std::vector<int>& vtkSlicerMeshSegmentationLogic::GetDragArea() const

@@ -249,6 +249,9 @@ private:
   /// The cut point nearest to a press on slice (axis, index); throws when it is beyond the pick
   /// tolerance max(k, 2 in-plane voxels).
   meshseg::CutPoint PickCentre(int axis, int index, const SlicePlane& plane, const Vec3& onPlane, double kernelSize);
+  /// The longest drag accepted: the active volume's diagonal plus the mesh's (anything farther is
+  /// outside every slice view, and a huge vector would only overflow the later stages).
+  double DragReach(const meshseg::SurfaceMesh& mesh) const;
   meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);

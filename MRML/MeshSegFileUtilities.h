@@ -4,6 +4,7 @@
 
 #include "MeshSegMRMLExport.h"
 
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -15,9 +16,24 @@ MESHSEGMRML_EXPORT std::string FileExtension(const std::string& path);
 /// Throws FileError(NotFound) when the path does not exist.
 MESHSEGMRML_EXPORT void RequireExistingPath(const std::string& path);
 
+/// The most a reader may allocate for one file's content (bytes): readers check what a file declares
+/// (voxel counts, point counts) against it before they allocate, so that a small hostile file
+/// cannot exhaust memory. Default: half the machine's physical memory.
+MESHSEGMRML_EXPORT size_t AllocationLimit();
+/// Throws std::invalid_argument for 0.
+MESHSEGMRML_EXPORT void SetAllocationLimit(size_t bytes);
+/// Throws DataError when \p bytes (what \p what declares) exceeds AllocationLimit().
+MESHSEGMRML_EXPORT void RequireAllocation(double bytes, const std::string& what);
+
+/// Writes \p bytes to \p path (which must not exist yet), checking every write and fsyncing the
+/// file; throws FileError with the system's reason (a full disk says so).
+MESHSEGMRML_EXPORT void WriteBytes(const std::string& path, const std::string& bytes);
+
 /// Calls write(temporaryPath) with a temporary path in the target's folder that ends in the same
-/// extension (writers choose the format by it), then renames it over the target. The temporary
-/// file is removed when write throws; the target is untouched then.
+/// extension (writers choose the format by it), fsyncs it, gives it the mode of the file it
+/// replaces, renames it over the target and fsyncs the folder. A symbolic link as the target is
+/// followed: the file it points to is replaced and the link stays. The temporary file is removed
+/// when anything fails; the target is untouched then.
 MESHSEGMRML_EXPORT void WriteAtomically(const std::string& targetPath,
                                         const std::function<void(const std::string&)>& write);
 

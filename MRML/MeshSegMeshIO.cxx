@@ -19,9 +19,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 namespace meshseg {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -30,14 +35,51 @@ vtkSmartPointer<vtkPolyData> ReadWithVTK(vtkAlgorithm* reader, const std::string
   VTKMessageCapture messages;
   reader->Update();
   auto* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (messages.HasError())
+  // A reader's warning means the file is not what it declares (data shorter than its counts).
+  if (messages.HasError() || !messages.FirstMessage().empty())
     throw DataError("'" + path + "' could not be read: " + messages.FirstMessage());
   if (!output || output->GetNumberOfPoints() == 0)
     throw DataError("'" + path + "' contains no mesh vertices");
   return output;
 }
 
+/// A legacy VTK file's declared point count, checked against what the file can hold and the
+/// allocation limit before VTK's reader allocates and walks it.
+void CheckLegacyPointCount(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool binary = false;
+  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines)
+  {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (lines == 2)
+      binary = keyword == "BINARY";
+    if (keyword != "POINTS")
+      continue;
+    double count = -1.0;
+    std::string type;
+    words >> count >> type;
+    if (!(count >= 0.0))
+      throw DataError("'" + path + "': the POINTS line does not give a point count");
+    static const std::map<std::string, int> sizes{ { "float", 4 }, { "double", 8 }, { "int", 4 }, { "short", 2 },
+                                                   { "char", 1 }, { "long", 8 }, { "unsigned_char", 1 } };
+    const auto size = sizes.find(type);
+    const double remaining = static_cast<double>(fs::file_size(path)) - static_cast<double>(in.tellg());
+    const double needed = 3.0 * count * (binary ? (size == sizes.end() ? 1 : size->second) : 2); // "0 0 0\n"
+    if (needed > remaining + 1.0)
+      throw DataError("'" + path + "' declares " + std::to_string(static_cast<long long>(count)) +
+                      " points, more than the file holds");
+    RequireAllocation(3.0 * count * sizeof(double), "'" + path + "'");
+    return;
+  }
+}
+
 } // namespace
+
+static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport* report);
 
 const std::vector<std::string>& SurfaceMeshFileExtensions()
 {
@@ -47,7 +89,25 @@ const std::vector<std::string>& SurfaceMeshFileExtensions()
 
 SurfaceMesh ReadSurfaceMesh(const std::string& path, MeshCheckReport* report)
 {
+  try
+  {
+    return ReadSurfaceMeshFile(path, report);
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw DataError("'" + path + "' declares more data than fits in memory");
+  }
+  catch (const std::length_error&)
+  {
+    throw DataError("'" + path + "' declares more data than fits in memory");
+  }
+}
+
+static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport* report)
+{
   RequireExistingPath(path);
+  if (fs::is_directory(path))
+    throw FileError(FileError::Reason::Unreadable, "'" + path + "' is a folder, not a mesh file");
   if (!std::ifstream(path))
     throw FileError(FileError::Reason::Unreadable, "Cannot open '" + path + "'");
   const std::string extension = FileExtension(path);
@@ -72,8 +132,12 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path, MeshCheckReport* report)
     {
       auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
       legacy->SetFileName(path.c_str());
-      if (!legacy->IsFilePolyData())
-        throw DataError("'" + path + "' is not a VTK polydata file");
+      {
+        VTKMessageCapture messages;
+        if (!legacy->IsFilePolyData())
+          throw DataError("'" + path + "' is not a VTK polydata file");
+      }
+      CheckLegacyPointCount(path);
       reader = legacy;
     }
     else if (extension == ".vtp")
@@ -114,33 +178,44 @@ void WriteSurfaceMesh(const SurfaceMesh& mesh, const std::string& path)
       return formats::WriteOFF(mesh, temporary);
     if (extension == ".ply")
       return formats::WritePLY(mesh, temporary);
+    // VTK's writers fill a string and the bytes are written here with every write checked: VTK
+    // 9.1's XML writer aborts the process when the disk is full.
     vtkSmartPointer<vtkPolyData> polyData = SurfaceMeshToPolyData(mesh);
-    auto write = [&](auto* writer) {
-      writer->SetFileName(temporary.c_str());
-      writer->SetInputData(polyData);
-      if (writer->Write() != 1)
-        throw FileError(FileError::Reason::Unwritable, "Cannot write '" + path + "'");
-    };
+    VTKMessageCapture messages;
+    std::string bytes;
     if (extension == ".vtk")
     {
       vtkNew<vtkPolyDataWriter> writer;
       writer->SetHeader("SPACE=LPS");
       writer->SetFileTypeToBinary();
-      write(writer.GetPointer());
+      writer->WriteToOutputStringOn();
+      writer->SetInputData(polyData);
+      if (writer->Write() == 1)
+        bytes = writer->GetOutputStdString();
     }
     else if (extension == ".vtp")
     {
       vtkNew<vtkXMLPolyDataWriter> writer;
       writer->SetDataModeToBinary();
-      write(writer.GetPointer());
+      writer->WriteToOutputStringOn();
+      writer->SetInputData(polyData);
+      if (writer->Write() == 1)
+        bytes = writer->GetOutputString();
     }
     else if (extension == ".stl")
     {
       vtkNew<vtkSTLWriter> writer;
       writer->SetFileTypeToBinary();
       writer->SetHeader("MeshSegmentation mesh; millimetres, LPS");
-      write(writer.GetPointer());
+      writer->SetFileName(temporary.c_str());
+      writer->SetInputData(polyData);
+      if (writer->Write() != 1 || messages.HasError())
+        throw FileError(FileError::Reason::Unwritable, "Cannot write '" + path + "': " + messages.FirstMessage());
+      return;
     }
+    if (bytes.empty() || messages.HasError())
+      throw FileError(FileError::Reason::Unwritable, "Cannot write '" + path + "': " + messages.FirstMessage());
+    WriteBytes(temporary, bytes);
   });
 }
 

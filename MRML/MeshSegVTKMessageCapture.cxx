@@ -1,5 +1,6 @@
 #include "MeshSegVTKMessageCapture.h"
 
+#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 
@@ -27,7 +28,8 @@ public:
 };
 vtkStandardNewMacro(CollectingOutputWindow);
 
-/// "ERROR: In file, line 12\nvtkXReader (0x...): message\n\n" -> "message"
+/// "ERROR: In file, line 12\nvtkXReader (0x...): message\n\n" -> "message"; also
+/// "Generic Warning: In file, line 12\nmessage".
 std::string WithoutPrefix(std::string message)
 {
   while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
@@ -35,12 +37,16 @@ std::string WithoutPrefix(std::string message)
   const auto colon = message.find("): ");
   if (colon != std::string::npos)
     message = message.substr(colon + 3);
+  else if (message.find(": In ") != std::string::npos && message.find('\n') != std::string::npos)
+    message = message.substr(message.find('\n') + 1);
   return message;
 }
 
 } // namespace
 
 namespace meshseg {
+
+void SilenceToolkitLogging() { vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); }
 
 VTKMessageCapture::VTKMessageCapture()
   : Previous(vtkOutputWindow::GetInstance()), Collector(vtkSmartPointer<CollectingOutputWindow>::New())

@@ -13,6 +13,11 @@ class vtkOutputWindow;
 
 namespace meshseg {
 
+/// Stops VTK's logger from printing its own coloured lines on stderr, so that VTK's messages only
+/// reach the program through its output window (and so through VTKMessageCapture). The command
+/// line, the Python module and MeshStudio call it once at start.
+MESHSEGMRML_EXPORT void SilenceToolkitLogging();
+
 class MESHSEGMRML_EXPORT VTKMessageCapture
 {
 public:

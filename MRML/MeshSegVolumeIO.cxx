@@ -59,9 +59,17 @@ template <typename T> T ConvertVoxel(float value)
   }
 }
 
+/// ITK's description without its "itk::ERROR: NrrdImageIO(0x...): " prefix; of NrrdIO's chain of
+/// "[nrrd] function: trouble ..." lines only the last, which says what is wrong.
 std::string ItkMessage(const itk::ExceptionObject& error)
 {
   std::string message = error.GetDescription();
+  const auto object = message.find("): ");
+  if (message.rfind("itk::", 0) == 0 && object != std::string::npos)
+    message = message.substr(object + 3);
+  const auto nrrd = message.rfind("[nrrd] ");
+  if (nrrd != std::string::npos)
+    message = message.substr(nrrd + 7);
   while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
     message.pop_back();
   return message;
@@ -93,7 +101,7 @@ std::string SupportedComponentType(const itk::ImageIOBase* io)
 
 LoadedVolume Finish(FloatImage3::Pointer image, const std::string& componentType, const std::string& path)
 {
-  ValidateImageGeometry(image, "'" + path + "'");
+  ValidateImage(image, "'" + path + "'");
   return { image, componentType };
 }
 
@@ -157,7 +165,7 @@ bool IsWritableComponentType(const std::string& componentType)
   return DispatchComponentType(componentType, [](auto) {});
 }
 
-void ValidateImageGeometry(const FloatImage3* image, const std::string& what)
+void ValidateImage(const FloatImage3* image, const std::string& what)
 {
   if (!image)
     throw DataError(what + ": no image");
@@ -181,6 +189,18 @@ void ValidateImageGeometry(const FloatImage3* image, const std::string& what)
       if (!std::isfinite(dot) || std::abs(dot - (a == b ? 1.0 : 0.0)) > 1e-4)
         throw DataError(what + ": the direction matrix is not a rotation");
     }
+  const float* voxels = image->GetBufferPointer();
+  const size_t count = image->GetLargestPossibleRegion().GetNumberOfPixels();
+  const float* bad = std::find_if(voxels, voxels + count, [](float v) { return !std::isfinite(v); });
+  if (bad != voxels + count)
+  {
+    const size_t first = static_cast<size_t>(bad - voxels);
+    const size_t n = static_cast<size_t>(std::count_if(bad, voxels + count, [](float v) { return !std::isfinite(v); }));
+    throw DataError(what + ": " + std::to_string(n) + " voxel" + (n == 1 ? " is" : "s are") +
+                    " not a finite number (NaN or infinite), the first at index (" + std::to_string(first % size[0]) +
+                    ", " + std::to_string(first / size[0] % size[1]) + ", " + std::to_string(first / size[0] / size[1]) +
+                    ")");
+  }
 }
 
 LoadedVolume ReadVolume(const std::string& path)
@@ -218,6 +238,11 @@ std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path)
   const size_t fourthSize = dimensions == 4 ? io->GetDimensions(3) : 1;
   if (components > 1 && fourthSize > 1)
     throw DataError("'" + path + "' has both a fourth axis and several components per voxel");
+  double voxels = static_cast<double>(components);
+  for (unsigned d = 0; d < dimensions; ++d)
+    voxels *= static_cast<double>(io->GetDimensions(d));
+  // Float voxels, and for several components the interleaved copy as well.
+  RequireAllocation(voxels * sizeof(float) * (components > 1 ? 2.0 : 1.0), "'" + path + "'");
 
   std::vector<LoadedVolume> volumes;
   try
@@ -280,13 +305,17 @@ std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path)
   {
     throw DataError("'" + path + "' could not be read: " + ItkMessage(error));
   }
+  catch (const std::bad_alloc&)
+  {
+    throw DataError("'" + path + "' declares more voxels than fit in memory");
+  }
   return volumes;
 }
 
 void WriteVolume(const FloatImage3* image, const std::string& componentType, const std::string& path)
 {
   CheckExtension(path);
-  ValidateImageGeometry(image, "Cannot write '" + path + "'");
+  ValidateImage(image, "Cannot write '" + path + "'");
   const bool known = DispatchComponentType(componentType, [&](auto tag) {
     using T = typename decltype(tag)::type;
     using OutputImage = itk::Image<T, 3>;
@@ -312,7 +341,7 @@ void WriteVolumeSeries(const std::vector<const FloatImage3*>& images, const std:
   const FloatImage3* first = images.front();
   for (const FloatImage3* image : images)
   {
-    ValidateImageGeometry(image, "Cannot write '" + path + "'");
+    ValidateImage(image, "Cannot write '" + path + "'");
     if (image->GetLargestPossibleRegion().GetSize() != first->GetLargestPossibleRegion().GetSize())
       throw DataError("Cannot write '" + path + "': the volumes differ in size");
   }

@@ -39,9 +39,10 @@ MESHSEGMRML_EXPORT void WriteVolume(const FloatImage3* image, const std::string&
 MESHSEGMRML_EXPORT void WriteVolumeSeries(const std::vector<const FloatImage3*>& images,
                                           const std::string& componentType, const std::string& path);
 
-/// Throws DataError unless the image exists, has voxels, positive finite spacing and an
-/// orthonormal direction. \p what names it in the message.
-MESHSEGMRML_EXPORT void ValidateImageGeometry(const FloatImage3* image, const std::string& what);
+/// Throws DataError unless the image exists, has voxels, all of them finite (a NaN voxel would
+/// silently break edge detection), positive finite spacing and an orthonormal direction.
+/// \p what names it in the message.
+MESHSEGMRML_EXPORT void ValidateImage(const FloatImage3* image, const std::string& what);
 
 /// Component types WriteVolume can write.
 MESHSEGMRML_EXPORT bool IsWritableComponentType(const std::string& componentType);

@@ -193,7 +193,7 @@ void vtkMRMLEdgeMapNode::ReadFile(const std::string& path)
 void vtkMRMLEdgeMapNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const
 {
   this->Superclass::WriteXML(element, context);
-  const std::string fileName = context.fileStem + "." + this->GetID() + ".edges";
+  const std::string fileName = context.fileStem + "." + this->GetID() + context.generation + ".edges";
   this->WriteFile((std::filesystem::path(context.folder) / fileName).string());
   element->SetAttribute("fileName", fileName.c_str());
   element->SetAttribute("volumeID", this->VolumeID.c_str());
@@ -207,7 +207,7 @@ void vtkMRMLEdgeMapNode::ReadXML(const vtkXMLDataElement* constElement, const Me
   const char* volumeID = element->GetAttribute("volumeID");
   if (!fileName || !volumeID)
     throw meshseg::DataError("Edge map element needs fileName and volumeID");
-  this->ReadFile((std::filesystem::path(context.folder) / fileName).string());
+  this->ReadFile(context.DataFile(fileName, "Edge map element"));
   this->Superclass::ReadXML(element, context);
   this->VolumeID = volumeID;
   const char* description = element->GetAttribute("description");

@@ -79,11 +79,11 @@ void vtkMRMLMeshDisplayNode::ReadXML(const vtkXMLDataElement* constElement, cons
   std::array<double, 3> color = this->Color;
   double opacity = this->Opacity, thickness = this->SliceIntersectionThickness;
   int visible3D = this->Visibility3D, visible2D = this->Visibility2D;
-  element->GetVectorAttribute("color", 3, color.data());
-  element->GetScalarAttribute("opacity", opacity);
-  element->GetScalarAttribute("visibility3D", visible3D);
-  element->GetScalarAttribute("visibility2D", visible2D);
-  element->GetScalarAttribute("sliceIntersectionThickness", thickness);
+  ReadNumbersAttribute(element, "color", color.data(), 3);
+  ReadNumberAttribute(element, "opacity", opacity);
+  ReadNumberAttribute(element, "visibility3D", visible3D);
+  ReadNumberAttribute(element, "visibility2D", visible2D);
+  ReadNumberAttribute(element, "sliceIntersectionThickness", thickness);
   try
   {
     vtkMRMLNodeModifyBlocker blocker(this);

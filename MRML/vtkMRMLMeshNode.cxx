@@ -126,6 +126,14 @@ vtkMRMLMeshDisplayNode* vtkMRMLMeshNode::GetDisplayNode() const
   return vtkMRMLMeshDisplayNode::SafeDownCast(this->GetScene()->GetNodeByID(this->DisplayNodeID));
 }
 
+void vtkMRMLMeshNode::ResolveReferences(vtkMeshSegScene* scene)
+{
+  vtkMRMLNode* display = this->DisplayNodeID.empty() ? nullptr : scene->GetNodeByID(this->DisplayNodeID);
+  if (display && !vtkMRMLMeshDisplayNode::SafeDownCast(display))
+    throw meshseg::DataError("Mesh '" + this->GetName() + "': its displayNodeID '" + this->DisplayNodeID +
+                             "' is a " + display->GetNodeTagName() + ", not a mesh display node");
+}
+
 std::vector<std::string> vtkMRMLMeshNode::GetReferencedNodeIDs() const
 {
   if (this->DisplayNodeID.empty())
@@ -142,7 +150,7 @@ void vtkMRMLMeshNode::UpdateReferenceID(const std::string& oldID, const std::str
 void vtkMRMLMeshNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const
 {
   this->Superclass::WriteXML(element, context);
-  const std::string fileName = context.fileStem + "." + this->GetID() + ".vtp";
+  const std::string fileName = context.fileStem + "." + this->GetID() + context.generation + ".vtp";
   meshseg::WriteSurfaceMesh(this->Mesh, (std::filesystem::path(context.folder) / fileName).string());
   element->SetAttribute("fileName", fileName.c_str());
   if (!this->DisplayNodeID.empty())
@@ -152,11 +160,9 @@ void vtkMRMLMeshNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneFil
 void vtkMRMLMeshNode::ReadXML(const vtkXMLDataElement* constElement, const MeshSegSceneFileContext& context)
 {
   auto* element = const_cast<vtkXMLDataElement*>(constElement);
-  const char* fileName = element->GetAttribute("fileName");
-  if (!fileName)
-    throw meshseg::DataError("Mesh element '" + std::string(element->GetAttribute("id") ? element->GetAttribute("id") : "") +
-                             "' has no fileName");
-  meshseg::SurfaceMesh mesh = meshseg::ReadSurfaceMesh((std::filesystem::path(context.folder) / fileName).string());
+  const char* id = element->GetAttribute("id");
+  meshseg::SurfaceMesh mesh = meshseg::ReadSurfaceMesh(
+    context.DataFile(element->GetAttribute("fileName"), "Mesh element '" + std::string(id ? id : "") + "'"));
   this->Superclass::ReadXML(element, context);
   const char* displayNodeID = element->GetAttribute("displayNodeID");
   this->DisplayNodeID = displayNodeID ? displayNodeID : "";

@@ -62,6 +62,8 @@ public:
   vtkMRMLMeshDisplayNode* GetDisplayNode() const;
 
   std::vector<std::string> GetReferencedNodeIDs() const override;
+  /// A scene file's displayNodeID must name a mesh display node.
+  void ResolveReferences(vtkMeshSegScene* scene) override;
   void UpdateReferenceID(const std::string& oldID, const std::string& newID) override;
   /// Writes the mesh beside the scene file as VTK XML polydata (exact doubles, LPS).
   void WriteXML(vtkXMLDataElement* element, const MeshSegSceneFileContext& context) const override;

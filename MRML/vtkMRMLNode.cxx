@@ -1,6 +1,17 @@
 #include "vtkMRMLNode.h"
 
+#include "MeshSegErrors.h"
+
 #include <vtkXMLDataElement.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <vector>
 
 void vtkMRMLNode::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -69,4 +80,79 @@ void vtkMRMLNode::ReadXML(const vtkXMLDataElement* element, const MeshSegSceneFi
 {
   const char* name = const_cast<vtkXMLDataElement*>(element)->GetAttribute("name");
   this->Name = name ? name : "";
+}
+
+namespace {
+
+std::string Describe(const vtkXMLDataElement* element, const char* name)
+{
+  auto* e = const_cast<vtkXMLDataElement*>(element);
+  const char* id = e->GetAttribute("id");
+  return std::string(e->GetName() ? e->GetName() : "?") + " element '" + (id ? id : "") + "': attribute " + name;
+}
+
+/// Exactly \p count finite numbers separated by white space.
+bool ParseNumbers(const char* text, double* values, int count)
+{
+  const char* p = text;
+  for (int i = 0; i < count; ++i)
+  {
+    char* end = nullptr;
+    errno = 0;
+    values[i] = std::strtod(p, &end);
+    if (end == p || errno == ERANGE || !std::isfinite(values[i]))
+      return false;
+    p = end;
+  }
+  while (*p && std::isspace(static_cast<unsigned char>(*p)))
+    ++p;
+  return *p == '\0';
+}
+
+} // namespace
+
+std::string MeshSegSceneFileContext::DataFile(const char* fileName, const std::string& element) const
+{
+  namespace fs = std::filesystem;
+  if (!fileName || !*fileName)
+    throw meshseg::DataError(element + " has no fileName");
+  const fs::path name(fileName);
+  const bool leaves = name.is_absolute() || std::any_of(name.begin(), name.end(), [](const fs::path& part) {
+    return part == "..";
+  });
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(fs::absolute(this->folder, ec), ec);
+  const fs::path resolved = fs::weakly_canonical(root / name, ec);
+  const auto mismatch = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
+  if (leaves || ec || mismatch.first != root.end())
+    throw meshseg::DataError(element + ": the data file '" + std::string(fileName) +
+                             "' is not inside the scene's folder; scene files name their data files relative to it");
+  return (fs::path(this->folder) / name).string();
+}
+
+void vtkMRMLNode::ReadNumbersAttribute(const vtkXMLDataElement* element, const char* name, double* values, int count)
+{
+  const char* text = const_cast<vtkXMLDataElement*>(element)->GetAttribute(name);
+  if (!text)
+    return;
+  std::vector<double> parsed(count);
+  if (!ParseNumbers(text, parsed.data(), count))
+    throw meshseg::DataError(Describe(element, name) + " must be " + std::to_string(count) + " finite number" +
+                             (count == 1 ? "" : "s") + ", got '" + text + "'");
+  std::copy(parsed.begin(), parsed.end(), values);
+}
+
+void vtkMRMLNode::ReadNumberAttribute(const vtkXMLDataElement* element, const char* name, double& value)
+{
+  ReadNumbersAttribute(element, name, &value, 1);
+}
+
+void vtkMRMLNode::ReadNumberAttribute(const vtkXMLDataElement* element, const char* name, int& value)
+{
+  double number = value;
+  ReadNumbersAttribute(element, name, &number, 1);
+  if (number != std::floor(number) || std::abs(number) > std::numeric_limits<int>::max())
+    throw meshseg::DataError(Describe(element, name) + " must be an integer, got '" +
+                             const_cast<vtkXMLDataElement*>(element)->GetAttribute(name) + "'");
+  value = static_cast<int>(number);
 }

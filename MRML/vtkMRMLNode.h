@@ -23,6 +23,15 @@ struct MeshSegSceneFileContext
 {
   std::string folder;    ///< folder of the scene file; data file names are relative to it
   std::string fileStem;  ///< scene file name without extension, prefixed to data file names
+  /// Put between the node ID and the extension of the data file names: a save over an existing
+  /// scene writes its data under new names, so the old scene file stays complete until the new
+  /// one replaces it.
+  std::string generation;
+
+  /// The path of a data file named in a scene file. Throws DataError unless the name is relative
+  /// and, with symbolic links resolved, stays inside the scene's folder: a scene file never makes
+  /// the program read (or say whether there is) a file elsewhere.
+  std::string DataFile(const char* fileName, const std::string& element) const;
 };
 
 class MESHSEGMRML_EXPORT vtkMRMLNode : public vtkObject
@@ -71,6 +80,13 @@ public:
   virtual void ReadXML(const vtkXMLDataElement* element, const MeshSegSceneFileContext& context);
 
 protected:
+  /// Strict attribute readers for ReadXML: an absent attribute leaves \p value as it is; one that
+  /// is present must be exactly that many finite numbers (an integer for the int form), otherwise
+  /// DataError names the element and the attribute.
+  static void ReadNumberAttribute(const vtkXMLDataElement* element, const char* name, double& value);
+  static void ReadNumberAttribute(const vtkXMLDataElement* element, const char* name, int& value);
+  static void ReadNumbersAttribute(const vtkXMLDataElement* element, const char* name, double* values, int count);
+
   vtkMRMLNode() = default;
   ~vtkMRMLNode() override = default;
 

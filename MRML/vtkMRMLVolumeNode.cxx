@@ -17,7 +17,7 @@ vtkMRMLVolumeNode::~vtkMRMLVolumeNode() = default;
 
 void vtkMRMLVolumeNode::SetImage(ImageType* image)
 {
-  meshseg::ValidateImageGeometry(image, "volume '" + this->GetName() + "'");
+  meshseg::ValidateImage(image, "volume '" + this->GetName() + "'");
   this->Image = image;
   this->Modified();
 }
@@ -126,7 +126,7 @@ void vtkMRMLVolumeNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneF
 {
   this->RequireImage("WriteXML");
   this->Superclass::WriteXML(element, context);
-  const std::string fileName = context.fileStem + "." + this->GetID() + ".nrrd";
+  const std::string fileName = context.fileStem + "." + this->GetID() + context.generation + ".nrrd";
   meshseg::WriteVolume(this->Image, this->OriginalComponentType,
                        (std::filesystem::path(context.folder) / fileName).string());
   element->SetAttribute("fileName", fileName.c_str());
@@ -135,10 +135,9 @@ void vtkMRMLVolumeNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneF
 void vtkMRMLVolumeNode::ReadXML(const vtkXMLDataElement* constElement, const MeshSegSceneFileContext& context)
 {
   auto* element = const_cast<vtkXMLDataElement*>(constElement);
-  const char* fileName = element->GetAttribute("fileName");
-  if (!fileName)
-    throw meshseg::DataError("Volume element has no fileName");
-  meshseg::LoadedVolume loaded = meshseg::ReadVolume((std::filesystem::path(context.folder) / fileName).string());
+  const char* id = element->GetAttribute("id");
+  meshseg::LoadedVolume loaded = meshseg::ReadVolume(
+    context.DataFile(element->GetAttribute("fileName"), "Volume element '" + std::string(id ? id : "") + "'"));
   this->Superclass::ReadXML(element, context);
   this->Image = loaded.image;
   this->OriginalComponentType = loaded.componentType;

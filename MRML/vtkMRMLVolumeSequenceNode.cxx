@@ -206,7 +206,7 @@ void vtkMRMLVolumeSequenceNode::ReadXML(const vtkXMLDataElement* constElement, c
     items.push_back(std::move(item));
   }
   int currentItem = 0;
-  element->GetScalarAttribute("currentItem", currentItem);
+  ReadNumberAttribute(element, "currentItem", currentItem);
   if (items.empty() || currentItem < 0 || currentItem >= static_cast<int>(items.size()))
     throw meshseg::DataError("Sequence element: no items, or the current item is out of range");
   this->Superclass::ReadXML(element, context);

@@ -13,9 +13,12 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkXMLDataElement.h>
+#include <vtkXMLParser.h>
 #include <vtkXMLUtilities.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -43,6 +46,80 @@ std::map<std::string, vtkSmartPointer<vtkMRMLNode>>& NodeClassRegistry()
     return builtIn;
   }();
   return registry;
+}
+
+/// A scene file holds a few elements per node, nested three deep; anything much bigger or deeper
+/// is refused before VTK builds its element tree (whose recursive destructor overflows the stack
+/// on a file nested 150,000 deep).
+constexpr std::uintmax_t MaximumSceneFileBytes = 64u << 20;
+constexpr int MaximumSceneDepth = 32;
+
+/// A streaming pass over the file that only tracks how deep the elements nest.
+class NestingDepthParser : public vtkXMLParser
+{
+public:
+  static NestingDepthParser* New();
+  vtkTypeMacro(NestingDepthParser, vtkXMLParser);
+  bool TooDeep = false;
+
+protected:
+  void StartElement(const char*, const char**) override { this->TooDeep |= ++this->Depth > MaximumSceneDepth; }
+  void EndElement(const char*) override { --this->Depth; }
+  int ParsingComplete() override { return this->TooDeep; }
+
+private:
+  int Depth = 0;
+};
+vtkStandardNewMacro(NestingDepthParser);
+
+void CheckSceneFileShape(const std::string& sceneFile)
+{
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(sceneFile, ec);
+  if (ec)
+    throw meshseg::FileError(meshseg::FileError::Reason::Unreadable, "Cannot read '" + sceneFile + "': " + ec.message());
+  if (size > MaximumSceneFileBytes)
+    throw meshseg::DataError("'" + sceneFile + "' is " + std::to_string(size >> 20) +
+                             " MB; a scene file is at most " + std::to_string(MaximumSceneFileBytes >> 20) + " MB");
+  meshseg::VTKMessageCapture messages; // a syntax error is reported by the real parse below
+  vtkNew<NestingDepthParser> parser;
+  parser->SetFileName(sceneFile.c_str());
+  parser->Parse();
+  if (parser->TooDeep)
+    throw meshseg::DataError("'" + sceneFile + "' nests its elements more than " + std::to_string(MaximumSceneDepth) +
+                             " deep; it is not a MeshSegmentation scene file");
+}
+
+MeshSegSceneFileContext ContextFor(const std::string& sceneFile);
+
+/// The data files an existing scene file names (those inside its folder); none when there is no
+/// readable scene file there.
+std::set<std::string> DataFilesOf(const std::string& sceneFile, const MeshSegSceneFileContext& context)
+{
+  std::set<std::string> files;
+  std::error_code ec;
+  if (!fs::is_regular_file(sceneFile, ec))
+    return files;
+  try
+  {
+    CheckSceneFileShape(sceneFile);
+    meshseg::VTKMessageCapture messages;
+    vtkSmartPointer<vtkXMLDataElement> root =
+      vtkSmartPointer<vtkXMLDataElement>::Take(vtkXMLUtilities::ReadElementFromFile(sceneFile.c_str()));
+    if (!root || !root->GetName() || std::string(root->GetName()) != SceneTag)
+      return files;
+    for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+      if (const char* fileName = root->GetNestedElement(i)->GetAttribute("fileName"))
+      {
+        context.DataFile(fileName, "scene file"); // only files inside the folder are ever removed
+        files.insert(fileName);
+      }
+  }
+  catch (const std::exception&)
+  {
+    files.clear(); // not a scene file we wrote: leave every file as it is
+  }
+  return files;
 }
 
 MeshSegSceneFileContext ContextFor(const std::string& sceneFile)
@@ -224,26 +301,60 @@ void vtkMeshSegScene::Save(const std::string& sceneFile) const
         throw meshseg::DataError("Cannot save the scene: node '" + node->GetID() +
                                  "' refers to '" + reference + "', which is not in the scene");
 
-  const MeshSegSceneFileContext context = ContextFor(sceneFile);
+  // Atomic as a whole: the data files are written under new names, then the scene file is
+  // replaced (by rename), then the data files only the old scene file used are removed. At every
+  // moment the scene file on disk names a complete set of data files.
+  MeshSegSceneFileContext context = ContextFor(sceneFile);
+  const std::set<std::string> previous = DataFilesOf(sceneFile, context);
+  if (!previous.empty())
+  {
+    static std::atomic<unsigned> saves{ 0 };
+    do
+    {
+      context.generation = "." + std::to_string(std::chrono::system_clock::now().time_since_epoch().count() % 1000000007) +
+        std::to_string(saves++);
+    } while (std::any_of(previous.begin(), previous.end(), [&](const std::string& file) {
+      return file.find(context.generation + ".") != std::string::npos;
+    }));
+  }
+  std::set<std::string> written;
   vtkNew<vtkXMLDataElement> root;
   root->SetName(SceneTag);
   root->SetIntAttribute("version", SceneFileVersion);
-  for (const auto& node : this->Nodes)
+  try
   {
-    vtkNew<vtkXMLDataElement> element;
-    element->SetName(node->GetNodeTagName());
-    node->WriteXML(element, context); // writes the node's data file, if it has one
-    root->AddNestedElement(element);
+    for (const auto& node : this->Nodes)
+    {
+      vtkNew<vtkXMLDataElement> element;
+      element->SetName(node->GetNodeTagName());
+      node->WriteXML(element, context); // writes the node's data file, if it has one
+      if (const char* fileName = element->GetAttribute("fileName"))
+        written.insert(fileName);
+      root->AddNestedElement(element);
+    }
+    meshseg::WriteAtomically(sceneFile, [&](const std::string& temporary) {
+      if (!vtkXMLUtilities::WriteElementToFile(root, temporary.c_str(), nullptr))
+        throw meshseg::FileError(meshseg::FileError::Reason::Unwritable, "Cannot write scene file '" + sceneFile + "'");
+    });
   }
-  meshseg::WriteAtomically(sceneFile, [&](const std::string& temporary) {
-    if (!vtkXMLUtilities::WriteElementToFile(root, temporary.c_str(), nullptr))
-      throw meshseg::FileError(meshseg::FileError::Reason::Unwritable, "Cannot write scene file '" + sceneFile + "'");
-  });
+  catch (...)
+  {
+    std::error_code ignored;
+    for (const std::string& file : written)
+      if (!previous.count(file))
+        fs::remove(fs::path(context.folder) / file, ignored);
+    throw;
+  }
+  std::error_code ignored;
+  for (const std::string& file : previous)
+    if (!written.count(file))
+      fs::remove(fs::path(context.folder) / file, ignored);
 }
 
 void vtkMeshSegScene::Import(const std::string& sceneFile)
 {
   meshseg::RequireExistingPath(sceneFile);
+  CheckSceneFileShape(sceneFile);
   vtkSmartPointer<vtkXMLDataElement> root;
   {
     meshseg::VTKMessageCapture messages; // a parse error becomes the exception below

@@ -2,6 +2,7 @@
 // Each subcommand explains itself with --help; bad input exits with status 1 and one line on
 // stderr, a wrong command line with status 2.
 
+#include "MeshSegVTKMessageCapture.h"
 #include "MeshSegDemoData.h"
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
@@ -478,6 +479,7 @@ void PrintUsage(const std::map<std::string, Subcommand>& commands, std::ostream&
 
 int main(int argc, char* argv[])
 {
+  meshseg::SilenceToolkitLogging();
   const auto commands = Subcommands();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h")

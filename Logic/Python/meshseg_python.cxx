@@ -2,6 +2,7 @@
 // logic. Every call checks its arguments and raises a Python exception with a clear message;
 // a failed call leaves the scene unchanged.
 
+#include "MeshSegVTKMessageCapture.h"
 #include "MeshSegErrors.h"
 #include "MeshSegLabelmap.h"
 #include "MeshSegMeshIO.h"
@@ -199,6 +200,7 @@ py::dict RecordToDict(const meshseg::OperationRecord& record)
 
 PYBIND11_MODULE(meshseg, m)
 {
+  meshseg::SilenceToolkitLogging();
   m.doc() = "MeshSegmentation: deformation-based segmentation of 3D and 4D medical images.";
 
   static py::exception<meshseg::DataError> dataError(m, "DataError", PyExc_ValueError);

@@ -234,12 +234,12 @@ TEST(MeshSegVolumeIO, EmptyOrInvalidGeometryIsRefused)
   region.SetSize({ { 4, 0, 3 } });
   empty->SetRegions(region);
   empty->Allocate();
-  EXPECT_THROW(ValidateImageGeometry(empty, "empty"), DataError);
+  EXPECT_THROW(ValidateImage(empty, "empty"), DataError);
   auto sheared = MakeTestImage();
   auto direction = sheared->GetDirection();
   direction(0, 1) = 0.5;
   sheared->SetDirection(direction);
-  EXPECT_THROW(ValidateImageGeometry(sheared, "sheared"), DataError);
-  EXPECT_THROW(ValidateImageGeometry(nullptr, "null"), DataError);
-  EXPECT_NO_THROW(ValidateImageGeometry(MakeTestImage(), "good"));
+  EXPECT_THROW(ValidateImage(sheared, "sheared"), DataError);
+  EXPECT_THROW(ValidateImage(nullptr, "null"), DataError);
+  EXPECT_NO_THROW(ValidateImage(MakeTestImage(), "good"));
 }
