@@ -214,12 +214,21 @@ def test_saving_keeps_the_file_mode_and_follows_symbolic_links(tmp_path, demo):
     assert sorted(p.name for p in tmp_path.rglob(".*tmp*")) == []
 
 
+def run_on_a_small_disk(mount, size, code):
+    """Run code in a fresh interpreter with a private tmpfs of `size` mounted at `mount`
+    (unshare -m, as root in CI); it must print "ok"."""
+    assert os.geteuid() == 0 and shutil.which("unshare"), "the full-disk tests need root and unshare (as in CI)"
+    mount.mkdir()
+    result = subprocess.run(["unshare", "-m", "sh", "-c",
+                             f"mount -t tmpfs -o size={size} tmpfs {mount} && {sys.executable} -c \"$0\"", code],
+                            capture_output=True, text=True, timeout=300, env=os.environ)
+    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+
+
 def test_a_full_disk_leaves_the_previous_file_intact_and_no_temporary_files(tmp_path):
     """A private 200 KB tmpfs (unshare -m, as root in CI): every format's save fails with OSError
     naming the file; the small mesh saved before is still there and loads."""
-    assert os.geteuid() == 0 and shutil.which("unshare"), "the full-disk test needs root and unshare (as in CI)"
     mount = tmp_path / "disk"
-    mount.mkdir()
     code = f"""
 import os, meshseg
 small = meshseg.Scene().add_icosphere(center=(0, 0, 0), radius=5, subdivisions=3)
@@ -237,19 +246,14 @@ for ext in ("vtp", "vtk", "stl", "obj", "ply", "off"):
 assert os.listdir({str(mount)!r}) == [], os.listdir({str(mount)!r})
 print("ok")
 """
-    result = subprocess.run(["unshare", "-m", "sh", "-c",
-                             f"mount -t tmpfs -o size=200k tmpfs {mount} && {sys.executable} -c \"$0\"", code],
-                            capture_output=True, text=True, timeout=300, env=os.environ)
-    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+    run_on_a_small_disk(mount, "200k", code)
 
 
 def test_a_scene_save_that_fails_half_way_leaves_the_previous_scene_complete(tmp_path):
     """On a 600 KB tmpfs: a scene of one small mesh is saved; the mesh is moved and a second mesh
     too big for the disk is added, and the save fails after writing the moved mesh. The scene file
     on disk still loads with its one mesh as it was saved, and nothing of the failed save is left."""
-    assert os.geteuid() == 0 and shutil.which("unshare"), "the full-disk test needs root and unshare (as in CI)"
     mount = tmp_path / "disk"
-    mount.mkdir()
     code = f"""
 import os, meshseg
 folder = {str(mount)!r}
@@ -270,10 +274,7 @@ meshes = [n for n in meshseg.Scene.load(folder + "/s.mrml").nodes if hasattr(n, 
 assert len(meshes) == 1 and (meshes[0].vertices == saved).all(), "the old scene file must see its own data"
 print("ok")
 """
-    result = subprocess.run(["unshare", "-m", "sh", "-c",
-                             f"mount -t tmpfs -o size=600k tmpfs {mount} && {sys.executable} -c \"$0\"", code],
-                            capture_output=True, text=True, timeout=300, env=os.environ)
-    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+    run_on_a_small_disk(mount, "600k", code)
 
 
 def test_a_scene_save_killed_at_any_moment_leaves_a_loadable_scene(tmp_path):
