@@ -32,6 +32,21 @@ find_package(ITK 5 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOGDCM ITKImageGrid ITKSmoothing ITKImageFeature ITKAnisotropicSmoothing)
 include(${ITK_USE_FILE})
 
+option(MESHSEG_FUZZERS "Build only the readers and their libFuzzer targets (clang; see .ci/fuzz)" OFF)
+if(MESHSEG_FUZZERS)
+  # Every object of the readers instrumented for libFuzzer, AddressSanitizer and UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  # Debian's ITK 5.2 was configured with GCC and its compiler check refuses clang: clang is shown
+  # to ITK's headers as the GCC 4.9 it is compatible with (only in this test build).
+  add_compile_options(-U__clang__ -U__GNUC_MINOR__ -D__GNUC_MINOR__=9 -Wno-builtin-macro-redefined)
+  add_link_options(-fsanitize=address,undefined)
+  find_package(Python COMPONENTS Interpreter REQUIRED)
+  enable_testing()
+  add_subdirectory(MRML)
+  add_subdirectory(Testing/Fuzz)
+  return()
+endif()
+
 add_subdirectory(MRML)
 add_subdirectory(Logic)
 

@@ -1,8 +1,11 @@
 #include "MeshSegOperation.h"
 
+#include "MeshSegSmoothing.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 
@@ -39,6 +42,36 @@ Json ParseBounded(const std::string& text)
   });
 }
 
+/// An integer field: a JSON integer within int's range (a float such as 1e15 converted to int
+/// would be undefined behaviour).
+int ToInt(const Json& value, const char* key)
+{
+  if (!value.is_number_integer())
+    throw std::invalid_argument(std::string("'") + key + "' must be an integer");
+  const auto wide = value.get<long long>();
+  if (value.is_number_unsigned() ? value.get<unsigned long long>() > static_cast<unsigned long long>(INT_MAX)
+                                 : (wide < INT_MIN || wide > INT_MAX))
+    throw std::invalid_argument(std::string("'") + key + "' is out of range");
+  return static_cast<int>(wide);
+}
+
+int IntValue(const Json& json, const char* key, int fallback)
+{
+  return json.contains(key) ? ToInt(json.at(key), key) : fallback;
+}
+
+std::vector<int> IntList(const Json& json, const char* key)
+{
+  std::vector<int> values;
+  if (!json.contains(key))
+    return values;
+  if (!json.at(key).is_array())
+    throw std::invalid_argument(std::string("'") + key + "' must be a list of integers");
+  for (const Json& value : json.at(key))
+    values.push_back(ToInt(value, key));
+  return values;
+}
+
 OperationRecord RecordFromJson(const Json& json)
 {
   try
@@ -47,14 +80,11 @@ OperationRecord RecordFromJson(const Json& json)
       throw std::invalid_argument("expected a JSON object");
     OperationRecord r;
     r.type = json.at("type").get<std::string>();
-    const auto& types = OperationTypes();
-    if (std::find(types.begin(), types.end(), r.type) == types.end())
-      throw std::invalid_argument("unknown operation type '" + r.type + "'");
     r.label = json.value("label", "");
     r.meshID = json.value("mesh", "");
-    r.item = json.value("item", -1);
-    r.sliceAxis = json.value("slice_axis", -1);
-    r.sliceIndex = json.value("slice_index", -1);
+    r.item = IntValue(json, "item", -1);
+    r.sliceAxis = IntValue(json, "slice_axis", -1);
+    r.sliceIndex = IntValue(json, "slice_index", -1);
     GetPoint(json, "press", r.press);
     GetPoint(json, "release", r.release);
     r.method = json.value("method", "");
@@ -70,12 +100,13 @@ OperationRecord RecordFromJson(const Json& json)
     r.factor = json.value("factor", 1.0);
     GetPoint(json, "center", r.center);
     r.smoothing = json.value("smoothing", "");
-    r.iterations = json.value("iterations", 0);
-    r.vertices = json.value("vertices", std::vector<int>());
-    r.faces = json.value("faces", std::vector<int>());
+    r.iterations = IntValue(json, "iterations", 0);
+    r.vertices = IntList(json, "vertices");
+    r.faces = IntList(json, "faces");
     r.uniform = json.value("uniform", false);
     r.threshold = json.value("threshold", 0.0);
-    r.vertex = json.value("vertex", -1);
+    r.vertex = IntValue(json, "vertex", -1);
+    ValidateOperation(r);
     return r;
   }
   catch (const Json::exception& error)
@@ -85,6 +116,52 @@ OperationRecord RecordFromJson(const Json& json)
 }
 
 } // namespace
+
+void ValidateOperation(const OperationRecord& r)
+{
+  const auto& types = OperationTypes();
+  if (std::find(types.begin(), types.end(), r.type) == types.end())
+    throw std::invalid_argument("unknown operation type '" + r.type + "'");
+  auto finite = [](const std::optional<OperationRecord::Point>& p) {
+    return !p || std::all_of(p->begin(), p->end(), [](double v) { return std::isfinite(v); });
+  };
+  if (!finite(r.press) || !finite(r.release) || !finite(r.vector) || !finite(r.axis) || !finite(r.center) ||
+      !finite(r.gradientDirection) || !std::isfinite(r.kernelSize) || !std::isfinite(r.angleDegrees) ||
+      !std::isfinite(r.factor) || !std::isfinite(r.threshold))
+    throw std::invalid_argument("a number of the " + r.type + " operation is not finite");
+  auto negative = [](int i) { return i < 0; };
+  if (std::any_of(r.vertices.begin(), r.vertices.end(), negative) || std::any_of(r.faces.begin(), r.faces.end(), negative))
+    throw std::invalid_argument("vertex and face indices must not be negative");
+  if (r.type == "deform")
+  {
+    if (r.sliceAxis < 0 || r.sliceAxis > 2 || r.sliceIndex < 0)
+      throw std::invalid_argument("a deformation needs slice_axis 0, 1 or 2 and a slice_index >= 0");
+    if (!r.press || !r.release)
+      throw std::invalid_argument("a deformation needs its press and release positions");
+    if (!(r.kernelSize > 0.0))
+      throw std::invalid_argument("the kernel size must be positive");
+    if (r.method != "simple" && r.method != "normals")
+      throw std::invalid_argument("unknown deformation method '" + r.method + "' (simple or normals)");
+    if (r.attenuation != "gauss" && r.attenuation != "cubic")
+      throw std::invalid_argument("unknown attenuation '" + r.attenuation + "' (gauss or cubic)");
+  }
+  if (r.type == "translate" && !r.vector)
+    throw std::invalid_argument("a translation needs its vector");
+  if (r.type == "rotate" && (!r.axis || ((*r.axis)[0] == 0.0 && (*r.axis)[1] == 0.0 && (*r.axis)[2] == 0.0)))
+    throw std::invalid_argument("a rotation needs a non-zero axis");
+  if (r.type == "scale" && !(r.factor > 0.0))
+    throw std::invalid_argument("the scale factor must be positive");
+  if (r.type == "smooth")
+  {
+    SmoothingMethodFromName(r.smoothing); // throws for an unknown name
+    if (r.iterations < 1 || r.iterations > MaxSmoothingIterations)
+      throw std::invalid_argument("smoothing iterations must be in [1, " + std::to_string(MaxSmoothingIterations) + "]");
+  }
+  if (r.type == "decimate" && !(r.threshold > 0.0 && r.threshold <= 1.0))
+    throw std::invalid_argument("the decimation threshold must be in (0, 1]");
+  if (r.type == "interpolate" && r.vertex < 0)
+    throw std::invalid_argument("an interpolation needs its vertex");
+}
 
 const std::vector<std::string>& OperationTypes()
 {
@@ -182,7 +259,7 @@ std::vector<OperationRecord> OperationsFromJson(const std::string& text)
     }
     catch (const std::invalid_argument& error)
     {
-      throw std::invalid_argument("Operation " + std::to_string(i) + ": " + error.what());
+      throw std::invalid_argument("operation " + std::to_string(i) + ": " + error.what());
     }
   }
   return records;

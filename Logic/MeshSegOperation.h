@@ -52,6 +52,13 @@ struct OperationRecord
   int vertex = -1;            ///< interpolate
 };
 
+/// Throws std::invalid_argument when a record cannot describe a valid operation on any mesh: an
+/// unknown type, method or smoothing, a slice axis other than 0 to 2, a kernel, factor or
+/// threshold out of range, a zero rotation axis, negative indices, non-finite numbers. What
+/// depends on a mesh or a volume (a slice beyond it, a vertex it lacks) is checked where it is
+/// applied.
+MESHSEGLOGIC_EXPORT void ValidateOperation(const OperationRecord& record);
+
 /// Every operation type a record can have.
 MESHSEGLOGIC_EXPORT const std::vector<std::string>& OperationTypes();
 

@@ -106,12 +106,24 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     throw std::logic_error("Propagate cannot start during a drag; end or cancel the drag first");
   if (operations.empty())
     throw std::invalid_argument("Propagate: no operations given");
-  const auto& types = meshseg::OperationTypes();
   int recordedItem = this->ActiveItem;
-  for (const meshseg::OperationRecord& op : operations)
+  for (size_t i = 0; i < operations.size(); ++i)
   {
-    if (std::find(types.begin(), types.end(), op.type) == types.end())
-      throw std::invalid_argument("Propagate: unknown operation type '" + op.type + "'");
+    const meshseg::OperationRecord& op = operations[i];
+    try
+    {
+      meshseg::ValidateOperation(op);
+    }
+    catch (const std::invalid_argument& error)
+    {
+      throw std::invalid_argument("Propagate: operation " + std::to_string(i) + ": " + error.what());
+    }
+    // The items share one geometry: a slice beyond it is wrong for every item.
+    if (op.type == "deform" &&
+        static_cast<size_t>(op.sliceIndex) >= sequence->GetVolume(0)->GetDimensions()[static_cast<size_t>(op.sliceAxis)])
+      throw std::invalid_argument("Propagate: operation " + std::to_string(i) + " drags in slice " +
+                                  std::to_string(op.sliceIndex) + " of axis " + std::to_string(op.sliceAxis) +
+                                  ", beyond the volumes");
     if (op.item >= 0)
       recordedItem = op.item;
   }

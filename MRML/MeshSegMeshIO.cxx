@@ -77,6 +77,28 @@ void CheckLegacyPointCount(const std::string& path)
   }
 }
 
+/// A binary STL's triangle count (bytes 80 to 83) must fit in the file (50 bytes per triangle):
+/// VTK's reader allocates the declared count first. A file whose first kilobyte is all text is
+/// ASCII STL, where those bytes are just text.
+void CheckBinarySTLCount(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const bool text = std::all_of(head.begin(), head.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u == '\t' || u == '\n' || u == '\r' || (u >= 0x20 && u < 0x7f);
+  });
+  if (text || head.size() < 84)
+    return;
+  uint32_t count = 0;
+  for (int b = 3; b >= 0; --b)
+    count = (count << 8) | static_cast<unsigned char>(head[80 + b]);
+  if (84.0 + 50.0 * count > static_cast<double>(fs::file_size(path)))
+    throw DataError("'" + path + "' declares " + std::to_string(count) + " triangles, more than the file holds");
+}
+
 } // namespace
 
 static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport* report);
@@ -123,6 +145,7 @@ static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport*
     vtkSmartPointer<vtkAlgorithm> reader;
     if (extension == ".stl")
     {
+      CheckBinarySTLCount(path);
       auto stl = vtkSmartPointer<vtkSTLReader>::New();
       stl->SetFileName(path.c_str());
       stl->MergingOn();

@@ -1,5 +1,8 @@
 #include "MeshSegVTKMessageCapture.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -14,8 +17,14 @@ public:
   void DisplayText(const char*) override {}
   void DisplayErrorText(const char* text) override
   {
-    if (this->FirstError.empty() && text)
-      this->FirstError = text;
+    // An executive's "Algorithm ... returned failure for request" only follows the reader's own
+    // message; keep it only when nothing else was said.
+    const bool pipeline = text && std::strstr(text, "returned failure for request");
+    if (text && (this->FirstError.empty() || (this->ErrorIsPipeline && !pipeline)))
+    {
+      this->FirstError = pipeline ? "VTK's reader failed (the data does not match what the file declares)" : text;
+      this->ErrorIsPipeline = pipeline;
+    }
   }
   void DisplayWarningText(const char* text) override
   {
@@ -25,6 +34,7 @@ public:
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayDebugText(const char*) override {}
   std::string FirstError, FirstWarning;
+  bool ErrorIsPipeline = false;
 };
 vtkStandardNewMacro(CollectingOutputWindow);
 
@@ -39,6 +49,7 @@ std::string WithoutPrefix(std::string message)
     message = message.substr(colon + 3);
   else if (message.find(": In ") != std::string::npos && message.find('\n') != std::string::npos)
     message = message.substr(message.find('\n') + 1);
+  std::replace(message.begin(), message.end(), '\n', ' ');
   return message;
 }
 

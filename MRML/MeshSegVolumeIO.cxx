@@ -16,8 +16,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <limits>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -65,15 +69,73 @@ std::string ItkMessage(const itk::ExceptionObject& error)
 {
   std::string message = error.GetDescription();
   const auto object = message.find("): ");
-  if (message.rfind("itk::", 0) == 0 && object != std::string::npos)
+  if ((message.rfind("itk::", 0) == 0 || message.rfind("ITK ERROR", 0) == 0) && object != std::string::npos)
     message = message.substr(object + 3);
   const auto nrrd = message.rfind("[nrrd] ");
   if (nrrd != std::string::npos)
     message = message.substr(nrrd + 7);
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  while (!message.empty() && message.back() == ' ')
     message.pop_back();
   return message;
 }
+
+/// MetaIO reports what it cannot parse on std::cerr itself, not through ITK: while an object of
+/// this class lives, the process' standard error goes to a scratch file, whose text Text()
+/// returns (so that it can become part of the error instead of lines on the terminal).
+class StandardErrorCapture
+{
+public:
+  StandardErrorCapture() : Scratch(std::tmpfile()), Saved(-1)
+  {
+    std::fflush(stderr);
+    if (this->Scratch)
+    {
+      this->Saved = ::dup(STDERR_FILENO);
+      ::dup2(::fileno(this->Scratch), STDERR_FILENO);
+    }
+  }
+  ~StandardErrorCapture()
+  {
+    this->Restore();
+    if (this->Scratch)
+      std::fclose(this->Scratch);
+  }
+  StandardErrorCapture(const StandardErrorCapture&) = delete;
+  StandardErrorCapture& operator=(const StandardErrorCapture&) = delete;
+
+  /// What was written, as one line (empty when nothing was).
+  std::string Text()
+  {
+    this->Restore();
+    std::string text;
+    if (!this->Scratch)
+      return text;
+    std::rewind(this->Scratch);
+    char buffer[4096];
+    size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof(buffer), this->Scratch)) > 0 && text.size() < 64 * 1024)
+      text.append(buffer, n);
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    while (!text.empty() && text.back() == ' ')
+      text.pop_back();
+    return text;
+  }
+
+private:
+  void Restore()
+  {
+    if (this->Saved >= 0)
+    {
+      std::cerr.flush();
+      ::dup2(this->Saved, STDERR_FILENO);
+      ::close(this->Saved);
+      this->Saved = -1;
+    }
+  }
+  std::FILE* Scratch;
+  int Saved;
+};
 
 itk::ImageIOBase::Pointer ReadHeader(const std::string& path)
 {
@@ -82,13 +144,15 @@ itk::ImageIOBase::Pointer ReadHeader(const std::string& path)
   if (!io)
     throw DataError("'" + path + "' is not a volume file this program can read (NRRD, NIfTI, MetaImage, DICOM)");
   io->SetFileName(path);
+  StandardErrorCapture printed;
   try
   {
     io->ReadImageInformation();
   }
   catch (const itk::ExceptionObject& error)
   {
-    throw DataError("'" + path + "' could not be read: " + ItkMessage(error));
+    const std::string said = printed.Text();
+    throw DataError("'" + path + "' could not be read: " + (said.empty() ? ItkMessage(error) : said));
   }
   return io;
 }
@@ -233,7 +297,7 @@ std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path)
   const std::string componentType = SupportedComponentType(io);
   const unsigned dimensions = io->GetNumberOfDimensions();
   const unsigned components = io->GetNumberOfComponents();
-  if (dimensions > 4)
+  if (dimensions > 4 || dimensions < 3)
     throw DataError("'" + path + "' has " + std::to_string(dimensions) + " dimensions; 3 or 4 are supported");
   const size_t fourthSize = dimensions == 4 ? io->GetDimensions(3) : 1;
   if (components > 1 && fourthSize > 1)

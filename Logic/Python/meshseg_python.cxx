@@ -309,8 +309,15 @@ PYBIND11_MODULE(meshseg, m)
       return Holder<vtkMRMLVolumeSequenceNode>(meshseg::AddVolumeSequenceFromFile(s, path, kind, name));
     }, py::arg("path"), py::arg("kind") = "time", py::arg("name") = "", "A 4D NRRD, NIfTI or MetaImage file.")
     .def("add_mesh_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
-      return Holder<vtkMRMLMeshNode>(meshseg::AddMeshFromFile(s, path, nullptr, name));
-    }, py::arg("path"), py::arg("name") = "", "OBJ, STL, PLY, OFF, VTK or VTP.")
+      meshseg::MeshCheckReport report;
+      auto node = Holder<vtkMRMLMeshNode>(meshseg::AddMeshFromFile(s, path, &report, name));
+      for (const std::string& warning : report.warnings) // e.g. degenerate triangles dropped, an open mesh
+        if (PyErr_WarnEx(PyExc_UserWarning, ("'" + path + "': " + warning).c_str(), 1) != 0)
+          throw py::error_already_set();
+      return node;
+    }, py::arg("path"), py::arg("name") = "",
+       "OBJ, STL, PLY, OFF, VTK or VTP. What the reader repaired or found (dropped degenerate triangles, an open "
+       "mesh) is reported as a UserWarning.")
     .def("add_icosphere", [](vtkMeshSegScene* s, const Vector3& center, double radius, int subdivisions,
                              const std::string& name) {
       return Holder<vtkMRMLMeshNode>(meshseg::AddIcosphere(s, center, radius, subdivisions, name));
