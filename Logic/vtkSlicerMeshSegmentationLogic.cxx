@@ -307,19 +307,20 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
     this->Stage(record.type.c_str());
     compute(transaction, record);
     result.label = record.label;
-    if (transaction.Empty())
-    {
-      transaction.Rollback();
-      result.label.clear();
-      result.verticesAfter = result.verticesBefore;
-      result.facesAfter = result.facesBefore;
-      return result; // nothing changed: not an operation
-    }
-    if (guard && !transaction.ChangesTopology())
+    if (guard && !transaction.Empty() && !transaction.ChangesTopology())
     {
       const auto guarded = this->GuardChange(m, transaction.Moved(), transaction.Before());
       result.selfIntersectionsPrevented = guarded.prevented;
       result.scaledTo = guarded.scaledTo;
+    }
+    if (transaction.Empty()) // nothing changed, or the guard took all of it back: not an operation
+    {
+      transaction.Rollback();
+      mesh->UpdateNormals(transaction.Moved());
+      result.label.clear();
+      result.verticesAfter = result.verticesBefore;
+      result.facesAfter = result.facesBefore;
+      return result;
     }
     this->Stage("verify");
     transaction.Verify(this->GuardOn ? &this->IntersectionFinder : nullptr);
@@ -539,6 +540,17 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
     }
     if (refined)
       transaction.ReplaceMesh(std::move(*refined));
+    if (transaction.Empty())
+    {
+      // The guard took the whole drag back and nothing else moved: not an operation (no undo
+      // step that would change nothing).
+      transaction.Rollback();
+      this->VerticesMoved(mesh, transaction.Moved()); // the live drag had shown its state
+      this->RememberVersion(mesh);
+      result.moved = 0;
+      result.label.clear();
+      return result;
+    }
     this->Stage("verify");
     transaction.Verify(nullptr);
 

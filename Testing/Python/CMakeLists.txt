@@ -4,10 +4,11 @@ set(MESHSEG_PYTEST_ENVIRONMENT
   "MESHSEG_DEMO_DATA=${MESHSEG_TEST_DATA_DIR}"
   "MESHSEG_CLI=$<TARGET_FILE:meshseg>"
   "PYTHONDONTWRITEBYTECODE=1")
-foreach(test_file test_bindings test_cli test_logic test_propagation test_hostile_inputs test_bad_corpus)
+foreach(test_file test_bindings test_cli test_logic test_propagation test_hostile_inputs test_bad_corpus test_soak)
   add_test(NAME python_${test_file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py)
   set_tests_properties(python_${test_file} PROPERTIES
     ENVIRONMENT "${MESHSEG_PYTEST_ENVIRONMENT}"
     FIXTURES_REQUIRED demo_data)
 endforeach()
+set_tests_properties(python_test_soak PROPERTIES LABELS soak)
