@@ -44,6 +44,7 @@ struct vtkSlicerMeshSegmentationLogic::DragState
   SlicePlane plane;
   Vec3 press;
   Vec3 release;
+  double reach = 0.0; ///< the longest drag accepted (DragReach at the press)
   meshseg::DeformationFrame frame;
   std::unique_ptr<meshseg::MeshTransaction> transaction; // the drag is an operation in progress
 };
@@ -362,6 +363,7 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   drag->plane = plane;
   drag->press = onPlane;
   drag->release = centre.position;
+  drag->reach = this->DragReach(mesh->GetMesh());
   drag->frame = meshseg::PrepareDeformation(mesh->GetMesh(), centre, plane.normal, settings, this->AreaFinder);
   if (this->ChangedOutside(mesh))
     this->History.DropMesh(mesh->GetID());
@@ -417,7 +419,7 @@ int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
   vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->Drag->meshID));
   // The deformation vector points from the centre to where it is dropped (sec. 5.4.3).
   const Vec3 vector = onPlane - this->Drag->frame.centre;
-  const double reach = this->DragReach(mesh->GetMesh());
+  const double reach = this->Drag->reach; // computed once at the press, not per mouse move
   if (vector.norm() > reach)
     throw std::invalid_argument(Format("The drop is %.3g mm from the centre; a drag reaches at most %.3g mm (the "
                                        "volume's and the mesh's diagonals)", vector.norm(), reach));
