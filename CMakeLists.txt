@@ -25,6 +25,7 @@ include(GenerateExportHeader)
 
 find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
   FiltersCore FiltersGeneral ImagingStencil IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
@@ -45,6 +46,12 @@ if(MESHSEG_FUZZERS)
   add_subdirectory(MRML)
   add_subdirectory(Testing/Fuzz)
   return()
+endif()
+
+option(MESHSEG_SANITIZERS "Instrument everything with AddressSanitizer and UBSan (see .ci/sanitize)" OFF)
+if(MESHSEG_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(MRML)

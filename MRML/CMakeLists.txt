@@ -1,5 +1,6 @@
 # MRML: the scene and its nodes, XML scene files and file IO. No Logic, no Qt.
 add_library(MeshSegMRML
+  MeshSegDeclaredSpacing.cxx
   MeshSegFileUtilities.cxx
   MeshSegMeshBuilder.cxx
   MeshSegMeshFormats.cxx
@@ -21,5 +22,5 @@ target_include_directories(MeshSegMRML PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${ITK_INCLUDE_DIRS})
 target_link_libraries(MeshSegMRML
   PUBLIC OpenMeshCore VTK::CommonCore VTK::CommonDataModel
-  PRIVATE ${ITK_LIBRARIES} VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser)
+  PRIVATE ${ITK_LIBRARIES} ZLIB::ZLIB VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser)
 vtk_module_autoinit(TARGETS MeshSegMRML MODULES VTK::CommonCore VTK::IOXML)

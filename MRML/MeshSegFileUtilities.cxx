@@ -9,6 +9,8 @@
 #include <system_error>
 
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -64,7 +66,37 @@ void SyncPath(const fs::path& path, int flags)
     throw FileError(FileError::Reason::Unwritable, "Cannot flush '" + path.string() + "' to disk: " + SystemReason(error));
 }
 
+/// Temporary files of a target are named "." + name + ".tmp<pid>-<n><extension>".
+std::string TemporaryPrefix(const std::string& targetName) { return "." + targetName + ".tmp"; }
+
+/// Removes the temporary files of earlier writes of the same target whose process is gone.
+void RemoveAbandonedTemporaries(const fs::path& folder, const std::string& targetName)
+{
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (AbandonedTemporaryTarget(entry.path().filename().string()) == targetName)
+      fs::remove(entry.path(), ec);
+}
+
 } // namespace
+
+std::string AbandonedTemporaryTarget(const std::string& fileName)
+{
+  const auto tmp = fileName.rfind(".tmp");
+  if (fileName.size() < 2 || fileName[0] != '.' || tmp == std::string::npos || tmp < 2)
+    return "";
+  const std::string target = fileName.substr(1, tmp - 1);
+  const char* digits = fileName.c_str() + tmp + 4;
+  char* end = nullptr;
+  const long pid = std::strtol(digits, &end, 10);
+  if (end == digits || *end != '-' || pid <= 0 || pid == ::getpid())
+    return "";
+  const char* counter = end + 1;
+  const long n = std::strtol(counter, &end, 10);
+  if (end == counter || n < 0 || std::string(end) != FileExtension(target))
+    return "";
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH ? target : "";
+}
 
 size_t AllocationLimit() { return Limit().load(); }
 
@@ -129,7 +161,7 @@ void WriteAtomically(const std::string& targetPath, const std::function<void(con
     throw FileError(FileError::Reason::Unwritable,
                     "Cannot write '" + targetPath + "': folder '" + folder.string() + "' does not exist");
 
-  const std::string temporaryName = "." + target.filename().string() + ".tmp" +
+  const std::string temporaryName = TemporaryPrefix(target.filename().string()) +
     std::to_string(::getpid()) + "-" + std::to_string(counter++) + FileExtension(targetPath);
   const fs::path temporary = folder / temporaryName;
   try
@@ -164,6 +196,7 @@ void WriteAtomically(const std::string& targetPath, const std::function<void(con
     throw;
   }
   SyncPath(folder, O_RDONLY | O_DIRECTORY);
+  RemoveAbandonedTemporaries(folder, target.filename().string());
 }
 
 } // namespace meshseg

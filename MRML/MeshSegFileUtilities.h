@@ -36,5 +36,9 @@ MESHSEGMRML_EXPORT void WriteBytes(const std::string& path, const std::string& b
 /// when anything fails; the target is untouched then.
 MESHSEGMRML_EXPORT void WriteAtomically(const std::string& targetPath,
                                         const std::function<void(const std::string&)>& write);
+/// A write killed half way leaves its temporary file behind. Given a file name, the name of the
+/// target it was a temporary file of when the process that wrote it is gone; "" otherwise. Each
+/// WriteAtomically removes such files of its own target once it has replaced it.
+MESHSEGMRML_EXPORT std::string AbandonedTemporaryTarget(const std::string& fileName);
 
 } // namespace meshseg

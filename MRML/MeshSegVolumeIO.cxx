@@ -1,5 +1,6 @@
 #include "MeshSegVolumeIO.h"
 
+#include "MeshSegDeclaredSpacing.h"
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
 
@@ -154,6 +155,7 @@ itk::ImageIOBase::Pointer ReadHeader(const std::string& path)
     const std::string said = printed.Text();
     throw DataError("'" + path + "' could not be read: " + (said.empty() ? ItkMessage(error) : said));
   }
+  RequireDeclaredSpacing(path);
   return io;
 }
 

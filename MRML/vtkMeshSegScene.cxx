@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <set>
@@ -120,6 +121,39 @@ std::set<std::string> DataFilesOf(const std::string& sceneFile, const MeshSegSce
     files.clear(); // not a scene file we wrote: leave every file as it is
   }
   return files;
+}
+
+/// Whether a file name is one a save of this scene gives a data file of a later generation:
+/// "<stem>.<node ID>.<generation digits>.<extension>".
+bool IsGenerationDataFile(const std::string& name, const MeshSegSceneFileContext& context)
+{
+  const std::string prefix = context.fileStem + ".";
+  if (name.compare(0, prefix.size(), prefix) != 0)
+    return false;
+  auto isWord = [](const std::string& text, bool digitsOnly) {
+    return !text.empty() && std::all_of(text.begin(), text.end(), [&](unsigned char c) {
+      return digitsOnly ? std::isdigit(c) != 0 : (std::isalnum(c) != 0 || c == '_');
+    });
+  };
+  const std::string rest = name.substr(prefix.size());
+  const auto first = rest.find('.'), second = first == std::string::npos ? first : rest.find('.', first + 1);
+  return second != std::string::npos && isWord(rest.substr(0, first), false) &&
+         isWord(rest.substr(first + 1, second - first - 1), true) && isWord(rest.substr(second + 1), false);
+}
+
+/// What saves of this scene killed half way left: data files of a generation no scene file names
+/// (written before the scene file was replaced) and their temporary files.
+void RemoveLeftoversOfKilledSaves(const MeshSegSceneFileContext& context, const std::set<std::string>& named)
+{
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(context.folder, ec))
+  {
+    const std::string name = entry.path().filename().string();
+    const std::string temporaryOf = meshseg::AbandonedTemporaryTarget(name);
+    if ((!temporaryOf.empty() && IsGenerationDataFile(temporaryOf, context)) ||
+        (IsGenerationDataFile(name, context) && !named.count(name) && entry.is_regular_file(ec)))
+      fs::remove(entry.path(), ec);
+  }
 }
 
 MeshSegSceneFileContext ContextFor(const std::string& sceneFile)
@@ -349,6 +383,7 @@ void vtkMeshSegScene::Save(const std::string& sceneFile) const
   for (const std::string& file : previous)
     if (!written.count(file))
       fs::remove(fs::path(context.folder) / file, ignored);
+  RemoveLeftoversOfKilledSaves(context, written);
 }
 
 void vtkMeshSegScene::Import(const std::string& sceneFile)

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -468,8 +469,10 @@ std::map<std::string, Subcommand> Subcommands()
 
 void PrintUsage(const std::map<std::string, Subcommand>& commands, std::ostream& out)
 {
-  out << "usage: meshseg SUBCOMMAND [ARGS]\n\n"
-         "Deformation-based segmentation of 3D and 4D images: batch tools.\n\nsubcommands:\n";
+  out << "usage: meshseg [--allocation-limit MB] SUBCOMMAND [ARGS]\n\n"
+         "Deformation-based segmentation of 3D and 4D images: batch tools.\n"
+         "--allocation-limit MB: a file declaring more data is refused before it is read\n"
+         "(default: half the physical memory).\n\nsubcommands:\n";
   for (const auto& [name, command] : commands)
     out << "  " << std::left << std::setw(24) << command.synopsis << "\n";
   out << "\n'meshseg SUBCOMMAND --help' explains one.\n";
@@ -481,7 +484,20 @@ int main(int argc, char* argv[])
 {
   meshseg::SilenceToolkitLogging();
   const auto commands = Subcommands();
-  const std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0] == "--allocation-limit")
+  {
+    // How much one file may declare before a reader allocates it (docs/reliability.md).
+    char* end = nullptr;
+    const double megabytes = args.size() > 1 ? std::strtod(args[1].c_str(), &end) : 0.0;
+    if (args.size() < 2 || end == args[1].c_str() || *end != '\0' || !(megabytes >= 1.0 && megabytes < 1e12))
+    {
+      std::cerr << "meshseg: error: --allocation-limit needs a number of megabytes >= 1 (see 'meshseg --help')\n";
+      return 2;
+    }
+    meshseg::SetAllocationLimit(static_cast<size_t>(megabytes * (1 << 20)));
+    args.erase(args.begin(), args.begin() + 2);
+  }
   if (args.empty() || args[0] == "--help" || args[0] == "-h")
   {
     PrintUsage(commands, args.empty() ? std::cerr : std::cout);

@@ -4,6 +4,7 @@
 
 #include "MeshSegVTKMessageCapture.h"
 #include "MeshSegErrors.h"
+#include "MeshSegFileUtilities.h"
 #include "MeshSegLabelmap.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegQualityMetrics.h"
@@ -224,6 +225,11 @@ PYBIND11_MODULE(meshseg, m)
       PyErr_SetString(PyExc_ValueError, error.what()); // a slice index or item out of range is a bad value
     }
   });
+
+  m.def("allocation_limit", &meshseg::AllocationLimit,
+        "Bytes a reader may allocate for what one file declares (default: half the physical memory).");
+  m.def("set_allocation_limit", &meshseg::SetAllocationLimit, py::arg("nbytes"),
+        "Change the allocation limit; a file declaring more is refused with DataError before it is read.");
 
   py::class_<vtkMRMLNode, Holder<vtkMRMLNode>>(m, "Node", "A node of the scene.")
     .def_property_readonly("id", &vtkMRMLNode::GetID)

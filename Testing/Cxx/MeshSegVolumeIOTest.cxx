@@ -10,6 +10,9 @@
 #include <itkMetaDataObject.h>
 #include <itkNumericSeriesFileNames.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 
 using namespace meshseg;
@@ -242,4 +245,83 @@ TEST(MeshSegVolumeIO, EmptyOrInvalidGeometryIsRefused)
   EXPECT_THROW(ValidateImage(sheared, "sheared"), DataError);
   EXPECT_THROW(ValidateImage(nullptr, "null"), DataError);
   EXPECT_NO_THROW(ValidateImage(MakeTestImage(), "good"));
+}
+
+namespace {
+
+template <typename T> void Put(std::string& bytes, size_t offset, T value, bool bigEndian)
+{
+  char raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  if (bigEndian)
+    std::reverse(raw, raw + sizeof(T));
+  bytes.replace(offset, sizeof(T), raw, sizeof(T));
+}
+
+/// A 2 x 2 x 2 float NIfTI-1 file with pixdim[1..3] = spacing.
+std::string Nifti(const double spacing[3], bool bigEndian)
+{
+  std::string bytes(352 + 8 * sizeof(float), '\0');
+  Put<int32_t>(bytes, 0, 348, bigEndian);
+  for (size_t i = 0; i < 8; ++i) // dim, pixdim
+  {
+    Put<int16_t>(bytes, 40 + 2 * i, static_cast<int16_t>(i == 0 ? 3 : i <= 3 ? 2 : 1), bigEndian);
+    Put<float>(bytes, 76 + 4 * i, static_cast<float>(i >= 1 && i <= 3 ? spacing[i - 1] : 1.0), bigEndian);
+  }
+  Put<int16_t>(bytes, 70, 16, bigEndian); // datatype float32
+  Put<int16_t>(bytes, 72, 32, bigEndian); // bitpix
+  Put<float>(bytes, 108, 352.0f, bigEndian); // vox_offset
+  bytes.replace(344, 4, "n+1\0", 4);
+  for (size_t v = 0; v < 8; ++v)
+    Put<float>(bytes, 352 + 4 * v, 1.0f, bigEndian);
+  return bytes;
+}
+
+std::string SpacingError(const std::string& path)
+{
+  try
+  {
+    ReadVolumeSeries(path);
+  }
+  catch (const DataError& error)
+  {
+    return error.what();
+  }
+  return "";
+}
+
+} // namespace
+
+// ITK reads NRRD's "nan" spacing and NIfTI's zero pixdim as 1 mm; the header is checked first.
+TEST(MeshSegVolumeIO, UnknownSpacingOfASpatialAxisIsRefused)
+{
+  ScratchFolder folder("VolumeUnknownSpacing");
+  const std::string voxels(16 * sizeof(float), '\0');
+  auto nrrd = [&](const std::string& name, const std::string& fields) {
+    WriteText(folder.File(name), "NRRD0004\ntype: float\ndimension: 4\nsizes: 2 2 2 2\n" + fields +
+                                   "encoding: raw\nendian: little\n\n" + voxels);
+    return folder.File(name);
+  };
+  // A list axis has no spacing: "nan" there is what the format says, and the volumes are read.
+  const auto list = ReadVolumeSeries(nrrd("list.nrrd", "kinds: list domain domain domain\nspacings: nan 0.5 2 3\n"));
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_DOUBLE_EQ(list[0].image->GetSpacing()[0], 0.5);
+  EXPECT_DOUBLE_EQ(list[0].image->GetSpacing()[2], 3.0);
+  EXPECT_NE(SpacingError(nrrd("list_nan.nrrd", "kinds: list domain domain domain\nspacings: nan 0.5 nan 3\n"))
+              .find("spacing of axis 2 is not given"), std::string::npos);
+  EXPECT_NE(SpacingError(nrrd("time_nan.nrrd", "spacings: 1 nan 1 1\n")).find("spacing of axis 1 is not given"),
+            std::string::npos);
+
+  const double good[3] = { 0.5, 2.0, 3.0 }, zero[3] = { 0.5, 0.0, 3.0 }, nan[3] = { 0.5, 2.0, std::nan("") };
+  for (bool bigEndian : { false, true })
+  {
+    const std::string tag = bigEndian ? "big-endian" : "little-endian";
+    WriteText(folder.File("good-" + tag + ".nii"), Nifti(good, bigEndian));
+    WriteText(folder.File("zero-" + tag + ".nii"), Nifti(zero, bigEndian));
+    WriteText(folder.File("nan-" + tag + ".nii"), Nifti(nan, bigEndian));
+    const LoadedVolume read = ReadVolume(folder.File("good-" + tag + ".nii"));
+    EXPECT_NEAR(read.image->GetSpacing()[1], 2.0, 1e-6) << tag;
+    EXPECT_NE(SpacingError(folder.File("zero-" + tag + ".nii")).find("pixdim[2] is 0"), std::string::npos) << tag;
+    EXPECT_NE(SpacingError(folder.File("nan-" + tag + ".nii")).find("pixdim[3] is NaN"), std::string::npos) << tag;
+  }
 }

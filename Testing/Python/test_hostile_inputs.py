@@ -138,6 +138,30 @@ def test_absurd_declared_sizes_are_refused_before_allocating(tmp_path):
         meshseg.Scene().add_mesh_from_file(str(legacy))
 
 
+def test_the_allocation_limit_can_be_set_from_python_and_the_command_line(tmp_path, demo):
+    volume = str(demo / "mr_brain.nrrd")  # 128 x 128 x 48 voxels: 3 MB as float
+    default = meshseg.allocation_limit()
+    assert default > 1 << 30
+    try:
+        meshseg.set_allocation_limit(1 << 20)
+        assert meshseg.allocation_limit() == 1 << 20
+        scene = meshseg.Scene()
+        with pytest.raises(meshseg.DataError, match="would need 3 MB, more than the allocation limit of 1 MB"):
+            scene.add_volume_from_file(volume)
+        assert scene.nodes == []
+        with pytest.raises(ValueError, match="must be positive"):
+            meshseg.set_allocation_limit(0)
+    finally:
+        meshseg.set_allocation_limit(default)
+    meshseg.Scene().add_volume_from_file(volume)
+    refused = subprocess.run([CLI, "--allocation-limit", "1", "info", volume], capture_output=True, text=True)
+    assert refused.returncode == 1 and "more than the allocation limit of 1 MB" in refused.stderr
+    assert subprocess.run([CLI, "--allocation-limit", "64", "info", volume], capture_output=True).returncode == 0
+    for bad in ("0", "abc", "nan", "-5"):
+        result = subprocess.run([CLI, "--allocation-limit", bad, "info", volume], capture_output=True, text=True)
+        assert result.returncode == 2 and "--allocation-limit needs" in result.stderr, (bad, result.stderr)
+
+
 def test_mesh_data_shorter_than_declared_is_an_error_with_one_clean_line(tmp_path):
     legacy = tmp_path / "short.vtk"
     legacy.write_text("# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0\n"
@@ -279,8 +303,9 @@ print("ok")
 
 def test_a_scene_save_killed_at_any_moment_leaves_a_loadable_scene(tmp_path):
     """A child saves a 1.3M-triangle scene over and over and is killed with SIGKILL at random
-    moments; each time the scene on disk loads, with all its nodes. (A killed save can leave the data
-    files it had written, under names no scene file uses; they are left alone.)"""
+    moments; each time the scene on disk loads, with all its nodes. What killed saves leave (their
+    temporary files, data files no scene file names) goes with the next save; the user's own files
+    beside the scene stay."""
     code = f"""
 import sys, meshseg
 scene = meshseg.Scene()
@@ -304,3 +329,17 @@ while True:
         loaded = meshseg.Scene.load(str(tmp_path / "s.mrml"))
         meshes = [n for n in loaded.nodes if hasattr(n, "n_faces")]
         assert sorted(m.n_faces for m in meshes) == [1280, 327680]
+    # Leftovers as a kill leaves them, whatever the moments above hit: the temporary file of a
+    # process that is gone and a data file of a generation no scene file names.
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    (tmp_path / f".s.mrml.tmp{dead.pid}-0.mrml").write_text("<MeshSegScene")
+    (tmp_path / f".s.Mesh1.123.vtp.tmp{dead.pid}-3.vtp").write_text("<VTKFile")
+    (tmp_path / "s.Mesh1.123456.vtp").write_text("<VTKFile")
+    mine = ["s.notes.txt", "s.Mesh1.backup.vtp", "s.Mesh1.vtp.orig", "t.Mesh1.123.vtp"]
+    for name in mine:
+        (tmp_path / name).write_text("the user's")
+    loaded.save(str(tmp_path / "s.mrml"))
+    named = {line.split('fileName="')[1].split('"')[0] for line in (tmp_path / "s.mrml").read_text().split("<")
+             if 'fileName="' in line}
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["s.mrml", *named, *mine])

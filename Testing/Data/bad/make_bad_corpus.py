@@ -157,9 +157,10 @@ def volume_cases():
     yield "absurd_size.nrrd", nrrd("100000 100000 100000", good), "DataError"
     yield "zero_size.nrrd", nrrd("0 2 2", b""), "DataError"
     yield "zero_spacing.nrrd", nrrd("2 2 2", good, spacings="0 1 1"), "DataError"
-    # Known gap: NRRD's "nan" spacing means "unknown" and NIfTI's zero pixdim "not given"; ITK reads
-    # both as 1 mm, and the program does not yet tell the user (docs/reliability.md).
-    yield "nan_spacing.nrrd", nrrd("2 2 2", good, spacings="nan 1 1"), "accepted"
+    # NRRD's "nan" spacing means "unknown" and NIfTI's zero pixdim "not given": ITK reads both as
+    # 1 mm, so they are refused (docs/reliability.md).
+    yield "nan_spacing.nrrd", nrrd("2 2 2", good, spacings="nan 1 1"), "DataError"
+    yield "nan_spacing_of_the_third_axis.nrrd", nrrd("2 2 2", good, spacings="1 1 NaN"), "DataError"
     yield "inf_spacing.nrrd", nrrd("2 2 2", good, spacings="inf 1 1"), "DataError"
     yield "degenerate_direction.nrrd", nrrd("2 2 2", good, spacings="", extra="space: left-posterior-superior\n"
                                             "space directions: (1,0,0) (1,0,0) (0,0,1)\n"), "DataError"
@@ -178,13 +179,20 @@ def volume_cases():
     struct.pack_into("<8f", nifti, 76, 1, 0, 1, 1, 1, 1, 1, 1)  # pixdim: x spacing 0
     struct.pack_into("<f", nifti, 108, 352)
     nifti[344:348] = b"n+1\0"
-    yield "zero_spacing.nii", bytes(nifti) + good, "accepted"  # the known gap above
+    yield "zero_spacing.nii", bytes(nifti) + good, "DataError"
+    yield "zero_spacing.nii.gz", gzip.compress(bytes(nifti) + good, mtime=0), "DataError"
+    nan_pixdim = bytearray(nifti)
+    struct.pack_into("<8f", nan_pixdim, 76, 1, 1, float("nan"), 1, 1, 1, 1, 1)
+    yield "nan_spacing.nii", bytes(nan_pixdim) + good, "DataError"
     yield "truncated.nii", bytes(nifti[:200]), "DataError"
     yield "truncated.nii.gz", gzip.compress(bytes(nifti[:200]), mtime=0), "DataError"
     yield "garbage.nii.gz", b"\x1f\x8b\x08\x00\x00\x00\x00\x00garbage", "DataError"
     yield "absurd_size.mha", (b"ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\n"
                               b"ElementType = MET_FLOAT\nElementDataFile = LOCAL\n" + good), "DataError"
     yield "garbage.mha", b"ObjectType = Image\nNDims = what\n", "DataError"
+    for name, spacing in (("zero_spacing.mha", b"0 1 1"), ("nan_spacing.mha", b"1 nan 1")):
+        yield name, (b"ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementSpacing = " + spacing +
+                     b"\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n" + good), "DataError"
     yield "not_a_volume.nrrd", b"This is a text file.\n", "DataError"
 
 
