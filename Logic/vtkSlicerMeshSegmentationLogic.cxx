@@ -429,6 +429,18 @@ int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
   return moved;
 }
 
+bool vtkSlicerMeshSegmentationLogic::RefinementShowsAFold(SurfaceMesh& refined, const meshseg::DeformationFrame& frame,
+                                                          const Vec3& vector)
+{
+  // Splitting an edge keeps the surface's shape, but a fold between neighbouring triangles, which
+  // no test of pairs that share a vertex sees, becomes an intersection of triangles that no longer
+  // share one. The refined area is tested as it was at the press; the drag is then restored.
+  meshseg::ApplyDeformation(frame, Vec3(0.0, 0.0, 0.0), refined);
+  const bool fold = this->IntersectionFinder.CountChanged(refined, meshseg::FacesAroundVertices(refined, frame.vertices), 1) > 0;
+  meshseg::ApplyDeformation(frame, vector, refined);
+  return fold;
+}
+
 double vtkSlicerMeshSegmentationLogic::DragReach(const SurfaceMesh& mesh) const
 {
   double reach = meshseg::MeshExtent(mesh).norm();
@@ -483,10 +495,13 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
       // The area's edge length at the press, but not finer than k / 8: the next area of this size
       // then holds some hundred vertices, without refining a fine start mesh further and further.
       auto copy = std::make_unique<SurfaceMesh>(m);
-      result.refinementSplits = meshseg::RefineDeformationArea(
-        *copy, frame, vector, std::max(frame.medianEdgeLength, settings.kernelSize / 8.0));
-      if (result.refinementSplits > 0)
+      meshseg::DeformationFrame refinedFrame = frame;
+      const int splits = meshseg::RefineDeformationArea(
+        *copy, refinedFrame, vector, std::max(frame.medianEdgeLength, settings.kernelSize / 8.0));
+      if (splits > 0 && (!this->GuardOn || !this->RefinementShowsAFold(*copy, refinedFrame, vector)))
       {
+        result.refinementSplits = splits;
+        frame = std::move(refinedFrame);
         refined = std::move(copy);
         work = refined.get();
       }

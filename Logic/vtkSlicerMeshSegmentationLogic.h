@@ -249,6 +249,9 @@ private:
   /// The cut point nearest to a press on slice (axis, index); throws when it is beyond the pick
   /// tolerance max(k, 2 in-plane voxels).
   meshseg::CutPoint PickCentre(int axis, int index, const SlicePlane& plane, const Vec3& onPlane, double kernelSize);
+  /// Whether the refined area, as it was at the press, intersects itself (then the drop is not refined).
+  bool RefinementShowsAFold(meshseg::SurfaceMesh& refined, const meshseg::DeformationFrame& frame,
+                            const meshseg::Vec3& vector);
   /// The longest drag accepted: the active volume's diagonal plus the mesh's (anything farther is
   /// outside every slice view, and a huge vector would only overflow the later stages).
   double DragReach(const meshseg::SurfaceMesh& mesh) const;

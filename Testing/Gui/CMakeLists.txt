@@ -34,7 +34,8 @@ foreach(test_function
   add_test(NAME gui.${test_function}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioGuiTest> ${test_function}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(gui.${test_function} PROPERTIES LABELS gui TIMEOUT 300)
+  set_tests_properties(gui.${test_function} PROPERTIES LABELS gui TIMEOUT 300
+    ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}")
 endforeach()
 
 find_package(benchmark REQUIRED)
@@ -46,4 +47,5 @@ add_dependencies(meshseg_gui_bench qSlicerMeshSegmentationModule meshseg)
 add_test(NAME gui.benchmark_smoke
   COMMAND ${XVFB_RUN} -a -s "-screen 0 3400x1500x24" $<TARGET_FILE:meshseg_gui_bench>
           --benchmark_filter=/20480$ --benchmark_min_time=0.001)
-set_tests_properties(gui.benchmark_smoke PROPERTIES LABELS gui TIMEOUT 300)
+set_tests_properties(gui.benchmark_smoke PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}")

@@ -3,13 +3,8 @@ set(MESHSEG_PYTEST_ENVIRONMENT
   "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY}"
   "MESHSEG_DEMO_DATA=${MESHSEG_TEST_DATA_DIR}"
   "MESHSEG_CLI=$<TARGET_FILE:meshseg>"
-  "PYTHONDONTWRITEBYTECODE=1")
-if(MESHSEG_SANITIZERS)
-  # The interpreter is not instrumented: the AddressSanitizer runtime must be loaded before the module.
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE MESHSEG_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND MESHSEG_PYTEST_ENVIRONMENT "LD_PRELOAD=${MESHSEG_LIBASAN}")
-endif()
+  "PYTHONDONTWRITEBYTECODE=1"
+  ${MESHSEG_SANITIZED_PYTHON_ENVIRONMENT})
 foreach(test_file test_bindings test_cli test_logic test_propagation test_hostile_inputs test_bad_corpus test_soak)
   add_test(NAME python_${test_file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py)
