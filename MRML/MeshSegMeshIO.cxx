@@ -18,7 +18,9 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,37 +45,55 @@ vtkSmartPointer<vtkPolyData> ReadWithVTK(vtkAlgorithm* reader, const std::string
   return output;
 }
 
-/// A legacy VTK file's declared point count, checked against what the file can hold and the
-/// allocation limit before VTK's reader allocates and walks it.
-void CheckLegacyPointCount(const std::string& path)
+/// A legacy VTK file's declared sizes, checked against what the file can hold and the allocation
+/// limit before VTK's reader allocates and walks them: the POINTS count (3 values each) and the
+/// value count of each cell section (VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS: "n size", in the
+/// 5.1 format offsets and connectivity). An ASCII value takes at least 2 bytes ("0 "), a binary
+/// one its type's size (cells at least 4). The whole file is scanned line by line.
+void CheckLegacyDeclaredSizes(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
+  const double fileSize = static_cast<double>(fs::file_size(path));
   std::string line;
   bool binary = false;
-  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines)
+  for (long lines = 0; std::getline(in, line); ++lines)
   {
+    if (lines == 2)
+      binary = line.rfind("BINARY", 0) == 0;
+    if (line.empty() || !std::isupper(static_cast<unsigned char>(line[0])))
+      continue;
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (lines == 2)
-      binary = keyword == "BINARY";
-    if (keyword != "POINTS")
-      continue;
-    double count = -1.0;
-    std::string type;
-    words >> count >> type;
-    if (!(count >= 0.0))
-      throw DataError("'" + path + "': the POINTS line does not give a point count");
-    static const std::map<std::string, int> sizes{ { "float", 4 }, { "double", 8 }, { "int", 4 }, { "short", 2 },
-                                                   { "char", 1 }, { "long", 8 }, { "unsigned_char", 1 } };
-    const auto size = sizes.find(type);
-    const double remaining = static_cast<double>(fs::file_size(path)) - static_cast<double>(in.tellg());
-    const double needed = 3.0 * count * (binary ? (size == sizes.end() ? 1 : size->second) : 2); // "0 0 0\n"
-    if (needed > remaining + 1.0)
-      throw DataError("'" + path + "' declares " + std::to_string(static_cast<long long>(count)) +
-                      " points, more than the file holds");
-    RequireAllocation(3.0 * count * sizeof(double), "'" + path + "'");
-    return;
+    if (keyword == "POINTS")
+    {
+      double count = -1.0;
+      std::string type;
+      words >> count >> type;
+      if (!(count >= 0.0))
+        throw DataError("'" + path + "': the POINTS line does not give a point count");
+      static const std::map<std::string, int> sizes{ { "float", 4 }, { "double", 8 }, { "int", 4 }, { "short", 2 },
+                                                     { "char", 1 }, { "long", 8 }, { "unsigned_char", 1 } };
+      const auto size = sizes.find(type);
+      const double remaining = fileSize - static_cast<double>(in.tellg());
+      const double needed = 3.0 * count * (binary ? (size == sizes.end() ? 1 : size->second) : 2); // "0 0 0\n"
+      if (needed > remaining + 1.0)
+        throw DataError("'" + path + "' declares " + std::to_string(static_cast<long long>(count)) +
+                        " points, more than the file holds");
+      RequireAllocation(3.0 * count * sizeof(double), "'" + path + "'");
+    }
+    else if (keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS")
+    {
+      double cells = -1.0, values = -1.0;
+      words >> cells >> values;
+      if (!(cells >= 0.0) || !(values >= 0.0))
+        throw DataError("'" + path + "': the " + keyword + " line does not give its counts");
+      if (values * (binary ? 4.0 : 2.0) > fileSize)
+        throw DataError("'" + path + "' declares " + std::to_string(static_cast<long long>(cells)) + " " +
+                        keyword + " cells of " + std::to_string(static_cast<long long>(values)) +
+                        " values, more than the file holds");
+      RequireAllocation((cells + values) * sizeof(int64_t), "'" + path + "'");
+    }
   }
 }
 
@@ -160,7 +180,7 @@ static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport*
         if (!legacy->IsFilePolyData())
           throw DataError("'" + path + "' is not a VTK polydata file");
       }
-      CheckLegacyPointCount(path);
+      CheckLegacyDeclaredSizes(path);
       reader = legacy;
     }
     else if (extension == ".vtp")

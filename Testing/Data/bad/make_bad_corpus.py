@@ -102,6 +102,10 @@ def vtk_cases():
     yield "shorter_than_declared.vtk", head + "POINTS 3 float\n0 0 0 1 0 0\nPOLYGONS 1 4\n3 0 1 2\n", "DataError"
     yield "absurd_polygon_count.vtk", head + "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 1000000000 4000000000\n" \
         "3 0 2 1\n", "DataError"
+    yield "absurd_polygon_count_binary.vtk", head.replace("ASCII", "BINARY") + "POINTS 4 float\n" + "\0" * 48 + \
+        "\nPOLYGONS 2000000000 8000000000\n" + "\0" * 16, "DataError"
+    yield "absurd_line_count_after_point_data.vtk", head + "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\n" \
+        "POLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\nLINES 1000000000 3000000000\n2 0 1\n", "DataError"
     yield "index_out_of_range.vtk", head + "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n" \
         "3 0 1 3\n3 0 3 2\n3 1 2 9\n", "DataError"
     yield "nan_coordinate.vtk", head + "POINTS 4 float\n0 0 0 nan 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n" \
