@@ -21,6 +21,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -94,6 +95,47 @@ void CheckLegacyDeclaredSizes(const std::string& path)
                         " values, more than the file holds");
       RequireAllocation((cells + values) * sizeof(int64_t), "'" + path + "'");
     }
+  }
+}
+
+/// A VTK XML polydata file's declared sizes (each <Piece>'s NumberOfPoints, NumberOfVerts,
+/// NumberOfLines, NumberOfStrips and NumberOfPolys, up to the appended data), checked against the
+/// allocation limit before VTK's reader allocates them: 3 doubles per point, and at least an
+/// offset and three indices (64-bit) per cell. (Not against the file's size: compressed arrays
+/// may declare far more than the file holds.)
+void CheckXMLDeclaredSizes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string text, chunk(1 << 20, '\0');
+  double bytes = 0.0;
+  size_t scanned = 0;
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0)
+  {
+    text.append(chunk.data(), static_cast<size_t>(in.gcount()));
+    const size_t appended = text.find("<AppendedData");
+    const size_t end = appended == std::string::npos ? text.size() : appended;
+    for (size_t at = text.find("<Piece", scanned); at != std::string::npos && at < end; at = text.find("<Piece", at + 6))
+    {
+      const size_t close = text.find('>', at);
+      if (close == std::string::npos)
+        break; // the tag continues in the next chunk
+      const std::string tag = text.substr(at, close - at);
+      auto attribute = [&](const std::string& name) {
+        const size_t found = tag.find(name + "=");
+        return found == std::string::npos ? 0.0 : std::atof(tag.c_str() + found + name.size() + 2);
+      };
+      bytes += 3.0 * sizeof(double) * attribute("NumberOfPoints");
+      for (const char* cells : { "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+        bytes += 4.0 * sizeof(int64_t) * attribute(cells);
+      scanned = close;
+    }
+    RequireAllocation(bytes, "'" + path + "'");
+    if (appended != std::string::npos)
+      return;
+    // Keep only what a tag cut at the chunk's end needs.
+    const size_t keep = std::min(text.size(), std::max(scanned, text.size() > 4096 ? text.size() - 4096 : 0));
+    text.erase(0, keep);
+    scanned = scanned > keep ? scanned - keep : 0;
   }
 }
 
@@ -185,6 +227,7 @@ static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport*
     }
     else if (extension == ".vtp")
     {
+      CheckXMLDeclaredSizes(path);
       auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
       xml->SetFileName(path.c_str());
       reader = xml;
