@@ -1,16 +1,22 @@
 # The simulated-user evaluation on the real MRI (pytest), CTest label "evaluation". Its report
 # (table, JSON, Dice plot) is written to the build tree; docs/evaluation.md quotes one.
+# Under the sanitizers (.ci/sanitize) the evaluation runs about four times slower.
+if(MESHSEG_SANITIZERS)
+  set(MESHSEG_EVALUATION_TIMEOUT 7200)
+else()
+  set(MESHSEG_EVALUATION_TIMEOUT 1800)
+endif()
 add_test(NAME evaluation_simulated_user
   COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_evaluation.py)
 set_tests_properties(evaluation_simulated_user PROPERTIES
   LABELS evaluation
-  TIMEOUT 1800
+  TIMEOUT ${MESHSEG_EVALUATION_TIMEOUT}
   ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY};MESHSEG_EVALUATION_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Evaluation;PYTHONDONTWRITEBYTECODE=1;${MESHSEG_SANITIZED_PYTHON_ENVIRONMENT}")
 
 add_test(NAME evaluation_propagation
   COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_propagation_evaluation.py)
 set_tests_properties(evaluation_propagation PROPERTIES
   LABELS evaluation
-  TIMEOUT 1800
+  TIMEOUT ${MESHSEG_EVALUATION_TIMEOUT}
   FIXTURES_REQUIRED demo_data
   ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY};MESHSEG_EVALUATION_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Evaluation;MESHSEG_DEMO_DATA=${MESHSEG_TEST_DATA_DIR};PYTHONDONTWRITEBYTECODE=1;${MESHSEG_SANITIZED_PYTHON_ENVIRONMENT}")
