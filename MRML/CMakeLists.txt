@@ -7,6 +7,7 @@ add_library(MeshSegMRML
   MeshSegMeshIO.cxx
   MeshSegPolyDataConversion.cxx
   MeshSegSceneLoading.cxx
+  MeshSegText.cxx
   MeshSegVTKMessageCapture.cxx
   MeshSegVolumeIO.cxx
   vtkMRMLEdgeMapNode.cxx

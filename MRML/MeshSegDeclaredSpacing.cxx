@@ -2,6 +2,7 @@
 
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
+#include "MeshSegText.h"
 
 #include <zlib.h>
 
@@ -11,27 +12,11 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace meshseg {
 
 namespace {
-
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text;
-}
-
-std::vector<std::string> Words(const std::string& text)
-{
-  std::istringstream in(text);
-  std::vector<std::string> words;
-  for (std::string word; in >> word;)
-    words.push_back(word);
-  return words;
-}
 
 [[noreturn]] void Unknown(const std::string& path, size_t axis, const std::string& said)
 {
@@ -57,7 +42,7 @@ void CheckNrrd(const std::string& path)
     const auto colon = line.find(": ");
     if (line[0] == '#' || colon == std::string::npos)
       continue;
-    const std::string key = Lower(line.substr(0, colon));
+    const std::string key = LowerCase(line.substr(0, colon));
     if (key == "spacings")
       spacings = line.substr(colon + 2), haveSpacings = true;
     else if (key == "kinds")
@@ -65,7 +50,7 @@ void CheckNrrd(const std::string& path)
   }
   if (!haveSpacings)
     return; // "space directions" (checked by ITK and ValidateImage) or no spacing: 1 mm by the format
-  const std::vector<std::string> values = Words(spacings), axisKinds = Words(Lower(kinds));
+  const std::vector<std::string> values = SplitWords(spacings), axisKinds = SplitWords(LowerCase(kinds));
   size_t spatial = 0;
   for (size_t axis = 0; axis < values.size() && spatial < 3; ++axis)
   {
@@ -73,7 +58,7 @@ void CheckNrrd(const std::string& path)
     if (kind != "domain" && kind != "space")
       continue;
     ++spatial;
-    if (Lower(values[axis]) == "nan")
+    if (LowerCase(values[axis]) == "nan")
       Unknown(path, axis, "\"nan\" in the header's spacings");
   }
 }

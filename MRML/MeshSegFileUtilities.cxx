@@ -1,10 +1,9 @@
 #include "MeshSegFileUtilities.h"
 
 #include "MeshSegErrors.h"
+#include "MeshSegText.h"
 
-#include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <filesystem>
 #include <system_error>
 
@@ -21,9 +20,7 @@ namespace meshseg {
 
 std::string FileExtension(const std::string& path)
 {
-  std::string name = fs::path(path).filename().string();
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string name = LowerCase(fs::path(path).filename().string());
   for (const char* doubled : { ".nii.gz", ".nrrd.gz" })
   {
     const std::string suffix(doubled);

@@ -1,6 +1,7 @@
 #include "MeshSegMeshFormats.h"
 
 #include "MeshSegErrors.h"
+#include "MeshSegText.h"
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -13,7 +14,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace meshseg::formats {
@@ -34,15 +34,6 @@ bool ParseIndex(const std::string& token, long long& value)
   char* end = nullptr;
   value = std::strtoll(token.c_str(), &end, 10);
   return !token.empty() && end != token.c_str();
-}
-
-std::vector<std::string> Tokens(const std::string& line)
-{
-  std::istringstream in(line);
-  std::vector<std::string> tokens;
-  for (std::string token; in >> token;)
-    tokens.push_back(token);
-  return tokens;
 }
 
 vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points, vtkCellArray* polys)
@@ -99,7 +90,7 @@ vtkSmartPointer<vtkPolyData> ReadOBJ(const std::string& path)
   for (std::string line; std::getline(file, line);)
   {
     ++lineNumber;
-    const std::vector<std::string> tokens = Tokens(line.substr(0, line.find('#')));
+    const std::vector<std::string> tokens = SplitWords(line.substr(0, line.find('#')));
     if (tokens.empty())
       continue;
     if (tokens[0] == "v")
@@ -139,7 +130,7 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
   std::vector<std::vector<std::string>> lines;
   for (std::string line; std::getline(file, line);)
   {
-    std::vector<std::string> tokens = Tokens(line.substr(0, line.find('#')));
+    std::vector<std::string> tokens = SplitWords(line.substr(0, line.find('#')));
     if (!tokens.empty())
       lines.push_back(std::move(tokens));
   }
@@ -272,7 +263,7 @@ vtkSmartPointer<vtkPolyData> ReadPLY(const std::string& path)
   bool ended = false;
   while (!ended && std::getline(file, line))
   {
-    const std::vector<std::string> tokens = Tokens(line);
+    const std::vector<std::string> tokens = SplitWords(line);
     if (tokens.empty() || tokens[0] == "comment" || tokens[0] == "obj_info")
       continue;
     if (tokens[0] == "end_header")

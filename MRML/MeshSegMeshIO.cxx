@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -106,36 +107,24 @@ void CheckLegacyDeclaredSizes(const std::string& path)
 void CheckXMLDeclaredSizes(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
-  std::string text, chunk(1 << 20, '\0');
   double bytes = 0.0;
-  size_t scanned = 0;
-  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0)
+  // Inline data holds no '<' (XML escapes it), so skipping to the next '<' skips whole arrays.
+  while (in.ignore(std::numeric_limits<std::streamsize>::max(), '<'))
   {
-    text.append(chunk.data(), static_cast<size_t>(in.gcount()));
-    const size_t appended = text.find("<AppendedData");
-    const size_t end = appended == std::string::npos ? text.size() : appended;
-    for (size_t at = text.find("<Piece", scanned); at != std::string::npos && at < end; at = text.find("<Piece", at + 6))
-    {
-      const size_t close = text.find('>', at);
-      if (close == std::string::npos)
-        break; // the tag continues in the next chunk
-      const std::string tag = text.substr(at, close - at);
-      auto attribute = [&](const std::string& name) {
-        const size_t found = tag.find(name + "=");
-        return found == std::string::npos ? 0.0 : std::atof(tag.c_str() + found + name.size() + 2);
-      };
-      bytes += 3.0 * sizeof(double) * attribute("NumberOfPoints");
-      for (const char* cells : { "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
-        bytes += 4.0 * sizeof(int64_t) * attribute(cells);
-      scanned = close;
-    }
+    std::string tag;
+    std::getline(in, tag, '>');
+    if (tag.rfind("AppendedData", 0) == 0)
+      break;
+    if (tag.rfind("Piece", 0) != 0)
+      continue;
+    auto attribute = [&](const std::string& name) {
+      const size_t found = tag.find(name + "=");
+      return found == std::string::npos ? 0.0 : std::atof(tag.c_str() + found + name.size() + 2);
+    };
+    bytes += 3.0 * sizeof(double) * attribute("NumberOfPoints");
+    for (const char* cells : { "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+      bytes += 4.0 * sizeof(int64_t) * attribute(cells);
     RequireAllocation(bytes, "'" + path + "'");
-    if (appended != std::string::npos)
-      return;
-    // Keep only what a tag cut at the chunk's end needs.
-    const size_t keep = std::min(text.size(), std::max(scanned, text.size() > 4096 ? text.size() - 4096 : 0));
-    text.erase(0, keep);
-    scanned = scanned > keep ? scanned - keep : 0;
   }
 }
 
