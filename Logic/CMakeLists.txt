@@ -17,6 +17,7 @@ add_library(MeshSegLogic
   MeshSegInterpolation.cxx
   MeshSegMeshInvariants.cxx
   MeshSegMeshTransaction.cxx
+  MeshSegMotionTracking.cxx
   MeshSegNoiseEstimate.cxx
   MeshSegOperation.cxx
   MeshSegPhantoms.cxx

@@ -19,6 +19,7 @@
 #include "MeshSegLogicExport.h"
 #include "MeshSegOperation.h"
 #include "MeshSegMeshTransaction.h"
+#include "MeshSegMotionTracking.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegSliceCut.h"
 #include "MeshSegSmoothing.h"
@@ -30,6 +31,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -91,6 +93,23 @@ public:
   PropagationResult Propagate(const std::vector<meshseg::OperationRecord>& operations,
                               const std::vector<int>& targets = {}, bool weighted = true,
                               std::optional<double> sigma = std::nullopt, int threads = 0);
+
+  struct TrackingResult
+  {
+    std::string label;
+    std::vector<int> items;          ///< the targets, in order
+    std::vector<double> largestMove; ///< mm: the longest vertex displacement, per target
+    std::vector<double> scaledTo;    ///< the share of the motion the guard kept, per target (1: all)
+    double seconds = 0.0;
+  };
+  /// Track Mesh (MeshSegMotionTracking.h; beyond the thesis): the active item's mesh carried to
+  /// every target item (default: every other item) along the image motion from the active item
+  /// to that one, instead of copied. Time series only (the items of a 3D+M set show different
+  /// contrasts and do not move). Each target's result is guarded: where the carried mesh would
+  /// intersect itself more than the active one, the motion is scaled back (bisection). Tasks,
+  /// threads, Cancel ("tracking" every 20 ms) and the one undo step as Propagate.
+  TrackingResult TrackMesh(const std::vector<int>& targets = {},
+                           const meshseg::MotionTrackingSettings& settings = {}, int threads = 0);
 
   /// The 2D cut of the active mesh with slice (axis, index) of the active volume (sec. 4.6).
   meshseg::SliceCut CutSlice(int axis, int index);
@@ -259,6 +278,17 @@ private:
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
   void Stage(const char* name) const;
+  /// Runs task(i, cancel) for every i below \p count on up to \p threads workers (0: the cores),
+  /// hearing \p stage on the calling thread every 20 ms. The first failure (or a Cancel thrown
+  /// by the stage callback) sets cancel for the other tasks and is rethrown once all have ended.
+  void RunItemTasks(size_t count, int threads, const char* stage,
+                    const std::function<void(size_t, const std::atomic<bool>&)>& task);
+  /// Throws before anything changes for a target item of a whole-mesh 4D operation that is out of
+  /// range, given twice, the active item itself, without a mesh of its own or with one in use.
+  void CheckTargetItems(const std::vector<int>& items, const vtkMRMLMeshNode* source, const char* what) const;
+  /// Commits a group step of whole-mesh parts: the meshes in one scene batch, then the history.
+  /// Returns the step's label.
+  std::string CommitMeshParts(meshseg::UndoStep step);
   /// The one commit path: \p compute changes the mesh through the transaction (and fills in the
   /// record's label); then the result is verified, guarded and committed, or everything rolled back.
   OptimisationResult Run(meshseg::OperationRecord record,

@@ -1,6 +1,6 @@
-// The logic facade's 4D operations (sec. 4.14, 4.15.2): the mesh of an item, Set Mesh (alg. 4.16)
-// and the propagation of recorded operations (alg. 4.17, 4.19; MeshSegPropagation.h), each one
-// undo step over several meshes.
+// The logic facade's 4D operations (sec. 4.14, 4.15.2): the mesh of an item, Set Mesh (alg. 4.16),
+// the propagation of recorded operations (alg. 4.17, 4.19; MeshSegPropagation.h) and Track Mesh
+// (MeshSegMotionTracking.h), each one undo step over several meshes.
 
 #include "vtkSlicerMeshSegmentationLogic.h"
 
@@ -11,6 +11,8 @@
 #include "vtkMRMLVolumeSequenceNode.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -56,32 +58,27 @@ void vtkSlicerMeshSegmentationLogic::SetEdgeDetectionSettings(const meshseg::Edg
   this->EdgeSettings = settings;
 }
 
-std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& items)
+void vtkSlicerMeshSegmentationLogic::CheckTargetItems(const std::vector<int>& items, const vtkMRMLMeshNode* source,
+                                                      const char* what) const
 {
-  RequireSequence(this->GetActiveSequence(), "SetMeshTo");
-  vtkMRMLMeshNode* source = this->RequireEditableMesh("Set Mesh");
-  if (items.empty())
-    throw std::invalid_argument("SetMeshTo: no items given");
   std::set<int> seen;
   for (int item : items)
   {
     vtkMRMLMeshNode* target = this->MeshOf(item); // range checked
     if (item == this->ActiveItem)
-      throw std::invalid_argument("SetMeshTo: item " + std::to_string(item) + " is the active item");
+      throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " is the active item");
     if (!seen.insert(item).second)
-      throw std::invalid_argument("SetMeshTo: item " + std::to_string(item) + " is given twice");
+      throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " is given twice");
     if (!target || target == source)
-      throw std::invalid_argument("SetMeshTo: item " + std::to_string(item) + " has no mesh of its own");
+      throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " has no mesh of its own");
     if (target->IsLocked())
-      throw std::logic_error("SetMeshTo: the mesh of item " + std::to_string(item) + " is in use (" +
+      throw std::logic_error(std::string(what) + ": the mesh of item " + std::to_string(item) + " is in use (" +
                              target->GetLockReason() + ")");
   }
-  meshseg::UndoStep step;
-  step.record.type = "set_mesh";
-  step.record.label = "Set the mesh of item " + std::to_string(this->ActiveItem) + " to " +
-                      std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
-  for (int item : items)
-    step.parts.push_back(MeshPart(this->MeshOf(item), this->MeshOf(item)->GetMesh(), source->GetMesh(), step.record.label));
+}
+
+std::string vtkSlicerMeshSegmentationLogic::CommitMeshParts(meshseg::UndoStep step)
+{
   {
     vtkMeshSegSceneBatch batch(this->Scene);
     for (const meshseg::UndoStep& part : step.parts)
@@ -94,6 +91,22 @@ std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& it
   const std::string label = step.record.label;
   this->History.Push(std::move(step));
   return label;
+}
+
+std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& items)
+{
+  RequireSequence(this->GetActiveSequence(), "SetMeshTo");
+  vtkMRMLMeshNode* source = this->RequireEditableMesh("Set Mesh");
+  if (items.empty())
+    throw std::invalid_argument("SetMeshTo: no items given");
+  this->CheckTargetItems(items, source, "SetMeshTo");
+  meshseg::UndoStep step;
+  step.record.type = "set_mesh";
+  step.record.label = "Set the mesh of item " + std::to_string(this->ActiveItem) + " to " +
+                      std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
+  for (int item : items)
+    step.parts.push_back(MeshPart(this->MeshOf(item), this->MeshOf(item)->GetMesh(), source->GetMesh(), step.record.label));
+  return this->CommitMeshParts(std::move(step));
 }
 
 vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic::Propagate(
@@ -163,63 +176,11 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     inputs.push_back(std::move(target));
   }
 
-  // One task per target; workers take the next target until none is left.
-  const int workers = std::max(1, std::min<int>(static_cast<int>(inputs.size()),
-                                                threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
   std::vector<meshseg::PropagationOutcome> outcomes(inputs.size());
-  std::vector<std::exception_ptr> errors(inputs.size());
-  std::atomic<size_t> next{ 0 };
-  std::atomic<int> running{ workers };
-  std::atomic<bool> cancel{ false };
   const meshseg::EdgeDetectionSettings edgeSettings = this->EdgeSettings;
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w)
-    pool.emplace_back([&] {
-      for (size_t i = next++; i < inputs.size() && !cancel; i = next++)
-        try
-        {
-          outcomes[i] = meshseg::PropagateToItem(inputs[i], operations, recordedItem, weighted, s, edgeSettings, cancel);
-        }
-        catch (...)
-        {
-          errors[i] = std::current_exception();
-          cancel = true; // one failure fails the propagation: stop the others
-        }
-      --running;
-    });
-  std::exception_ptr stopped;
-  while (running > 0)
-  {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!stopped)
-      try
-      {
-        this->Stage("propagation");
-      }
-      catch (...)
-      {
-        stopped = std::current_exception();
-        cancel = true;
-      }
-  }
-  for (std::thread& t : pool)
-    t.join();
-  if (stopped)
-    std::rethrow_exception(stopped);
-  // The failure that stopped the others, not the Cancel they then saw.
-  std::exception_ptr cancelled;
-  for (const std::exception_ptr& error : errors)
-    if (error)
-      try
-      {
-        std::rethrow_exception(error);
-      }
-      catch (const meshseg::PropagationCancelled&)
-      {
-        cancelled = error;
-      }
-  if (cancelled)
-    std::rethrow_exception(cancelled);
+  this->RunItemTasks(inputs.size(), threads, "propagation", [&](size_t i, const std::atomic<bool>& cancel) {
+    outcomes[i] = meshseg::PropagateToItem(inputs[i], operations, recordedItem, weighted, s, edgeSettings, cancel);
+  });
 
   // Commit: the targets' meshes and one undo step; edges the tasks found go into the scene.
   char weighting[64];
@@ -253,6 +214,126 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
   }
   result.label = step.record.label;
   this->History.Push(std::move(step));
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void vtkSlicerMeshSegmentationLogic::RunItemTasks(size_t count, int threads, const char* stage,
+                                                  const std::function<void(size_t, const std::atomic<bool>&)>& task)
+{
+  // One task per item; workers take the next item until none is left.
+  const int workers = std::max(1, std::min<int>(static_cast<int>(count),
+                                                threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<size_t> next{ 0 };
+  std::atomic<int> running{ workers };
+  std::atomic<bool> cancel{ false };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (size_t i = next++; i < count && !cancel; i = next++)
+        try
+        {
+          task(i, cancel);
+        }
+        catch (...)
+        {
+          errors[i] = std::current_exception();
+          cancel = true; // one failure fails them all: stop the others
+        }
+      --running;
+    });
+  std::exception_ptr stopped;
+  while (running > 0)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!stopped)
+      try
+      {
+        this->Stage(stage);
+      }
+      catch (...)
+      {
+        stopped = std::current_exception();
+        cancel = true;
+      }
+  }
+  for (std::thread& t : pool)
+    t.join();
+  if (stopped)
+    std::rethrow_exception(stopped);
+  // The failure that stopped the others, not the Cancel they then saw.
+  std::exception_ptr cancelled;
+  for (const std::exception_ptr& error : errors)
+    if (error)
+      try
+      {
+        std::rethrow_exception(error);
+      }
+      catch (const meshseg::PropagationCancelled&)
+      {
+        cancelled = error;
+      }
+  if (cancelled)
+    std::rethrow_exception(cancelled);
+}
+
+vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::TrackMesh(
+  const std::vector<int>& targets, const meshseg::MotionTrackingSettings& settings, int threads)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkMRMLVolumeSequenceNode* sequence = RequireSequence(this->GetActiveSequence(), "TrackMesh");
+  vtkMRMLMeshNode* source = this->RequireEditableMesh("Track Mesh");
+  if (sequence->GetKind() != vtkMRMLVolumeSequenceNode::Kind::Time)
+    throw std::invalid_argument("Track Mesh follows motion between time points; the items of a multimodal data set "
+                                "show different contrasts of one registered anatomy (use Set Mesh)");
+  meshseg::ValidateMotionTrackingSettings(settings);
+  if (threads < 0)
+    throw std::invalid_argument("TrackMesh: the number of threads must be >= 0");
+  TrackingResult result;
+  result.items = targets;
+  if (result.items.empty())
+    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+      if (i != this->ActiveItem)
+        result.items.push_back(i);
+  this->CheckTargetItems(result.items, source, "TrackMesh");
+
+  // The tasks read the source mesh and the volumes only (copies and read-only images).
+  const meshseg::SurfaceMesh sourceMesh = source->GetMesh();
+  const meshseg::FloatImage3* fixed = sequence->GetVolume(this->ActiveItem)->GetImage();
+  std::vector<meshseg::SurfaceMesh> carried(result.items.size(), sourceMesh);
+  result.largestMove.assign(result.items.size(), 0.0);
+  result.scaledTo.assign(result.items.size(), 1.0);
+  this->RunItemTasks(result.items.size(), threads, "tracking", [&](size_t i, const std::atomic<bool>& cancel) {
+    const meshseg::FloatImage3* moving = sequence->GetVolume(result.items[i])->GetImage();
+    const std::vector<Vec3> motion = meshseg::TrackVertices(*fixed, *moving, sourceMesh, settings, &cancel);
+    meshseg::SurfaceMesh& mesh = carried[i];
+    std::vector<int> vertices(mesh.n_vertices());
+    std::vector<Vec3> from(mesh.n_vertices());
+    for (const auto v : mesh.vertices())
+    {
+      const size_t k = static_cast<size_t>(v.idx());
+      vertices[k] = v.idx();
+      from[k] = mesh.point(v);
+      mesh.set_point(v, from[k] + motion[k]);
+      result.largestMove[i] = std::max(result.largestMove[i], motion[k].norm());
+      if (!std::isfinite(motion[k][0] + motion[k][1] + motion[k][2]))
+        throw std::runtime_error("Track Mesh: the motion to item " + std::to_string(result.items[i]) +
+                                 " is not finite; nothing was changed");
+    }
+    meshseg::SelfIntersectionFinder finder;
+    result.scaledTo[i] = meshseg::GuardMovedVertices(mesh, vertices, from, finder).scaledTo;
+    mesh.update_normals();
+  });
+
+  meshseg::UndoStep step;
+  step.record.type = "track_mesh";
+  step.record.label = "Track the mesh of item " + std::to_string(this->ActiveItem) + " to " +
+                      std::to_string(result.items.size()) + (result.items.size() == 1 ? " item" : " items");
+  for (size_t i = 0; i < result.items.size(); ++i)
+    step.parts.push_back(MeshPart(this->MeshOf(result.items[i]), this->MeshOf(result.items[i])->GetMesh(),
+                                  std::move(carried[i]), step.record.label));
+  result.label = this->CommitMeshParts(std::move(step));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

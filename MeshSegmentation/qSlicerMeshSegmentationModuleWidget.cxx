@@ -35,6 +35,7 @@
 
 #include <vtkCallbackCommand.h>
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -165,7 +166,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
     for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
       editor->setEdgeOverlay(visible, byClass);
   });
-  // 4D (sec. 5.4.4): Set Mesh, Prop. Start / Prop. End, Weight Deform.
+  // 4D (sec. 5.4.4): Set Mesh, Prop. Start / Prop. End, Weight Deform; and Track Mesh.
   connect(this->TransformDeform, &qMeshSegTransformDeformWidget::setMeshRequested, this, [this] {
     vtkMRMLVolumeSequenceNode* sequence = this->Logic->GetActiveSequence();
     if (!sequence)
@@ -210,6 +211,17 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
         .arg(QString::fromStdString(result.label))
         .arg(result.seconds, 0, 'f', 1)
         .arg(skipped ? QString(" (%1 left out on far or missed items)").arg(skipped) : QString());
+    });
+  });
+  connect(this->TransformDeform, &qMeshSegTransformDeformWidget::trackMeshRequested, this, [this] {
+    this->runOperation("Track Mesh", [this] {
+      const auto result = this->Logic->TrackMesh();
+      const double largest =
+        result.largestMove.empty() ? 0.0 : *std::max_element(result.largestMove.begin(), result.largestMove.end());
+      return QString("%1 in %2 s (largest move %3 mm)")
+        .arg(QString::fromStdString(result.label))
+        .arg(result.seconds, 0, 'f', 1)
+        .arg(largest, 0, 'f', 1);
     });
   });
   connect(this->History, &qMeshSegHistoryWidget::undoRequested, this, &qSlicerMeshSegmentationModuleWidget::undo);
@@ -399,7 +411,9 @@ void qSlicerMeshSegmentationModuleWidget::updateHistory()
   this->History->setHistory(this->Logic->GetHistoryLabels(), this->Logic->GetRedoLabels());
   this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->App->isTaskRunning());
   this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->App->isTaskRunning());
-  this->TransformDeform->setFourDEnabled(this->Logic->GetActiveSequence() != nullptr);
+  vtkMRMLVolumeSequenceNode* sequence = this->Logic->GetActiveSequence();
+  this->TransformDeform->setFourDEnabled(sequence != nullptr,
+                                         sequence && sequence->GetKind() == vtkMRMLVolumeSequenceNode::Kind::Time);
   this->TransformDeform->setRecording(this->Logic->IsRecording());
 }
 

@@ -107,9 +107,13 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
   this->PropEndButton = new QPushButton("Prop. End", box);
   this->PropEndButton->setToolTip("Stop recording and apply the recorded operations to every other volume of the 4D data "
                                   "set, each on its own outline and edges, one task per volume (alg. 4.17); one undo step");
+  this->TrackMeshButton = new QPushButton("Track Mesh", box);
+  this->TrackMeshButton->setToolTip("Carry the mesh of the time point on display to every other time point along the "
+                                    "image motion between them, instead of copying it (diffeomorphic demons); one undo step");
   fourD->addWidget(this->SetMeshButton);
   fourD->addWidget(this->PropStartButton);
   fourD->addWidget(this->PropEndButton);
+  fourD->addWidget(this->TrackMeshButton);
   boxLayout->addLayout(fourD);
   this->WeightDeformBox = new QCheckBox("Weight Deform", box);
   this->WeightDeformBox->setToolTip("Scale each propagated operation by the Gaussian of the number of volumes between "
@@ -120,6 +124,7 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
   connect(this->SetMeshButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::setMeshRequested);
   connect(this->PropStartButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::propagationStartRequested);
   connect(this->PropEndButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::propagationEndRequested);
+  connect(this->TrackMeshButton, &QPushButton::clicked, this, &qMeshSegTransformDeformWidget::trackMeshRequested);
   this->setFourDEnabled(false);
 
   connect(this->KernelSlider, &QSlider::valueChanged, this, [this](int value) {
@@ -157,9 +162,10 @@ bool qMeshSegTransformDeformWidget::weightDeform() const
   return this->WeightDeformBox->isChecked();
 }
 
-void qMeshSegTransformDeformWidget::setFourDEnabled(bool enabled)
+void qMeshSegTransformDeformWidget::setFourDEnabled(bool enabled, bool timeSeries)
 {
   this->FourD = enabled;
+  this->TimeSeries = enabled && timeSeries;
   this->setRecording(this->Recording);
 }
 
@@ -169,6 +175,7 @@ void qMeshSegTransformDeformWidget::setRecording(bool recording)
   this->SetMeshButton->setEnabled(this->FourD && !recording);
   this->PropStartButton->setEnabled(this->FourD && !recording);
   this->PropEndButton->setEnabled(this->FourD && recording);
+  this->TrackMeshButton->setEnabled(this->TimeSeries && !recording);
   this->PropStartButton->setText(recording ? "Recording..." : "Prop. Start");
 }
 

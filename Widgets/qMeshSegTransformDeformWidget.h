@@ -36,10 +36,11 @@ public:
   QPushButton* setMeshButton() const { return this->SetMeshButton; }
   QPushButton* propagationStartButton() const { return this->PropStartButton; }
   QPushButton* propagationEndButton() const { return this->PropEndButton; }
+  QPushButton* trackMeshButton() const { return this->TrackMeshButton; }
   QCheckBox* weightDeformCheckBox() const { return this->WeightDeformBox; }
   bool weightDeform() const;
-  /// The 4D buttons work on a 4D data set only.
-  void setFourDEnabled(bool enabled);
+  /// The 4D buttons work on a 4D data set only; Track Mesh on a time series only.
+  void setFourDEnabled(bool enabled, bool timeSeries = false);
   /// Prop. Start was pressed and Prop. End not yet: operations are being recorded.
   void setRecording(bool recording);
 
@@ -47,6 +48,7 @@ signals:
   void setMeshRequested();
   void propagationStartRequested();
   void propagationEndRequested();
+  void trackMeshRequested();
 
 public slots:
   /// Re-read the settings (guarded against re-entry through the widgets' signals).
@@ -64,7 +66,8 @@ private:
   QPushButton* SetMeshButton;
   QPushButton* PropStartButton;
   QPushButton* PropEndButton;
+  QPushButton* TrackMeshButton;
   QCheckBox* WeightDeformBox;
-  bool FourD = false, Recording = false;
+  bool FourD = false, TimeSeries = false, Recording = false;
   bool Updating = false;
 };

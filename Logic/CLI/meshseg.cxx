@@ -44,6 +44,22 @@ struct UsageError : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/// The number an option was given; a UsageError naming the option otherwise.
+double NumberArgument(const std::string& option, const std::string& text)
+{
+  try
+  {
+    size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size())
+      return value;
+  }
+  catch (const std::exception&)
+  {
+  }
+  throw UsageError(option + " needs a number, got '" + text + "'");
+}
+
 struct Subcommand
 {
   std::string synopsis;
@@ -143,6 +159,67 @@ void VolumeInfo(const std::string& path, bool json)
             << "range:          " << minimum << " .. " << maximum << "\n";
 }
 
+/// `track --sequence 4D --mesh MESH --out DIR [--item I] [--threads N]`: MESH, which fits item I
+/// (default 0) of a time series, carried to every other item along the image motion (Track Mesh);
+/// DIR/item_<i>.obj is written for every item.
+void Track(const std::vector<std::string>& args)
+{
+  std::string sequencePath, meshPath, out;
+  double item = 0.0, threads = 0.0;
+  meshseg::MotionTrackingSettings settings;
+  for (size_t a = 0; a < args.size(); ++a)
+  {
+    const std::string& arg = args[a];
+    auto value = [&]() -> const std::string& {
+      if (a + 1 >= args.size())
+        throw UsageError(arg + " needs a value");
+      return args[++a];
+    };
+    if (arg == "--sequence")
+      sequencePath = value();
+    else if (arg == "--mesh")
+      meshPath = value();
+    else if (arg == "--out")
+      out = value();
+    else if (arg == "--item")
+      item = NumberArgument(arg, value());
+    else if (arg == "--threads")
+      threads = NumberArgument(arg, value());
+    else if (arg == "--iterations")
+      settings.iterations = static_cast<int>(NumberArgument(arg, value()));
+    else if (arg == "--smoothing")
+      settings.smoothing = NumberArgument(arg, value());
+    else
+      throw UsageError("unexpected argument '" + arg + "'");
+  }
+  if (sequencePath.empty() || meshPath.empty() || out.empty())
+    throw UsageError("track needs --sequence, --mesh and --out");
+  if (item < 0 || item != std::floor(item) || threads < 0 || threads != std::floor(threads))
+    throw UsageError("--item and --threads need whole numbers >= 0");
+  vtkNew<vtkMeshSegScene> scene;
+  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+  logic->SetScene(scene);
+  auto* sequence = meshseg::AddVolumeSequenceFromFile(scene, sequencePath, "time");
+  if (item >= sequence->GetNumberOfItems())
+    throw std::invalid_argument(sequencePath + " has " + std::to_string(sequence->GetNumberOfItems()) +
+                                " items, no item " + std::to_string(static_cast<int>(item)));
+  logic->SetActive(meshseg::AddMeshFromFile(scene, meshPath), sequence, static_cast<int>(item));
+  if (sequence->GetNumberOfItems() > 1)
+  {
+    const auto result = logic->TrackMesh({}, settings, static_cast<int>(threads));
+    std::cout << result.label << " in " << result.seconds << " s\n";
+    for (size_t t = 0; t < result.items.size(); ++t)
+      std::cout << "item " << result.items[t] << ": largest move " << result.largestMove[t] << " mm"
+                << (result.scaledTo[t] < 1.0 ? ", scaled to " + std::to_string(result.scaledTo[t]) + " by the guard" : "")
+                << "\n";
+  }
+  std::filesystem::create_directories(out);
+  for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+    meshseg::WriteSurfaceMesh(logic->MeshOf(i)->GetMesh(),
+                              (std::filesystem::path(out) / ("item_" + std::to_string(i) + ".obj")).string());
+  std::cout << "wrote " << sequence->GetNumberOfItems() << " meshes to " << out << "\n";
+}
+
 /// `replay OPS.json --volume V [V ...] --mesh MESH --out OUT`: the recorded operations applied in
 /// order to the mesh on each volume; with several volumes, OUT_<i> is written for volume i.
 /// `replay OPS.json --sequence 4D --mesh MESH --out DIR [--weighted] [--sigma S] [--threads N]`:
@@ -195,22 +272,8 @@ void Replay(const std::vector<std::string>& args)
 
   if (!sequencePath.empty())
   {
-    auto number = [](const std::string& name, const std::string& value) {
-      try
-      {
-        size_t used = 0;
-        const double parsed = std::stod(value, &used);
-        if (used != value.size())
-          throw std::invalid_argument(name);
-        return parsed;
-      }
-      catch (const std::exception&)
-      {
-        throw UsageError(name + " needs a number, got '" + value + "'");
-      }
-    };
-    const std::optional<double> sigma = sigmaText.empty() ? std::nullopt : std::optional<double>(number("--sigma", sigmaText));
-    const double threads = threadsText.empty() ? 0.0 : number("--threads", threadsText);
+    const std::optional<double> sigma = sigmaText.empty() ? std::nullopt : std::optional<double>(NumberArgument("--sigma", sigmaText));
+    const double threads = threadsText.empty() ? 0.0 : NumberArgument("--threads", threadsText);
     if (threads < 0 || threads != std::floor(threads))
       throw UsageError("--threads needs a whole number >= 0");
     vtkNew<vtkMeshSegScene> scene;
@@ -289,19 +352,6 @@ void Edges(const std::vector<std::string>& args)
 {
   std::string volumePath, meshPath, out;
   meshseg::EdgeDetectionSettings settings;
-  auto number = [](const std::string& name, const std::string& text) {
-    try
-    {
-      size_t used = 0;
-      const double value = std::stod(text, &used);
-      if (used == text.size())
-        return value;
-    }
-    catch (const std::exception&)
-    {
-    }
-    throw UsageError(name + " needs a number, got '" + text + "'");
-  };
   for (size_t a = 0; a < args.size(); ++a)
   {
     const std::string& arg = args[a];
@@ -317,15 +367,15 @@ void Edges(const std::vector<std::string>& args)
     else if (arg == "--method")
       settings.method = value();
     else if (arg == "--kernel-size")
-      settings.kernelSize = static_cast<int>(number(arg, value()));
+      settings.kernelSize = static_cast<int>(NumberArgument(arg, value()));
     else if (arg == "--sigma")
-      settings.sigma = number(arg, value());
+      settings.sigma = NumberArgument(arg, value());
     else if (arg == "--zero-crossing-threshold")
-      settings.zeroCrossingThreshold = number(arg, value());
+      settings.zeroCrossingThreshold = NumberArgument(arg, value());
     else if (arg == "--canny-upper")
-      settings.cannyUpper = number(arg, value());
+      settings.cannyUpper = NumberArgument(arg, value());
     else if (arg == "--canny-lower")
-      settings.cannyLower = number(arg, value());
+      settings.cannyLower = NumberArgument(arg, value());
     else if (arg == "--edge-preserving")
       settings.edgePreservingSmoothing = true;
     else if (volumePath.empty() && arg.rfind("--", 0) != 0)
@@ -464,6 +514,15 @@ std::map<std::string, Subcommand> Subcommands()
                          "  --sigma S      in items (default a third of the number of items)\n"
                          "  --threads N    one task per item on N threads (default: all cores)",
                          Replay };
+  commands["track"] = { "track --sequence 4D --mesh MESH --out DIR [--item I] [--threads N]",
+                        "Carry MESH, which fits item I (default 0) of a time series, to every other item along the\n"
+                        "image motion between them (diffeomorphic demons in the mesh's box; beyond the thesis),\n"
+                        "guarded against self-intersection. OUT is a folder: OUT/item_<i>.obj for every item.\n"
+                        "Options:\n"
+                        "  --iterations N   demons iterations per resolution level (40)\n"
+                        "  --smoothing S    the motion field's Gaussian, mm (1.5)\n"
+                        "  --threads N      one task per item on N threads (default: all cores)",
+                        Track };
   return commands;
 }
 

@@ -598,5 +598,30 @@ PYBIND11_MODULE(meshseg, m)
        "Replay recorded operations on other items of the active sequence (alg. 4.17, 4.19), each weighted by\n"
        "the Gaussian over the item distance (sigma in items; default a third of the items); one task per\n"
        "target on `threads` threads (0: all cores); one undo step. targets=None: every other item.\n"
-       "-> dict(label, items, applied, skipped, skipped_why, seconds)");
+       "-> dict(label, items, applied, skipped, skipped_why, seconds)")
+    .def("track_mesh", [](Logic& l, py::object targets, int iterations, double smoothing, double margin, int threads) {
+      const std::vector<int> items = targets.is_none() ? std::vector<int>() : targets.cast<std::vector<int>>();
+      meshseg::MotionTrackingSettings settings;
+      settings.iterations = iterations;
+      settings.smoothing = smoothing;
+      settings.margin = margin;
+      vtkSlicerMeshSegmentationLogic::TrackingResult result;
+      {
+        py::gil_scoped_release release; // the tasks run in C++; the stage callback takes the GIL back
+        result = l.TrackMesh(items, settings, threads);
+      }
+      py::dict d;
+      d["label"] = result.label;
+      d["items"] = result.items;
+      d["largest_move"] = result.largestMove;
+      d["scaled_to"] = result.scaledTo;
+      d["seconds"] = result.seconds;
+      return d;
+    }, py::arg("targets") = py::none(), py::arg("iterations") = meshseg::MotionTrackingSettings().iterations,
+       py::arg("smoothing") = meshseg::MotionTrackingSettings().smoothing,
+       py::arg("margin") = meshseg::MotionTrackingSettings().margin, py::arg("threads") = 0,
+       "Carry the active item's mesh to other time points along the image motion (diffeomorphic demons\n"
+       "between the active item and each target, in the mesh's box plus `margin` mm; `smoothing`: the\n"
+       "field's Gaussian, mm); guarded against self-intersection; one undo step. Time series only.\n"
+       "targets=None: every other item. -> dict(label, items, largest_move, scaled_to, seconds)");
 }

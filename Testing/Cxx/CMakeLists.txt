@@ -31,6 +31,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegIcosphereTest.cxx
     MeshSegInterpolationTest.cxx
     MeshSegMeshInvariantsTest.cxx
+    MeshSegMotionTrackingTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegPropagationTest.cxx
     MeshSegQualityMetricsTest.cxx

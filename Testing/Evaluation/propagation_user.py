@@ -8,6 +8,7 @@ method, Sticky Edges on) while the logic records; then every other item gets
                 and snapping to its own edges,
   - weighted:   the same, scaled by the Gaussian of the item distance (sec. 4.14, sigma = a third
                 of the items),
+  - tracked:    item 0's final mesh carried along the image motion (Track Mesh; time series only),
 and is measured against its own truth: Dice (the mesh's labelmap against the label) and the mean
 distance of the mesh's vertices to the true boundary (mm, from the label's distance transform),
 both outside the code under test. Then the same simulated user corrects each item from each start
@@ -32,7 +33,12 @@ from simulated_user import FIXTURE, Truth, drag
 
 RECORDED_DRAGS = 40
 CORRECTION_DRAGS = 20
-MODES = ("copy", "unweighted", "weighted")
+MODES = ("copy", "unweighted", "weighted", "tracked")
+
+
+def modes(kind):
+    """Track Mesh follows motion between time points; a 3D+M set has none."""
+    return MODES if kind == "time" else MODES[:-1]
 
 
 def write_nrrd(path, array, volume):
@@ -112,11 +118,13 @@ def run_case(case, images, labels, kind):
     logic.start_recording()
     dice0, _ = drag(logic, sequence[0], mesh, truths[0], RECORDED_DRAGS, "simple", True)
     ops = logic.stop_recording()
-    rows = {mode: {} for mode in MODES}
-    for mode in MODES:
+    rows = {mode: {} for mode in modes(kind)}
+    for mode in modes(kind):
         logic.set_active(mesh, sequence, 0)
         if mode == "copy":
             logic.set_mesh_to(items)
+        elif mode == "tracked":
+            logic.track_mesh(items)
         else:
             logic.propagate(ops, weighted=(mode == "weighted"))
         for i in items:
@@ -133,7 +141,7 @@ def run_case(case, images, labels, kind):
             rows[mode][i]["corrected_dice"] = curve[-1]
         for i in items:  # every item back to its start sphere for the next mode
             logic.mesh_of(i).set_vertices(spheres[i])
-    return {"case": case, "items": len(sequence), "recorded": len(ops), "item0_dice": dice0[-1],
+    return {"case": case, "kind": kind, "items": len(sequence), "recorded": len(ops), "item0_dice": dice0[-1],
             "rows": rows, "seconds": time.time() - start}
 
 
@@ -143,20 +151,21 @@ def report(results, out):
     (out / "propagation.json").write_text(json.dumps(results, indent=1))
     lines = []
     for r in results:
+        case_modes = modes(r["kind"])
         lines += [f"**{r['case']}**: {r['items']} items; item 0 segmented with {r['recorded']} recorded drags to "
                   f"Dice {r['item0_dice']:.3f}.", "",
-                  "| item | " + " | ".join(f"Dice {m}" for m in MODES) + " | " +
-                  " | ".join(f"distance {m} (mm)" for m in MODES) + " | " +
-                  " | ".join(f"drags to item 0's Dice, {m}" for m in MODES) + " |",
-                  "|---" * (1 + 3 * len(MODES)) + "|"]
+                  "| item | " + " | ".join(f"Dice {m}" for m in case_modes) + " | " +
+                  " | ".join(f"distance {m} (mm)" for m in case_modes) + " | " +
+                  " | ".join(f"drags to item 0's Dice, {m}" for m in case_modes) + " |",
+                  "|---" * (1 + 3 * len(case_modes)) + "|"]
         for i in sorted(r["rows"]["copy"], key=int):
-            cells = [f"{r['rows'][m][i]['dice']:.3f}" for m in MODES]
-            cells += [f"{r['rows'][m][i]['distance']:.2f}" for m in MODES]
+            cells = [f"{r['rows'][m][i]['dice']:.3f}" for m in case_modes]
+            cells += [f"{r['rows'][m][i]['distance']:.2f}" for m in case_modes]
             cells += [str(r["rows"][m][i]["corrections"]) if r["rows"][m][i]["corrections"] is not None
-                      else f">{CORRECTION_DRAGS} ({r['rows'][m][i]['corrected_dice']:.3f})" for m in MODES]
+                      else f">{CORRECTION_DRAGS} ({r['rows'][m][i]['corrected_dice']:.3f})" for m in case_modes]
             lines.append(f"| {i} | " + " | ".join(cells) + " |")
         means = []
-        for m in MODES:
+        for m in case_modes:
             values = [v["dice"] for v in r["rows"][m].values()]
             drags = [v["corrections"] if v["corrections"] is not None else CORRECTION_DRAGS + 1 for v in r["rows"][m].values()]
             means.append(f"{m}: Dice {np.mean(values):.3f}, drags {np.mean(drags):.1f}")

@@ -699,6 +699,20 @@ private slots:
     QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
     for (int i = 1; i < items; ++i)
       QCOMPARE(MaxDifference(Points(sequence->GetMesh(i)), before[static_cast<size_t>(i)]), 0.0);
+
+    // Track Mesh: every other time point gets item 0's mesh carried along the image motion (the
+    // cavity contracts, so the far items move by millimetres), in one undo step.
+    QPushButton* track = FindButton<QPushButton>(this->Panel, "Track Mesh");
+    QVERIFY(track && track->isEnabled());
+    track->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 120000);
+    QVERIFY(this->historyList()->item(this->historyList()->count() - 1)->text().startsWith("Track the mesh of item 0"));
+    const int endSystole = items / 2;
+    QVERIFY2(MaxDifference(Points(sequence->GetMesh(endSystole)), Points(cineSphere)) > 1.0,
+             qPrintable(QString("item %1 moved %2 mm").arg(endSystole).arg(MaxDifference(Points(sequence->GetMesh(endSystole)), Points(cineSphere)))));
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    for (int i = 1; i < items; ++i)
+      QCOMPARE(MaxDifference(Points(sequence->GetMesh(i)), before[static_cast<size_t>(i)]), 0.0);
   }
 
   void screenshotsShowTheCutsAndTheArea()

@@ -17,7 +17,7 @@ def run(*args):
 def test_help_for_every_subcommand():
     top = run("--help")
     assert top.returncode == 0
-    for sub in ("info", "demo-data", "convert", "replay", "edges", "metrics"):
+    for sub in ("info", "demo-data", "convert", "replay", "track", "edges", "metrics"):
         assert sub in top.stdout
         r = run(sub, "--help")
         assert r.returncode == 0 and r.stdout.startswith("usage: meshseg " + sub)
@@ -121,6 +121,33 @@ def test_replay_propagates_over_a_sequence_as_the_logic_does(tmp_path, demo):
     r = run("replay", str(tmp_path / "bad.json"), "--sequence", str(demo / "lv_cine.nrrd"),
             "--mesh", str(demo / "lv_cine_start_sphere.obj"), "--out", str(tmp_path / "y"))
     assert r.returncode == 1 and "unknown operation type 'explode'" in r.stderr
+
+
+def test_track_carries_the_mesh_along_the_motion_as_the_logic_does(tmp_path, demo):
+    import numpy as np
+    import meshseg
+
+    scene = meshseg.Scene()
+    cine = scene.add_volume_sequence_from_file(str(demo / "lv_cine.nrrd"), kind="time")
+    labels = scene.add_volume_sequence_from_file(str(demo / "lv_cine_labels.nrrd"))
+    cavity = scene.add_mesh_from_file(str(demo / "lv_cine_lv_cavity_t00.vtk"))
+    logic = meshseg.Logic(scene)
+    logic.set_active(cavity, cine, 0)
+    result = logic.track_mesh(threads=1)
+    assert result["items"] == list(range(1, len(cine))) and max(result["largest_move"]) > 2.0
+    r = run("track", "--sequence", str(demo / "lv_cine.nrrd"), "--mesh", str(demo / "lv_cine_lv_cavity_t00.vtk"),
+            "--out", str(tmp_path / "items"), "--threads", "2")
+    assert r.returncode == 0, r.stderr
+    systole = len(cine) // 2
+    truth = (labels[systole].array == 1).astype(np.uint8)
+    tracked = scene.add_mesh_from_file(str(tmp_path / "items" / f"item_{systole}.obj"))
+    np.testing.assert_allclose(tracked.vertices, logic.mesh_of(systole).vertices, rtol=0, atol=1e-9)
+    dice_tracked = meshseg.metrics.dice(meshseg.labelmap.from_mesh(tracked, cine[systole]), truth)
+    dice_copy = meshseg.metrics.dice(meshseg.labelmap.from_mesh(cavity, cine[systole]), truth)
+    assert dice_tracked > dice_copy + 0.05, (dice_tracked, dice_copy)
+    r = run("track", "--sequence", str(demo / "lv_cine.nrrd"), "--mesh", str(demo / "lv_cine_lv_cavity_t00.vtk"),
+            "--out", str(tmp_path / "y"), "--item", "99")
+    assert r.returncode == 1 and "no item 99" in r.stderr
 
 
 def test_replay_applies_recorded_operations(tmp_path, demo):

@@ -89,3 +89,36 @@ def test_propagate_refuses_bad_operations_and_a_cancel_changes_nothing(cine):
         logic.propagate(ops)
     logic.set_stage_callback(None)
     assert np.array_equal(logic.mesh_of(1).vertices, before)
+
+
+def test_track_mesh_follows_the_contraction_with_one_undo_step(cine, demo):
+    scene, sequence, sphere, logic = cine
+    cavity = scene.add_mesh_from_file(str(demo / "lv_cine_lv_cavity_t00.vtk"))
+    logic.set_active(cavity, sequence, 0)
+    before = [logic.mesh_of(i).vertices for i in (3, 12)]
+    steps = len(logic.history())
+    result = logic.track_mesh(targets=[3, 12], iterations=30)
+    assert result["items"] == [3, 12] and result["label"] == logic.history()[-1]
+    assert len(logic.history()) == steps + 1
+    assert result["largest_move"][1] > result["largest_move"][0] > 0.5  # end-systole moved most
+    # The cavity contracts by a quarter in plane by end-systole: the carried mesh narrows.
+    width = lambda v: np.ptp(v[:, 0])
+    assert width(logic.mesh_of(12).vertices) < 0.9 * width(cavity.vertices)
+    assert meshseg.metrics.self_intersections(logic.mesh_of(12)) == 0
+    logic.undo()
+    for item, vertices in zip((3, 12), before):
+        assert np.array_equal(logic.mesh_of(item).vertices, vertices)
+    with pytest.raises(ValueError, match="active item"):
+        logic.track_mesh(targets=[0])
+    with pytest.raises(ValueError, match="iterations"):
+        logic.track_mesh(iterations=0)
+
+
+def test_track_mesh_refuses_a_multimodal_set(demo):
+    scene = meshseg.Scene()
+    modalities = scene.add_volume_sequence_from_file(str(demo / "multimodal.nrrd"), kind="modality")
+    mesh = scene.add_icosphere(center=tuple(modalities[0].index_to_physical((48, 48, 32))), radius=8, subdivisions=3)
+    logic = meshseg.Logic(scene)
+    logic.set_active(mesh, modalities, 0)
+    with pytest.raises(ValueError, match="multimodal"):
+        logic.track_mesh()

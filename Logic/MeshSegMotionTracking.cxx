@@ -1,0 +1,181 @@
+#include "MeshSegMotionTracking.h"
+
+#include "MeshSegPropagation.h"
+
+#include <itkDiffeomorphicDemonsRegistrationFilter.h>
+#include <itkImage.h>
+#include <itkMultiResolutionPDEDeformableRegistration.h>
+#include <itkRegionOfInterestImageFilter.h>
+#include <itkVectorLinearInterpolateImageFunction.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace meshseg {
+
+namespace {
+
+using Field = itk::Image<itk::Vector<float, 3>, 3>;
+using Demons = itk::DiffeomorphicDemonsRegistrationFilter<FloatImage3, FloatImage3, Field>;
+using MultiResolution = itk::MultiResolutionPDEDeformableRegistration<FloatImage3, FloatImage3, Field, float>;
+constexpr unsigned PyramidLevels = 3;
+
+bool SameGeometry(const FloatImage3& a, const FloatImage3& b)
+{
+  const auto& ra = a.GetLargestPossibleRegion();
+  const auto& rb = b.GetLargestPossibleRegion();
+  if (ra != rb)
+    return false;
+  for (unsigned d = 0; d < 3; ++d)
+  {
+    if (std::abs(a.GetSpacing()[d] - b.GetSpacing()[d]) > 1e-6 * a.GetSpacing()[d] ||
+        std::abs(a.GetOrigin()[d] - b.GetOrigin()[d]) > 1e-6 * (1.0 + std::abs(a.GetOrigin()[d])))
+      return false;
+    for (unsigned e = 0; e < 3; ++e)
+      if (std::abs(a.GetDirection()[d][e] - b.GetDirection()[d][e]) > 1e-6)
+        return false;
+  }
+  return true;
+}
+
+/// The index region of the mesh's bounding box grown by \p margin mm, clipped to the image.
+FloatImage3::RegionType MeshRegion(const FloatImage3& image, const SurfaceMesh& mesh, double margin)
+{
+  const auto& whole = image.GetLargestPossibleRegion();
+  double low[3] = { INFINITY, INFINITY, INFINITY }, high[3] = { -INFINITY, -INFINITY, -INFINITY };
+  for (const auto v : mesh.vertices())
+  {
+    const Vec3& p = mesh.point(v);
+    itk::Point<double, 3> point;
+    for (int c = 0; c < 3; ++c)
+      point[c] = p[c];
+    const auto index = image.TransformPhysicalPointToContinuousIndex<double>(point);
+    for (int c = 0; c < 3; ++c)
+    {
+      low[c] = std::min(low[c], index[c]);
+      high[c] = std::max(high[c], index[c]);
+    }
+  }
+  FloatImage3::IndexType start;
+  FloatImage3::SizeType size;
+  for (unsigned c = 0; c < 3; ++c)
+  {
+    const double grow = margin / image.GetSpacing()[c];
+    const auto first = static_cast<long long>(whole.GetIndex()[c]);
+    const auto last = first + static_cast<long long>(whole.GetSize()[c]) - 1;
+    const long long from = std::max(first, static_cast<long long>(std::floor(low[c] - grow)));
+    const long long to = std::min(last, static_cast<long long>(std::ceil(high[c] + grow)));
+    if (!(low[c] <= high[c]) || to < from)
+      throw std::invalid_argument("Motion tracking: the mesh lies outside the volume");
+    start[c] = from;
+    size[c] = static_cast<itk::SizeValueType>(to - from + 1);
+  }
+  return FloatImage3::RegionType(start, size);
+}
+
+FloatImage3::Pointer Crop(const FloatImage3& image, const FloatImage3::RegionType& region)
+{
+  auto roi = itk::RegionOfInterestImageFilter<FloatImage3, FloatImage3>::New();
+  roi->SetInput(&image);
+  roi->SetRegionOfInterest(region);
+  roi->Update();
+  return roi->GetOutput();
+}
+
+} // namespace
+
+void ValidateMotionTrackingSettings(const MotionTrackingSettings& s)
+{
+  if (s.iterations < 1 || s.iterations > 1000)
+    throw std::invalid_argument("Motion tracking: iterations must be 1 to 1000, got " + std::to_string(s.iterations));
+  if (!(s.smoothing > 0.0) || !std::isfinite(s.smoothing))
+    throw std::invalid_argument("Motion tracking: the smoothing must be a positive number of mm");
+  if (!(s.margin >= 0.0) || !std::isfinite(s.margin))
+    throw std::invalid_argument("Motion tracking: the margin must be a non-negative number of mm");
+}
+
+std::vector<Vec3> TrackVertices(const FloatImage3& fixed, const FloatImage3& moving, const SurfaceMesh& mesh,
+                                const MotionTrackingSettings& settings, const std::atomic<bool>* cancel)
+{
+  ValidateMotionTrackingSettings(settings);
+  if (!SameGeometry(fixed, moving))
+    throw std::invalid_argument("Motion tracking needs two volumes of the same geometry (size, spacing, origin, "
+                                "direction)");
+  if (mesh.n_vertices() == 0)
+    throw std::invalid_argument("Motion tracking: the mesh has no vertices");
+  const FloatImage3::RegionType region = MeshRegion(fixed, mesh, settings.margin);
+
+  const FloatImage3::Pointer fixedCrop = Crop(fixed, region), movingCrop = Crop(moving, region);
+  auto demons = Demons::New();
+  demons->SetUseGradientType(Demons::GradientType::Symmetric);
+  Demons::StandardDeviationsType deviations;
+  for (unsigned c = 0; c < 3; ++c)
+    deviations[c] = std::max(1.0, settings.smoothing / fixed.GetSpacing()[c]); // voxels, and at least one
+  demons->SetStandardDeviations(deviations);
+  demons->SmoothDisplacementFieldOn();
+  demons->SmoothUpdateFieldOff();
+
+  // Coarse to fine: a flat region has no force of its own, and on the full grid the smoothing
+  // fills it from the edges only slowly; on a coarser grid the same iterations reach further.
+  auto levels = MultiResolution::New();
+  levels->SetRegistrationFilter(demons);
+  levels->SetFixedImage(fixedCrop);
+  levels->SetMovingImage(movingCrop);
+  const unsigned count = PyramidLevels;
+  levels->SetNumberOfLevels(count);
+  MultiResolution::FixedImagePyramidType::ScheduleType schedule(count, 3);
+  const double finest = std::min({ fixed.GetSpacing()[0], fixed.GetSpacing()[1], fixed.GetSpacing()[2] });
+  for (unsigned level = 0; level < count; ++level)
+    for (unsigned c = 0; c < 3; ++c)
+    {
+      // Halve each level, but not along a thick-slice axis, nor below 8 voxels.
+      unsigned factor = 1u << (count - 1 - level);
+      if (fixed.GetSpacing()[c] > 2.0 * finest)
+        factor = 1;
+      while (factor > 1 && region.GetSize()[c] / factor < 8)
+        factor /= 2;
+      schedule[level][c] = factor;
+    }
+  levels->GetModifiableFixedImagePyramid()->SetSchedule(schedule);
+  levels->GetModifiableMovingImagePyramid()->SetSchedule(schedule);
+  std::vector<unsigned> iterations(count, static_cast<unsigned>(settings.iterations));
+  levels->SetNumberOfIterations(iterations.data());
+  bool cancelled = false;
+  if (cancel)
+    demons->AddObserver(itk::IterationEvent(), [&](const itk::EventObject&) {
+      if (*cancel && !cancelled)
+      {
+        cancelled = true;
+        demons->StopRegistration();
+        levels->StopRegistration();
+      }
+    });
+  levels->Update();
+  if (cancelled)
+    throw PropagationCancelled();
+  const Field* field = levels->GetOutput();
+
+  auto interpolate = itk::VectorLinearInterpolateImageFunction<Field, double>::New();
+  interpolate->SetInputImage(field);
+  std::vector<Vec3> displacement(mesh.n_vertices());
+  for (const auto v : mesh.vertices())
+  {
+    const Vec3& p = mesh.point(v);
+    itk::Point<double, 3> point;
+    for (int c = 0; c < 3; ++c)
+      point[c] = p[c];
+    auto index = field->TransformPhysicalPointToContinuousIndex<double>(point);
+    const auto& r = field->GetLargestPossibleRegion();
+    for (unsigned c = 0; c < 3; ++c) // a vertex outside the volume takes the field at its border
+      index[c] = std::clamp(index[c], static_cast<double>(r.GetIndex()[c]),
+                            static_cast<double>(r.GetIndex()[c] + static_cast<long long>(r.GetSize()[c]) - 1));
+    const auto d = interpolate->EvaluateAtContinuousIndex(index);
+    displacement[static_cast<size_t>(v.idx())] = Vec3(d[0], d[1], d[2]);
+  }
+  return displacement;
+}
+
+} // namespace meshseg
