@@ -71,7 +71,7 @@ int main(int argc, char* argv[])
       status = 1;
     }
   }
-  if (!parser.positionalArguments().isEmpty() && !window.openVolumes(parser.positionalArguments()))
+  if (!parser.positionalArguments().isEmpty() && !window.openFiles(parser.positionalArguments()))
     status = 1;
   if (parser.isSet(module) && !window.activateModule(parser.value(module)))
   {

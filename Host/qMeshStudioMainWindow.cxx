@@ -433,6 +433,17 @@ bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
   }
 }
 
+bool qMeshStudioMainWindow::openFiles(const QStringList& files)
+{
+  QStringList volumes, meshes;
+  for (const QString& file : files)
+    (IsMeshFile(file) ? meshes : volumes) << file;
+  bool opened = volumes.isEmpty() || this->openVolumes(volumes);
+  for (const QString& mesh : meshes)
+    opened = this->openMesh(mesh) && opened;
+  return opened;
+}
+
 bool qMeshStudioMainWindow::openMesh(const QString& file)
 {
   try

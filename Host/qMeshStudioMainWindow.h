@@ -64,6 +64,9 @@ public:
   /// or a scene. Throws nothing: errors go to the status bar (and a dialog unless headless);
   /// returns false on an error, leaving the scene as it was.
   bool openVolumes(const QStringList& files);
+  /// What the command line names: volumes (several: one 4D data set, in this order) or a scene,
+  /// then meshes, each opened as its own File menu entry would.
+  bool openFiles(const QStringList& files);
   bool openMesh(const QString& file);
   bool openScene(const QString& file);
   bool saveScene(const QString& file);

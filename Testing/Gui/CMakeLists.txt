@@ -30,6 +30,7 @@ foreach(test_function
     severalVolumeFilesAreOneFourDDataSetInTheirOrder
     theMeshCanBeCutOffAtAPlaneInTheThreeDView
     setMeshAndPropagationFromThePanel
+    theCommandLineOpensA4DFileAndAMeshTogether
     screenshotsShowTheCutsAndTheArea)
   add_test(NAME gui.${test_function}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioGuiTest> ${test_function}

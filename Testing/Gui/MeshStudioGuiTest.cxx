@@ -633,6 +633,18 @@ private slots:
     QCOMPARE(meshPixels(), whole);
   }
 
+  void theCommandLineOpensA4DFileAndAMeshTogether()
+  {
+    // `MeshStudio lv_cine.nrrd lv_cine_start_sphere.obj`: the volumes first, then the meshes.
+    const QDir demo(this->Demo.path());
+    QVERIFY(this->Window->openFiles({ demo.filePath("lv_cine.nrrd"), demo.filePath("lv_cine_start_sphere.obj") }));
+    vtkMRMLVolumeSequenceNode* sequence = this->Window->displayedSequence();
+    QVERIFY(sequence);
+    QCOMPARE(sequence->GetNumberOfItems(), 25);
+    QVERIFY(!this->Window->scene()->GetNodesByName("lv_cine_start_sphere").empty());
+    QVERIFY(!this->Window->openFiles({ demo.filePath("missing.nrrd"), demo.filePath("lv_cine_start_sphere.obj") }));
+  }
+
   void setMeshAndPropagationFromThePanel()
   {
     QVERIFY(this->Window->openVolumes({ QDir(this->Demo.path()).filePath("lv_cine.nrrd") }));
