@@ -514,46 +514,75 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
       else
         mesh->UpdateNormals(moved);
     };
-    if (this->GuardOn)
-    {
-      this->Stage("guard");
-      const auto guarded = meshseg::GuardSelfIntersections(
-        *work, frame.vertices, [&](double s) { meshseg::ApplyDeformation(frame, vector * s, *work); },
-        this->IntersectionFinder);
-      result.selfIntersectionsPrevented = guarded.prevented;
-      result.scaledTo = guarded.scaledTo;
-      vector *= guarded.scaledTo;
-    }
-    updateNormals(frame.vertices);
-    if (settings.stickyEdges)
-    {
-      if (!this->GetEdgeMap())
+    // The stages after the drop: Sticky Edges, then the smoothing. With guardEachStage the drag
+    // and each stage pass the guard on their own; without, they run unguarded and return what
+    // they moved, for one check of the end result.
+    const Vec3 fullVector = vector;
+    auto runStages = [&](bool guardEachStage) {
+      std::vector<int> changed = frame.vertices;
+      if (guardEachStage)
       {
-        this->Stage("edge detection");
-        this->DetectEdges(this->EdgeSettings);
+        this->Stage("guard");
+        const auto guarded = meshseg::GuardSelfIntersections(
+          *work, frame.vertices, [&](double s) { meshseg::ApplyDeformation(frame, fullVector * s, *work); },
+          this->IntersectionFinder);
+        result.selfIntersectionsPrevented = guarded.prevented;
+        result.scaledTo = guarded.scaledTo;
+        vector = fullVector * guarded.scaledTo;
       }
-      this->Stage("sticky edges");
-      const meshseg::StickyEdgesResult sticky = meshseg::ApplyStickyEdges(
-        *work, frame, frame.centre + vector, *this->GetEdgeMap(), *this->GetActiveVolume());
-      if (!refined) // a refined drop keeps the whole meshes instead
-        for (size_t i = 0; i < sticky.moved.size(); ++i)
-          transaction.KeepBefore(sticky.moved[i], sticky.before[i]);
-      result.selfIntersectionsPrevented |= this->GuardChange(*work, sticky.moved, sticky.before).prevented;
-      updateNormals(sticky.moved);
-      result.snapped = static_cast<int>(sticky.snapped.size());
-      if (sticky.gradientDirection)
-        record.gradientDirection = ToPoint(*sticky.gradientDirection);
-    }
-    if (settings.autoSmooth) // sec. 4.15.1, alg. 4.18: only the area's vertices, all in the step already
+      updateNormals(frame.vertices);
+      if (settings.stickyEdges)
+      {
+        if (!this->GetEdgeMap())
+        {
+          this->Stage("edge detection");
+          this->DetectEdges(this->EdgeSettings);
+        }
+        this->Stage("sticky edges");
+        const meshseg::StickyEdgesResult sticky = meshseg::ApplyStickyEdges(
+          *work, frame, frame.centre + vector, *this->GetEdgeMap(), *this->GetActiveVolume());
+        if (!refined) // a refined drop keeps the whole meshes instead
+          for (size_t i = 0; i < sticky.moved.size(); ++i)
+            transaction.KeepBefore(sticky.moved[i], sticky.before[i]);
+        if (guardEachStage)
+          result.selfIntersectionsPrevented |= this->GuardChange(*work, sticky.moved, sticky.before).prevented;
+        changed.insert(changed.end(), sticky.moved.begin(), sticky.moved.end());
+        updateNormals(sticky.moved);
+        result.snapped = static_cast<int>(sticky.snapped.size());
+        if (sticky.gradientDirection)
+          record.gradientDirection = ToPoint(*sticky.gradientDirection);
+      }
+      if (settings.autoSmooth) // sec. 4.15.1, alg. 4.18: only the area's vertices, all in the step already
+      {
+        this->Stage("smoothing");
+        std::vector<Vec3> before(frame.vertices.size());
+        for (size_t i = 0; i < before.size(); ++i)
+          before[i] = work->point(SurfaceMesh::VertexHandle(frame.vertices[i]));
+        const meshseg::AutoSmoothingResult smoothing =
+          meshseg::SmoothSharpVertices(*work, frame.vertices, settings.smoothing, this->Smoother);
+        result.smoothingPasses = smoothing.passes;
+        if (guardEachStage)
+          result.selfIntersectionsPrevented |= this->GuardChange(*work, frame.vertices, before).prevented;
+      }
+      return changed;
+    };
+    if (!this->GuardOn)
+      runStages(false);
+    else
     {
-      this->Stage("smoothing");
-      std::vector<Vec3> before(frame.vertices.size());
-      for (size_t i = 0; i < before.size(); ++i)
-        before[i] = work->point(SurfaceMesh::VertexHandle(frame.vertices[i]));
-      const meshseg::AutoSmoothingResult smoothing =
-        meshseg::SmoothSharpVertices(*work, frame.vertices, settings.smoothing, this->Smoother);
-      result.smoothingPasses = smoothing.passes;
-      result.selfIntersectionsPrevented |= this->GuardChange(*work, frame.vertices, before).prevented;
+      // Most drops intersect nothing: run the stages and check the end result once (one search
+      // instead of three). Only when it intersects are the stages redone from the dropped drag,
+      // each guarded on its own, as a person would want: first the drag, then each stage scaled
+      // back as far as needed.
+      this->Stage("guard");
+      const std::vector<int> changed = runStages(false);
+      if (this->IntersectionFinder.CountChanged(*work, meshseg::FacesAroundVertices(*work, changed), 1) > 0)
+      {
+        meshseg::ApplyDeformation(frame, fullVector, *work); // the area as dropped (the snaps stay in it)
+        updateNormals(changed);
+        record.gradientDirection.reset();
+        runStages(true);
+      }
     }
     if (refined)
       transaction.ReplaceMesh(std::move(*refined));

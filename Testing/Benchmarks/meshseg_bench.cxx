@@ -26,8 +26,8 @@
 //                                      (the 434 MB float volume included)
 //   BM_StickyEdges/20480               the Sticky Edges step after one drag (k = 10 mm) of a 20480-
 //                                      triangle sphere onto a ball's boundary
-//   BM_PostDrop/20480                  what runs after that release: Sticky Edges and the automatic
-//                                      smoothing of the area (sec. 4.15.1); counter passes
+//   BM_PostDrop/20480                  the logic's EndDrag of that drag: Sticky Edges, the automatic
+//                                      smoothing (sec. 4.15.1), the guard's check, the commit; counter passes
 //   BM_Sqrt3Uniform/<triangles>        one uniform sqrt(3) step (sec. 4.10.1) of an icosphere
 //   BM_Sqrt3Uniform_OpenMesh/<t>       OpenMesh's Sqrt3T, one step, on the same mesh
 //   BM_Decimate/10242                  our decimation (sec. 4.11) of the 10242-vertex sphere
@@ -466,30 +466,25 @@ void BM_StickyEdges(benchmark::State& state)
   state.counters["snapped"] = static_cast<double>(snapped);
 }
 
-/// What the logic runs after a drop: the guard of the drag, Sticky Edges and its guard, the
-/// smoothing and its guard (the normals updates between them included).
+/// What the logic runs at the release of that drag (EndDrag: Sticky Edges, the smoothing, the
+/// self-intersection check and the commit with its undo step); the press and the live drag are
+/// untimed, and the drop is undone after each iteration (untimed).
 void BM_PostDrop(benchmark::State& state)
 {
   DropScene drop(state.range(0));
-  MeshSmoother smoother;
-  SelfIntersectionFinder finder;
+  DeformationSettings settings; // Sticky Edges and the smoothing on, as the defaults are
+  settings.kernelSize = 10.0;
   int passes = 0;
   for (auto _ : state)
   {
     state.PauseTiming();
-    SurfaceMesh dragged = drop.Dropped();
+    drop.logic->BeginDrag(2, 32, drop.frame.centre, settings);
+    drop.logic->UpdateDrag(drop.drop);
     state.ResumeTiming();
-    const Vec3 vector = drop.drop - drop.frame.centre;
-    GuardSelfIntersections(
-      dragged, drop.frame.vertices, [&](double s) { ApplyDeformation(drop.frame, vector * s, dragged); }, finder);
-    const StickyEdgesResult sticky =
-      ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume);
-    GuardMovedVertices(dragged, sticky.moved, sticky.before, finder);
-    std::vector<Vec3> before(drop.frame.vertices.size());
-    for (size_t i = 0; i < before.size(); ++i)
-      before[i] = dragged.point(SurfaceMesh::VertexHandle(drop.frame.vertices[i]));
-    passes = SmoothSharpVertices(dragged, drop.frame.vertices, AutoSmoothingSettings(), smoother).passes;
-    GuardMovedVertices(dragged, drop.frame.vertices, before, finder);
+    passes = drop.logic->EndDrag().smoothingPasses;
+    state.PauseTiming();
+    drop.logic->Undo();
+    state.ResumeTiming();
   }
   state.counters["passes"] = passes;
 }
