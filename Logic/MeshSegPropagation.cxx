@@ -183,7 +183,7 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
       skip(op, e.what()); // e.g. the guard refused the result on this item
     }
   }
-  outcome.mesh = mesh->GetMesh();
+  outcome.mesh = std::move(mesh->GetMutableMesh()); // the private scene ends here: no copy
   vtkMRMLEdgeMapNode* after = logic->GetEdgeMap();
   if (after && (after != edges || after->GetMTime() != edgesVersion))
   {

@@ -408,6 +408,14 @@ vtkSlicerMeshSegmentationLogic::AreaPreview vtkSlicerMeshSegmentationLogic::Prev
 
 int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
 {
+  const int moved = this->MoveDrag(release);
+  this->VerticesMoved(vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(this->Drag->meshID)),
+                      this->Drag->frame.vertices);
+  return moved;
+}
+
+int vtkSlicerMeshSegmentationLogic::MoveDrag(const Vec3& release)
+{
   if (!this->Drag)
     throw std::logic_error("UpdateDrag: no drag in progress");
   if (!Finite(release))
@@ -424,9 +432,7 @@ int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
     throw std::invalid_argument(Format("The drop is %.3g mm from the centre; a drag reaches at most %.3g mm (the "
                                        "volume's and the mesh's diagonals)", vector.norm(), reach));
   this->Drag->release = onPlane;
-  const int moved = meshseg::ApplyDeformation(this->Drag->frame, vector, mesh->GetMutableMesh());
-  this->VerticesMoved(mesh, this->Drag->frame.vertices);
-  return moved;
+  return meshseg::ApplyDeformation(this->Drag->frame, vector, mesh->GetMutableMesh());
 }
 
 bool vtkSlicerMeshSegmentationLogic::RefinementShowsAFold(SurfaceMesh& refined, const meshseg::DeformationFrame& frame,
@@ -651,7 +657,7 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Def
   this->BeginDrag(axis, index, press, settings);
   try
   {
-    this->UpdateDrag(release);
+    this->MoveDrag(release); // nothing shows the drag in between: the drop's commit tells the node and the cutters
   }
   catch (...)
   {

@@ -277,6 +277,8 @@ private:
   meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
+  /// UpdateDrag without telling the mesh node and the cutters (Deform: the drop's commit does).
+  int MoveDrag(const Vec3& release);
   void Stage(const char* name) const;
   /// Runs task(i, cancel) for every i below \p count on up to \p threads workers (0: the cores),
   /// hearing \p stage on the calling thread every 20 ms. The first failure (or a Cancel thrown
