@@ -718,6 +718,23 @@ void BM_Propagate(benchmark::State& state)
   state.counters["items"] = 24;
 }
 
+/// Track Mesh: item 0's 20480-triangle start mesh of the same phantom carried to the 24 other
+/// time points along the image motion, on N threads; undone between iterations (untimed).
+void BM_TrackMesh(benchmark::State& state)
+{
+  static PropagationScene tracking;
+  tracking.logic->SetActive(tracking.sequence->GetMesh(0), tracking.sequence, 0);
+  for (auto _ : state)
+  {
+    const auto result = tracking.logic->TrackMesh({}, {}, static_cast<int>(state.range(0)));
+    state.PauseTiming();
+    benchmark::DoNotOptimize(result.largestMove.data());
+    tracking.logic->Undo();
+    state.ResumeTiming();
+  }
+  state.counters["items"] = 24;
+}
+
 void Sizes(benchmark::internal::Benchmark* b)
 {
   for (int64_t triangles : { 20480, 81920, 327680, 1310720 })
@@ -747,6 +764,7 @@ BENCHMARK(BM_PostDrop)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SelfIntersectionGuard)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CountSelfIntersections)->Arg(20480)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Propagate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_TrackMesh)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 void OptimisationSizes(benchmark::internal::Benchmark* b)
 {
