@@ -1,6 +1,7 @@
 #include "MeshSegMotionTracking.h"
 
 #include "MeshSegPropagation.h"
+#include "vtkMRMLVolumeNode.h"
 
 #include <itkDiffeomorphicDemonsRegistrationFilter.h>
 #include <itkImage.h>
@@ -22,24 +23,6 @@ using Field = itk::Image<itk::Vector<float, 3>, 3>;
 using Demons = itk::DiffeomorphicDemonsRegistrationFilter<FloatImage3, FloatImage3, Field>;
 using MultiResolution = itk::MultiResolutionPDEDeformableRegistration<FloatImage3, FloatImage3, Field, float>;
 constexpr unsigned PyramidLevels = 3;
-
-bool SameGeometry(const FloatImage3& a, const FloatImage3& b)
-{
-  const auto& ra = a.GetLargestPossibleRegion();
-  const auto& rb = b.GetLargestPossibleRegion();
-  if (ra != rb)
-    return false;
-  for (unsigned d = 0; d < 3; ++d)
-  {
-    if (std::abs(a.GetSpacing()[d] - b.GetSpacing()[d]) > 1e-6 * a.GetSpacing()[d] ||
-        std::abs(a.GetOrigin()[d] - b.GetOrigin()[d]) > 1e-6 * (1.0 + std::abs(a.GetOrigin()[d])))
-      return false;
-    for (unsigned e = 0; e < 3; ++e)
-      if (std::abs(a.GetDirection()[d][e] - b.GetDirection()[d][e]) > 1e-6)
-        return false;
-  }
-  return true;
-}
 
 /// The index region of the mesh's bounding box grown by \p margin mm, clipped to the image.
 FloatImage3::RegionType MeshRegion(const FloatImage3& image, const SurfaceMesh& mesh, double margin)
@@ -97,13 +80,16 @@ void ValidateMotionTrackingSettings(const MotionTrackingSettings& s)
     throw std::invalid_argument("Motion tracking: the margin must be a non-negative number of mm");
 }
 
-std::vector<Vec3> TrackVertices(const FloatImage3& fixed, const FloatImage3& moving, const SurfaceMesh& mesh,
-                                const MotionTrackingSettings& settings, const std::atomic<bool>* cancel)
+std::vector<Vec3> TrackVertices(const vtkMRMLVolumeNode& fixedVolume, const vtkMRMLVolumeNode& movingVolume,
+                                const SurfaceMesh& mesh, const MotionTrackingSettings& settings,
+                                const std::atomic<bool>* cancel)
 {
   ValidateMotionTrackingSettings(settings);
-  if (!SameGeometry(fixed, moving))
-    throw std::invalid_argument("Motion tracking needs two volumes of the same geometry (size, spacing, origin, "
-                                "direction)");
+  std::string difference;
+  if (!fixedVolume.HasSameGeometry(&movingVolume, &difference))
+    throw std::invalid_argument("Motion tracking needs two volumes of the same geometry (" + difference + ")");
+  const FloatImage3& fixed = *fixedVolume.GetImage();
+  const FloatImage3& moving = *movingVolume.GetImage();
   if (mesh.n_vertices() == 0)
     throw std::invalid_argument("Motion tracking: the mesh has no vertices");
   const FloatImage3::RegionType region = MeshRegion(fixed, mesh, settings.margin);

@@ -21,12 +21,13 @@
 // carried mesh keeps item 0's Dice on every item where a copy loses up to 0.06; on the 11 mm-slice
 // ventricle phantom it is closer to the moving wall than a copy from the third item on.
 
-#include "MeshSegImageForward.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegSurfaceMesh.h"
 
 #include <atomic>
 #include <vector>
+
+class vtkMRMLVolumeNode;
 
 namespace meshseg {
 
@@ -46,7 +47,7 @@ MESHSEGLOGIC_EXPORT void ValidateMotionTrackingSettings(const MotionTrackingSett
 /// \p moving. Throws std::invalid_argument when the two images differ in geometry or the mesh lies
 /// outside them, and PropagationCancelled (MeshSegPropagation.h) once \p cancel is set (checked
 /// every iteration).
-MESHSEGLOGIC_EXPORT std::vector<Vec3> TrackVertices(const FloatImage3& fixed, const FloatImage3& moving,
+MESHSEGLOGIC_EXPORT std::vector<Vec3> TrackVertices(const vtkMRMLVolumeNode& fixed, const vtkMRMLVolumeNode& moving,
                                                     const SurfaceMesh& mesh, const MotionTrackingSettings& settings,
                                                     const std::atomic<bool>* cancel = nullptr);
 

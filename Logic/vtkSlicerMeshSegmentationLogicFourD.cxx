@@ -300,12 +300,12 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
 
   // The tasks read the source mesh and the volumes only (copies and read-only images).
   const meshseg::SurfaceMesh sourceMesh = source->GetMesh();
-  const meshseg::FloatImage3* fixed = sequence->GetVolume(this->ActiveItem)->GetImage();
+  const vtkMRMLVolumeNode* fixed = sequence->GetVolume(this->ActiveItem);
   std::vector<meshseg::SurfaceMesh> carried(result.items.size(), sourceMesh);
   result.largestMove.assign(result.items.size(), 0.0);
   result.scaledTo.assign(result.items.size(), 1.0);
   this->RunItemTasks(result.items.size(), threads, "tracking", [&](size_t i, const std::atomic<bool>& cancel) {
-    const meshseg::FloatImage3* moving = sequence->GetVolume(result.items[i])->GetImage();
+    const vtkMRMLVolumeNode* moving = sequence->GetVolume(result.items[i]);
     const std::vector<Vec3> motion = meshseg::TrackVertices(*fixed, *moving, sourceMesh, settings, &cancel);
     meshseg::SurfaceMesh& mesh = carried[i];
     std::vector<int> vertices(mesh.n_vertices());

@@ -60,6 +60,14 @@ double NumberArgument(const std::string& option, const std::string& text)
   throw UsageError(option + " needs a number, got '" + text + "'");
 }
 
+/// The value given after option args[a], which a then points to; a UsageError when none is.
+const std::string& OptionValue(const std::vector<std::string>& args, size_t& a)
+{
+  if (a + 1 >= args.size())
+    throw UsageError(args[a] + " needs a value");
+  return args[++a];
+}
+
 struct Subcommand
 {
   std::string synopsis;
@@ -170,11 +178,7 @@ void Track(const std::vector<std::string>& args)
   for (size_t a = 0; a < args.size(); ++a)
   {
     const std::string& arg = args[a];
-    auto value = [&]() -> const std::string& {
-      if (a + 1 >= args.size())
-        throw UsageError(arg + " needs a value");
-      return args[++a];
-    };
+    auto value = [&]() -> const std::string& { return OptionValue(args, a); };
     if (arg == "--sequence")
       sequencePath = value();
     else if (arg == "--mesh")
@@ -355,11 +359,7 @@ void Edges(const std::vector<std::string>& args)
   for (size_t a = 0; a < args.size(); ++a)
   {
     const std::string& arg = args[a];
-    auto value = [&]() -> const std::string& {
-      if (a + 1 >= args.size())
-        throw UsageError(arg + " needs a value");
-      return args[++a];
-    };
+    auto value = [&]() -> const std::string& { return OptionValue(args, a); };
     if (arg == "--mesh")
       meshPath = value();
     else if (arg == "--out")

@@ -10,6 +10,7 @@
 #include "MeshSegSurfaceDistance.h"
 #include "MeshSegTransforms.h"
 #include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -27,7 +28,7 @@ namespace {
 
 /// A 1 mm grid of 48^3 voxels centred on the origin with a ball of radius 10 mm at \p centre,
 /// its edge a smooth sigmoid 1 mm wide (what a scanner's blur gives).
-FloatImage3::Pointer Ball(const Vec3& centre)
+FloatImage3::Pointer BallImage(const Vec3& centre)
 {
   auto image = FloatImage3::New();
   FloatImage3::SizeType size;
@@ -46,6 +47,15 @@ FloatImage3::Pointer Ball(const Vec3& centre)
   }
   return image;
 }
+
+vtkSmartPointer<vtkMRMLVolumeNode> Volume(const FloatImage3::Pointer& image)
+{
+  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  volume->SetImage(image);
+  return volume;
+}
+
+vtkSmartPointer<vtkMRMLVolumeNode> Ball(const Vec3& centre) { return Volume(BallImage(centre)); }
 
 std::vector<Vec3> Points(const vtkMRMLMeshNode* node)
 {
@@ -83,7 +93,7 @@ struct CineFixture
 TEST(MeshSegMotionTracking, TheVerticesFollowABallThatMoved)
 {
   const Vec3 shift(2.0, -1.5, 1.0);
-  const FloatImage3::Pointer before = Ball(Vec3(0, 0, 0)), after = Ball(shift);
+  const auto before = Ball(Vec3(0, 0, 0)), after = Ball(shift);
   const SurfaceMesh mesh = MakeIcosphere({ 0, 0, 0 }, 10.0, 3);
   const std::vector<Vec3> moved = TrackVertices(*before, *after, mesh, {});
   ASSERT_EQ(moved.size(), mesh.n_vertices());
@@ -102,7 +112,7 @@ TEST(MeshSegMotionTracking, TheVerticesFollowABallThatMoved)
 
 TEST(MeshSegMotionTracking, SettingsAndGeometryAreChecked)
 {
-  const FloatImage3::Pointer image = Ball(Vec3(0, 0, 0));
+  const auto image = Ball(Vec3(0, 0, 0));
   const SurfaceMesh mesh = MakeIcosphere({ 0, 0, 0 }, 10.0, 2);
   MotionTrackingSettings bad;
   bad.iterations = 0;
@@ -113,10 +123,11 @@ TEST(MeshSegMotionTracking, SettingsAndGeometryAreChecked)
   bad = {};
   bad.margin = -1.0;
   EXPECT_THROW(TrackVertices(*image, *image, mesh, bad), std::invalid_argument);
-  auto other = Ball(Vec3(0, 0, 0));
-  auto spacing = other->GetSpacing();
+  auto otherImage = BallImage(Vec3(0, 0, 0));
+  auto spacing = otherImage->GetSpacing();
   spacing[2] = 2.0;
-  other->SetSpacing(spacing);
+  otherImage->SetSpacing(spacing);
+  const auto other = Volume(otherImage);
   EXPECT_THROW(TrackVertices(*image, *other, mesh, {}), std::invalid_argument) << "another geometry";
   EXPECT_THROW(TrackVertices(*image, *image, MakeIcosphere({ 500, 0, 0 }, 5.0, 2), {}), std::invalid_argument)
     << "a mesh outside the volume";
