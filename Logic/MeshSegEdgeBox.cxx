@@ -48,7 +48,9 @@ std::array<int64_t, 6> EdgeDetectionBox(const SurfaceMesh& mesh, const vtkMRMLVo
 bool EdgesNeedRecompute(const std::array<double, 3>& oldExtent, const std::array<double, 3>& oldCentre,
                         const SurfaceMesh& mesh, double ratio, double centreChange)
 {
-  const Vec3 extent = MeshExtent(mesh), centre = MeshCentre(mesh);
+  Vec3 lower, upper;
+  MeshBounds(mesh, lower, upper);
+  const Vec3 extent = upper - lower, centre = (lower + upper) * 0.5;
   for (int d = 0; d < 3; ++d)
   {
     if (oldExtent[d] <= 0.0)

@@ -30,7 +30,7 @@ void MeshTransaction::WillMove(const std::vector<int>& vertices)
     this->WillMove(v);
 }
 
-void MeshTransaction::ReplaceMesh(SurfaceMesh changed)
+void MeshTransaction::ReplaceMesh(std::shared_ptr<SurfaceMesh> changed)
 {
   if (!this->MeshBefore)
   {
@@ -41,7 +41,7 @@ void MeshTransaction::ReplaceMesh(SurfaceMesh changed)
       before->update_normals();
     this->MeshBefore = std::move(before);
   }
-  this->After = std::make_shared<SurfaceMesh>(std::move(changed));
+  this->After = std::move(changed);
 }
 
 bool MeshTransaction::Empty() const

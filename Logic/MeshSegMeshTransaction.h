@@ -42,8 +42,9 @@ public:
   const std::vector<Vec3>& Before() const { return this->Positions; }
 
   /// A topology change: \p changed replaces the mesh at the commit; the mesh before is kept (with
-  /// the positions before any position change the transaction holds).
-  void ReplaceMesh(SurfaceMesh changed);
+  /// the positions before any position change the transaction holds). Taken by pointer: OpenMesh's
+  /// meshes have no move, and the undo step keeps this very mesh.
+  void ReplaceMesh(std::shared_ptr<SurfaceMesh> changed);
   bool ChangesTopology() const { return this->After != nullptr; }
   const SurfaceMesh& Result() const { return this->After ? *this->After : *this->Target; }
   /// Nothing changed.

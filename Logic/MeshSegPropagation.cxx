@@ -90,7 +90,7 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
   volume->SetName(target.volume->GetName());
   volume->SetImage(target.volume->GetImage());
   scene->AddNode(volume);
-  vtkMRMLMeshNode* mesh = AddMesh(scene, target.mesh, "item mesh");
+  vtkMRMLMeshNode* mesh = AddMesh(scene, *target.mesh, "item mesh");
   vtkMRMLEdgeMapNode* edges = nullptr;
   if (target.edges)
   {
@@ -183,7 +183,7 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
       skip(op, e.what()); // e.g. the guard refused the result on this item
     }
   }
-  outcome.mesh = std::move(mesh->GetMutableMesh()); // the private scene ends here: no copy
+  outcome.mesh = std::make_shared<const SurfaceMesh>(mesh->GetMesh());
   vtkMRMLEdgeMapNode* after = logic->GetEdgeMap();
   if (after && (after != edges || after->GetMTime() != edgesVersion))
   {

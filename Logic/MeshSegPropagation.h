@@ -29,6 +29,7 @@
 #include <vtkSmartPointer.h>
 
 #include <atomic>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,13 +61,13 @@ struct PropagationTarget
 {
   int item = -1;
   vtkMRMLVolumeNode* volume = nullptr;        ///< read only
-  SurfaceMesh mesh;                           ///< a copy of the item's mesh
+  std::shared_ptr<const SurfaceMesh> mesh;    ///< a copy of the item's mesh
   const vtkMRMLEdgeMapNode* edges = nullptr;  ///< the item's edges, or nullptr; read only
 };
 
 struct PropagationOutcome
 {
-  SurfaceMesh mesh;
+  std::shared_ptr<const SurfaceMesh> mesh;
   int applied = 0, skipped = 0;
   std::vector<std::string> skippedWhy;
   /// Edges the replay detected or recomputed for the item (nullptr: its edges did not change).

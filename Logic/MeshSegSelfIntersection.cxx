@@ -101,38 +101,35 @@ size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::
   if (this->Changed.size() != faceCount)
   {
     this->Changed.assign(faceCount, 0);
-    this->Tested.assign(faceCount, 0);
     this->Stamp = 0;
   }
   if (++this->Stamp == 0)
   {
     std::fill(this->Changed.begin(), this->Changed.end(), 0);
-    std::fill(this->Tested.begin(), this->Tested.end(), 0);
     this->Stamp = 1;
   }
   const uint32_t changedStamp = this->Stamp;
 
-  // Corners and boxes of every face, by plain halfedge steps.
+  // Corners of every face, by plain halfedge steps; boxes only where needed.
   this->Corners.resize(faceCount);
   this->Boxes.resize(faceCount);
-  const OpenMesh::Vec3d* points = mesh.points();
   for (size_t f = 0; f < faceCount; ++f)
   {
     auto h = mesh.halfedge_handle(SurfaceMesh::FaceHandle(static_cast<int>(f)));
-    auto& corners = this->Corners[f];
+    for (int c = 0; c < 3; ++c, h = mesh.next_halfedge_handle(h))
+      this->Corners[f][c] = mesh.to_vertex_handle(h).idx();
+  }
+  const OpenMesh::Vec3d* points = mesh.points();
+  auto computeBox = [&](int f) {
     auto& box = this->Boxes[f];
     box = { INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY };
-    for (int c = 0; c < 3; ++c, h = mesh.next_halfedge_handle(h))
-    {
-      corners[c] = mesh.to_vertex_handle(h).idx();
-      const auto& p = points[corners[c]];
+    for (int corner : this->Corners[f])
       for (int d = 0; d < 3; ++d)
       {
-        box[d] = std::min(box[d], p[d]);
-        box[d + 3] = std::max(box[d + 3], p[d]);
+        box[d] = std::min(box[d], points[corner][d]);
+        box[d + 3] = std::max(box[d + 3], points[corner][d]);
       }
-    }
-  }
+  };
 
   // The region: the changed faces' box; the cell: their mean extent.
   std::array<double, 6> region = { INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY };
@@ -140,6 +137,7 @@ size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::
   for (int f : changedFaces)
   {
     this->Changed[f] = changedStamp;
+    computeBox(f);
     const auto& box = this->Boxes[f];
     for (int d = 0; d < 3; ++d)
     {
@@ -150,10 +148,28 @@ size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::
   }
   if (!std::isfinite(extentSum))
     return 0; // non-finite coordinates are refused elsewhere; nothing here is comparable
+  // The members: a face's box misses the region exactly when all its corners lie beyond one of
+  // the region's sides (one bit per side and vertex).
+  this->Outside.resize(mesh.n_vertices());
+  for (size_t v = 0; v < this->Outside.size(); ++v)
+  {
+    uint8_t bits = 0;
+    for (int d = 0; d < 3; ++d)
+      bits |= static_cast<uint8_t>((points[v][d] < region[d] ? 1 : 0) << d | (points[v][d] > region[d + 3] ? 1 : 0) << (d + 3));
+    this->Outside[v] = bits;
+  }
   this->Members.clear();
   for (size_t f = 0; f < faceCount; ++f)
-    if (this->Changed[f] == changedStamp || BoxesOverlap(this->Boxes[f], region))
+  {
+    const auto& corners = this->Corners[f];
+    if (this->Changed[f] == changedStamp)
       this->Members.push_back(static_cast<int>(f));
+    else if ((this->Outside[corners[0]] & this->Outside[corners[1]] & this->Outside[corners[2]]) == 0)
+    {
+      computeBox(static_cast<int>(f));
+      this->Members.push_back(static_cast<int>(f));
+    }
+  }
 
   double cell = std::max(extentSum / (3.0 * changedFaces.size()), 1e-9);
   std::array<long long, 3> cells;
@@ -191,41 +207,51 @@ size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::
     forEachCell(r, [&](size_t c) { ++this->CellStart[c + 1]; });
   }
   std::partial_sum(this->CellStart.begin(), this->CellStart.end(), this->CellStart.begin());
-  this->CellFaces.resize(this->CellStart.back());
+  this->Entries.resize(static_cast<size_t>(this->CellStart.back()));
   std::vector<int> fill(this->CellStart.begin(), this->CellStart.end() - 1);
   for (int f : this->Members)
   {
     range(this->Boxes[f], r);
-    forEachCell(r, [&](size_t c) { this->CellFaces[fill[c]++] = f; });
+    const CellEntry entry{ this->Boxes[f], this->Corners[f],
+                           { static_cast<int>(r[0]), static_cast<int>(r[1]), static_cast<int>(r[2]) },
+                           this->Changed[f] == changedStamp };
+    forEachCell(r, [&](size_t c) { this->Entries[static_cast<size_t>(fill[c]++)] = entry; });
   }
 
+  // The pairs of each cell with a changed face, each pair in the one cell that holds the lower
+  // corner of its boxes' overlap.
   size_t intersections = 0;
-  for (int f : changedFaces)
-  {
-    const uint32_t testedStamp = static_cast<uint32_t>(f) + 1;
-    range(this->Boxes[f], r);
-    bool done = false;
-    forEachCell(r, [&](size_t c) {
-      for (int i = this->CellStart[c]; i < this->CellStart[c + 1] && !done; ++i)
+  for (int k = 0; k < cells[2]; ++k)
+    for (int j = 0; j < cells[1]; ++j)
+      for (int i = 0; i < cells[0]; ++i)
       {
-        const int g = this->CellFaces[i];
-        if (g == f || (this->Changed[g] == changedStamp && g < f) || this->Tested[g] == testedStamp)
-          continue; // itself, a pair of changed faces counted from its smaller face, or seen already
-        this->Tested[g] = testedStamp;
-        if (!BoxesOverlap(this->Boxes[f], this->Boxes[g]) || ShareVertex(this->Corners[f], this->Corners[g]))
+        const size_t c = static_cast<size_t>((k * cells[1] + j) * cells[0] + i);
+        const CellEntry* first = this->Entries.data() + this->CellStart[c];
+        const size_t count = static_cast<size_t>(this->CellStart[c + 1] - this->CellStart[c]);
+        if (count < 2)
           continue;
-        const P t[3] = { points[this->Corners[f][0]], points[this->Corners[f][1]], points[this->Corners[f][2]] };
-        const P u[3] = { points[this->Corners[g][0]], points[this->Corners[g][1]], points[this->Corners[g][2]] };
-        if (TrianglesIntersect(t, u))
-          done = ++intersections >= limit;
+        // Per entry: the axes along which its box starts in this cell (bits 0 to 2), and whether
+        // its face changed (bit 3). The overlap's lower corner lies in this cell when, along each
+        // axis, one of the two boxes starts here; a pair counts when one of its faces changed.
+        this->Keys.resize(count);
+        for (size_t e = 0; e < count; ++e)
+          this->Keys[e] = static_cast<uint8_t>((first[e].firstCell[0] == i ? 1 : 0) | (first[e].firstCell[1] == j ? 2 : 0) |
+                                               (first[e].firstCell[2] == k ? 4 : 0) | (first[e].changed ? 8 : 0));
+        for (size_t ea = 0; ea < count; ++ea)
+          for (size_t eb = ea + 1; eb < count; ++eb)
+          {
+            if ((this->Keys[ea] | this->Keys[eb]) != 15)
+              continue;
+            const CellEntry* a = first + ea;
+            const CellEntry* b = first + eb;
+            if (!BoxesOverlap(a->box, b->box) || ShareVertex(a->corners, b->corners))
+              continue;
+            const P t[3] = { points[a->corners[0]], points[a->corners[1]], points[a->corners[2]] };
+            const P u[3] = { points[b->corners[0]], points[b->corners[1]], points[b->corners[2]] };
+            if (TrianglesIntersect(t, u) && ++intersections >= limit)
+              return intersections;
+          }
       }
-    });
-    if (done)
-      break;
-  }
-  // Tested stamps are face indices + 1: clear them so that the next call starts clean.
-  for (int f : this->Members)
-    this->Tested[f] = 0;
   return intersections;
 }
 

@@ -8,7 +8,11 @@
 // Pairs that share a vertex or an edge are not tested, so a fold between neighbouring triangles
 // is not reported. Candidate pairs come from a uniform grid over the bounding box of the changed
 // faces, holding them and the faces that reach into that box (so the cost follows the changed
-// region, not the mesh); each candidate is tested by TrianglesIntersect. (VTK 9.1's
+// region, not the mesh): the pairs within each cell with at least one changed face, each tested
+// by TrianglesIntersect. A grid entry carries its face's box, corners and first cell, so that a
+// cell's pairs are read from one place; a pair is taken only in the cell that holds the lower
+// corner of its two boxes' overlap, so it is counted once without marking faces (the
+// reference-point rule of spatial hashing). (VTK 9.1's
 // vtkIntersectionPolyDataFilter::TriangleTriangleIntersection was used first: it writes past its
 // arrays for some degenerate configurations, which corrupted the caller's stack.)
 
@@ -34,11 +38,21 @@ public:
   size_t CountAll(const SurfaceMesh& mesh);
 
 private:
+  struct CellEntry
+  {
+    std::array<double, 6> box;
+    std::array<int, 3> corners;
+    std::array<int, 3> firstCell; ///< the cell of the box's lower corner
+    bool changed;
+  };
   std::vector<std::array<int, 3>> Corners;
   std::vector<std::array<double, 6>> Boxes;
-  std::vector<uint32_t> Changed, Tested; // stamps per face
+  std::vector<uint32_t> Changed; // stamps per face
+  std::vector<uint8_t> Outside;  // per vertex: the sides of the changed region it lies beyond
   uint32_t Stamp = 0;
-  std::vector<int> Members, CellStart, CellFaces;
+  std::vector<int> Members, CellStart;
+  std::vector<CellEntry> Entries;
+  std::vector<uint8_t> Keys; // of one cell's entries
 };
 
 MESHSEGLOGIC_EXPORT size_t CountSelfIntersections(const SurfaceMesh& mesh);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace meshseg {
 
@@ -211,17 +212,34 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
   if (result.snapped.empty())
     return result;
 
-  // 3. One smooth displacement of the area (Jacobi sweeps), zero on the area's border.
-  std::vector<std::vector<int>> neighbours(n);
+  // 3. One smooth displacement of the area (Jacobi sweeps), zero on the area's border. The
+  // area's edges as compressed rows (neighbours of i: neighbours[start[i]] to [start[i + 1]]).
+  std::vector<int> start(n + 1, 0), neighbours(2 * frame.edges.size());
   for (const auto& [a, b] : frame.edges)
   {
-    neighbours[a].push_back(b);
-    neighbours[b].push_back(a);
+    ++start[static_cast<size_t>(a) + 1];
+    ++start[static_cast<size_t>(b) + 1];
   }
-  std::vector<char> border(n, 0);
-  for (size_t i = 0; i < n; ++i)
-    border[i] = neighbours[i].size() < mesh.valence(SurfaceMesh::VertexHandle(frame.vertices[i]));
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& [a, b] : frame.edges)
+    {
+      neighbours[static_cast<size_t>(fill[a]++)] = b;
+      neighbours[static_cast<size_t>(fill[b]++)] = a;
+    }
+  }
   const double lambda = 0.1;
+  std::vector<char> border(n, 0);
+  std::vector<Vec3> pull(n);     // the snap weighted by its confidence
+  std::vector<double> weight(n); // the equation's diagonal
+  for (size_t i = 0; i < n; ++i)
+  {
+    const int count = start[i + 1] - start[i];
+    border[i] = static_cast<unsigned>(count) < mesh.valence(SurfaceMesh::VertexHandle(frame.vertices[i]));
+    pull[i] = snaps[i] * confidence[i];
+    weight[i] = confidence[i] + lambda * count;
+  }
   std::vector<Vec3> field(snaps), next(n);
   for (int sweep = 0; sweep < 150; ++sweep)
   {
@@ -232,10 +250,10 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
         next[i] = Vec3(0, 0, 0);
         continue;
       }
-      Vec3 sum = snaps[i] * confidence[i];
-      for (int j : neighbours[i])
-        sum += field[j] * lambda;
-      next[i] = sum / (confidence[i] + lambda * neighbours[i].size());
+      Vec3 sum = pull[i];
+      for (int e = start[i]; e < start[i + 1]; ++e)
+        sum += field[static_cast<size_t>(neighbours[static_cast<size_t>(e)])] * lambda;
+      next[i] = sum / weight[i];
     }
     field.swap(next);
   }

@@ -11,7 +11,9 @@ namespace {
 
 bool Finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
-void Bounds(const SurfaceMesh& mesh, Vec3& lower, Vec3& upper)
+} // namespace
+
+void MeshBounds(const SurfaceMesh& mesh, Vec3& lower, Vec3& upper)
 {
   const double inf = std::numeric_limits<double>::infinity();
   lower = Vec3(inf, inf, inf);
@@ -23,19 +25,17 @@ void Bounds(const SurfaceMesh& mesh, Vec3& lower, Vec3& upper)
   }
 }
 
-} // namespace
-
 Vec3 MeshCentre(const SurfaceMesh& mesh)
 {
   Vec3 lower, upper;
-  Bounds(mesh, lower, upper);
+  MeshBounds(mesh, lower, upper);
   return (lower + upper) * 0.5;
 }
 
 Vec3 MeshExtent(const SurfaceMesh& mesh)
 {
   Vec3 lower, upper;
-  Bounds(mesh, lower, upper);
+  MeshBounds(mesh, lower, upper);
   return upper - lower;
 }
 

@@ -10,6 +10,9 @@ namespace meshseg {
 
 using Vec3 = OpenMesh::Vec3d;
 
+/// The smallest and largest vertex coordinate per axis.
+MESHSEGLOGIC_EXPORT void MeshBounds(const SurfaceMesh& mesh, Vec3& lower, Vec3& upper);
+/// The centre of the bounds.
 MESHSEGLOGIC_EXPORT Vec3 MeshCentre(const SurfaceMesh& mesh);
 /// Maximal extent per axis (max - min of the vertex coordinates).
 MESHSEGLOGIC_EXPORT Vec3 MeshExtent(const SurfaceMesh& mesh);

@@ -512,8 +512,9 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
         work = refined.get();
       }
     }
-    // Normals of the moved region, for the stages that read them; a refined copy is not the
-    // node's mesh, so it is updated whole (once per drop).
+    // Normals of the moved region for Sticky Edges, the one stage that reads them (the smoothing
+    // and the guard read positions; the commit updates the normals of everything moved). A
+    // refined copy is not the node's mesh, so it is updated whole (once per drop).
     auto updateNormals = [&](const std::vector<int>& moved) {
       if (refined)
         refined->update_normals();
@@ -536,9 +537,9 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
         result.scaledTo = guarded.scaledTo;
         vector = fullVector * guarded.scaledTo;
       }
-      updateNormals(frame.vertices);
       if (settings.stickyEdges)
       {
+        updateNormals(frame.vertices);
         if (!this->GetEdgeMap())
         {
           this->Stage("edge detection");
@@ -553,7 +554,6 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
         if (guardEachStage)
           result.selfIntersectionsPrevented |= this->GuardChange(*work, sticky.moved, sticky.before).prevented;
         changed.insert(changed.end(), sticky.moved.begin(), sticky.moved.end());
-        updateNormals(sticky.moved);
         result.snapped = static_cast<int>(sticky.snapped.size());
         if (sticky.gradientDirection)
           record.gradientDirection = ToPoint(*sticky.gradientDirection);
@@ -585,13 +585,12 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
       if (this->IntersectionFinder.CountChanged(*work, meshseg::FacesAroundVertices(*work, changed), 1) > 0)
       {
         meshseg::ApplyDeformation(frame, fullVector, *work); // the area as dropped (the snaps stay in it)
-        updateNormals(changed);
         record.gradientDirection.reset();
         runStages(true);
       }
     }
     if (refined)
-      transaction.ReplaceMesh(std::move(*refined));
+      transaction.ReplaceMesh(std::move(refined));
     if (transaction.Empty())
     {
       // The guard took the whole drag back and nothing else moved: not an operation (no undo
@@ -929,11 +928,11 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
     : faces.empty() ? "Subdivide (sqrt(3), sharp edges)" : "Subdivide (sqrt(3), " + std::to_string(faces.size()) + " marked faces)";
   int steps = 0;
   OptimisationResult result = this->Run(record, [&](meshseg::MeshTransaction& transaction, OperationRecord& r) {
-    SurfaceMesh changed = transaction.Mesh();
-    steps = uniform ? meshseg::SubdivideSqrt3Uniform(changed).steps
-      : faces.empty() ? meshseg::SubdivideSqrt3WholeMesh(changed).steps
-                      : meshseg::SubdivideSqrt3Adaptive(changed, meshseg::EdgesOfFaces(changed, faces)).steps;
-    r.label = label + ": " + std::to_string(transaction.Mesh().n_faces()) + " -> " + std::to_string(changed.n_faces()) +
+    auto changed = std::make_shared<SurfaceMesh>(transaction.Mesh());
+    steps = uniform ? meshseg::SubdivideSqrt3Uniform(*changed).steps
+      : faces.empty() ? meshseg::SubdivideSqrt3WholeMesh(*changed).steps
+                      : meshseg::SubdivideSqrt3Adaptive(*changed, meshseg::EdgesOfFaces(*changed, faces)).steps;
+    r.label = label + ": " + std::to_string(transaction.Mesh().n_faces()) + " -> " + std::to_string(changed->n_faces()) +
       " triangles";
     transaction.ReplaceMesh(std::move(changed));
   });
@@ -948,10 +947,10 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
   record.threshold = threshold;
   int rounds = 0;
   OptimisationResult result = this->Run(record, [&](meshseg::MeshTransaction& transaction, OperationRecord& r) {
-    SurfaceMesh changed = transaction.Mesh();
-    rounds = meshseg::DecimateMesh(changed, threshold).rounds;
+    auto changed = std::make_shared<SurfaceMesh>(transaction.Mesh());
+    rounds = meshseg::DecimateMesh(*changed, threshold).rounds;
     r.label = Format("Decimate (threshold %g)", threshold) + ": " + std::to_string(transaction.Mesh().n_faces()) +
-      " -> " + std::to_string(changed.n_faces()) + " triangles";
+      " -> " + std::to_string(changed->n_faces()) + " triangles";
     transaction.ReplaceMesh(std::move(changed));
   });
   result.steps = rounds;

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -29,15 +30,23 @@ vtkMRMLVolumeSequenceNode* RequireSequence(vtkMRMLVolumeSequenceNode* sequence, 
   return sequence;
 }
 
+using MeshPointer = std::shared_ptr<const meshseg::SurfaceMesh>;
+
+/// A copy that can travel: OpenMesh's meshes have no move, so a mesh passed by value or
+/// "moved" is copied whole; the 4D operations pass these instead.
+MeshPointer Snapshot(const meshseg::SurfaceMesh& mesh)
+{
+  return std::make_shared<const meshseg::SurfaceMesh>(mesh);
+}
+
 /// A whole-mesh part of a group step.
-meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, meshseg::SurfaceMesh before, meshseg::SurfaceMesh after,
-                           const std::string& label)
+meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, MeshPointer before, MeshPointer after, const std::string& label)
 {
   meshseg::UndoStep part;
   part.meshID = node->GetID();
   part.record.label = label;
-  part.meshBefore = std::make_shared<const meshseg::SurfaceMesh>(std::move(before));
-  part.meshAfter = std::make_shared<const meshseg::SurfaceMesh>(std::move(after));
+  part.meshBefore = std::move(before);
+  part.meshAfter = std::move(after);
   return part;
 }
 
@@ -104,8 +113,9 @@ std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& it
   step.record.type = "set_mesh";
   step.record.label = "Set the mesh of item " + std::to_string(this->ActiveItem) + " to " +
                       std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
+  const MeshPointer copy = Snapshot(source->GetMesh());
   for (int item : items)
-    step.parts.push_back(MeshPart(this->MeshOf(item), this->MeshOf(item)->GetMesh(), source->GetMesh(), step.record.label));
+    step.parts.push_back(MeshPart(this->MeshOf(item), Snapshot(this->MeshOf(item)->GetMesh()), copy, step.record.label));
   return this->CommitMeshParts(std::move(step));
 }
 
@@ -156,6 +166,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
         result.items.push_back(i);
   std::set<int> seen;
   std::vector<meshseg::PropagationTarget> inputs;
+  inputs.reserve(result.items.size());
   for (int item : result.items)
   {
     vtkMRMLMeshNode* mesh = this->MeshOf(item);
@@ -169,7 +180,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     meshseg::PropagationTarget target;
     target.item = item;
     target.volume = sequence->GetVolume(item);
-    target.mesh = mesh->GetMesh(); // copied here: the tasks never read the scene
+    target.mesh = Snapshot(mesh->GetMesh()); // the tasks never read the scene; also the undo step's before
     for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLEdgeMapNode"))
       if (vtkMRMLEdgeMapNode::SafeDownCast(node)->GetVolumeID() == target.volume->GetID())
         target.edges = vtkMRMLEdgeMapNode::SafeDownCast(node);
@@ -190,8 +201,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
   step.record.label = "Propagate " + std::to_string(operations.size()) + " operations from item " +
                       std::to_string(recordedItem) + " to " + std::to_string(inputs.size()) + " items (" + weighting + ")";
   for (size_t i = 0; i < inputs.size(); ++i)
-    step.parts.push_back(MeshPart(this->MeshOf(inputs[i].item), std::move(inputs[i].mesh), // the tasks' copy of before
-                                  std::move(outcomes[i].mesh), step.record.label));
+    step.parts.push_back(MeshPart(this->MeshOf(inputs[i].item), inputs[i].mesh, outcomes[i].mesh, step.record.label));
   {
     vtkMeshSegSceneBatch batch(this->Scene);
     for (size_t i = 0; i < inputs.size(); ++i)
@@ -301,13 +311,14 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
   // The tasks read the source mesh and the volumes only (copies and read-only images).
   const meshseg::SurfaceMesh sourceMesh = source->GetMesh();
   const vtkMRMLVolumeNode* fixed = sequence->GetVolume(this->ActiveItem);
-  std::vector<meshseg::SurfaceMesh> carried(result.items.size(), sourceMesh);
+  std::vector<MeshPointer> carried(result.items.size());
   result.largestMove.assign(result.items.size(), 0.0);
   result.scaledTo.assign(result.items.size(), 1.0);
   this->RunItemTasks(result.items.size(), threads, "tracking", [&](size_t i, const std::atomic<bool>& cancel) {
     const vtkMRMLVolumeNode* moving = sequence->GetVolume(result.items[i]);
     const std::vector<Vec3> motion = meshseg::TrackVertices(*fixed, *moving, sourceMesh, settings, &cancel);
-    meshseg::SurfaceMesh& mesh = carried[i];
+    auto tracked = std::make_shared<meshseg::SurfaceMesh>(sourceMesh);
+    meshseg::SurfaceMesh& mesh = *tracked;
     std::vector<int> vertices(mesh.n_vertices());
     std::vector<Vec3> from(mesh.n_vertices());
     for (const auto v : mesh.vertices())
@@ -324,6 +335,7 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
     meshseg::SelfIntersectionFinder finder;
     result.scaledTo[i] = meshseg::GuardMovedVertices(mesh, vertices, from, finder).scaledTo;
     mesh.update_normals();
+    carried[i] = std::move(tracked);
   });
 
   meshseg::UndoStep step;
@@ -331,8 +343,8 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
   step.record.label = "Track the mesh of item " + std::to_string(this->ActiveItem) + " to " +
                       std::to_string(result.items.size()) + (result.items.size() == 1 ? " item" : " items");
   for (size_t i = 0; i < result.items.size(); ++i)
-    step.parts.push_back(MeshPart(this->MeshOf(result.items[i]), this->MeshOf(result.items[i])->GetMesh(),
-                                  std::move(carried[i]), step.record.label));
+    step.parts.push_back(MeshPart(this->MeshOf(result.items[i]), Snapshot(this->MeshOf(result.items[i])->GetMesh()),
+                                  carried[i], step.record.label));
   result.label = this->CommitMeshParts(std::move(step));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -51,15 +51,26 @@ vtkSmartPointer<vtkPolyData> ReadWithVTK(vtkAlgorithm* reader, const std::string
 /// limit before VTK's reader allocates and walks them: the POINTS count (3 values each) and the
 /// value count of each cell section (VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS: "n size", in the
 /// 5.1 format offsets and connectivity). An ASCII value takes at least 2 bytes ("0 "), a binary
-/// one its type's size (cells at least 4). The whole file is scanned line by line.
+/// one its type's size (cells at least 4). The whole file is scanned line by line, each line's
+/// first 255 bytes (the keyword lines are short; a binary data block may hold no line break for
+/// hundreds of megabytes, which a whole-line read would copy into memory).
 void CheckLegacyDeclaredSizes(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   const double fileSize = static_cast<double>(fs::file_size(path));
-  std::string line;
+  char buffer[256];
   bool binary = false;
-  for (long lines = 0; std::getline(in, line); ++lines)
+  for (long lines = 0;; ++lines)
   {
+    in.getline(buffer, sizeof(buffer));
+    if (in.fail() && !in.bad() && in.gcount() == static_cast<std::streamsize>(sizeof(buffer)) - 1)
+    {
+      in.clear(); // a longer line: its start is kept, the rest skipped
+      in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    }
+    else if (in.fail())
+      break;
+    const std::string line(buffer);
     if (lines == 2)
       binary = line.rfind("BINARY", 0) == 0;
     if (line.empty() || !std::isupper(static_cast<unsigned char>(line[0])))

@@ -105,14 +105,14 @@ vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFile(vtkMeshSegScene* scene, con
   return AddSequence(scene, volumes, indexValues, kind, base);
 }
 
-vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, SurfaceMesh mesh, const std::string& name)
+vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, const SurfaceMesh& mesh, const std::string& name)
 {
   RequireScene(scene);
   auto display = vtkSmartPointer<vtkMRMLMeshDisplayNode>::New();
   display->SetName(name + " display");
   auto node = vtkSmartPointer<vtkMRMLMeshNode>::New();
   node->SetName(name);
-  node->SetMesh(std::move(mesh));
+  node->SetMesh(mesh);
   vtkMeshSegSceneBatch batch(scene);
   scene->AddNode(display);
   node->SetDisplayNodeID(display->GetID());
@@ -124,8 +124,7 @@ vtkMRMLMeshNode* AddMeshFromFile(vtkMeshSegScene* scene, const std::string& path
                                  const std::string& name)
 {
   RequireScene(scene);
-  SurfaceMesh mesh = ReadSurfaceMesh(path, report);
-  return AddMesh(scene, std::move(mesh), DefaultName(path, name));
+  return AddMesh(scene, ReadSurfaceMesh(path, report), DefaultName(path, name));
 }
 
 void AssignMeshToSequence(vtkMeshSegScene* scene, vtkMRMLVolumeSequenceNode* sequence, vtkMRMLMeshNode* mesh, int item)

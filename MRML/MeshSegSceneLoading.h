@@ -39,8 +39,8 @@ MESHSEGMRML_EXPORT vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFile(vtkMeshS
 MESHSEGMRML_EXPORT vtkMRMLMeshNode* AddMeshFromFile(vtkMeshSegScene* scene, const std::string& path,
                                                      MeshCheckReport* report = nullptr, const std::string& name = "");
 
-/// Add an already built mesh with a display node.
-MESHSEGMRML_EXPORT vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, SurfaceMesh mesh, const std::string& name);
+/// Add a copy of an already built mesh with a display node.
+MESHSEGMRML_EXPORT vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, const SurfaceMesh& mesh, const std::string& name);
 
 /// Sec. 4.15.1: a single mesh loaded for a 4D data set goes into every volume. The mesh becomes
 /// item \p item's mesh; every item without a mesh gets a copy (a new mesh node).

@@ -20,11 +20,11 @@ vtkStandardNewMacro(vtkMRMLMeshNode);
 vtkMRMLMeshNode::vtkMRMLMeshNode() = default;
 vtkMRMLMeshNode::~vtkMRMLMeshNode() = default;
 
-void vtkMRMLMeshNode::SetMesh(meshseg::SurfaceMesh mesh)
+void vtkMRMLMeshNode::SetMesh(const meshseg::SurfaceMesh& mesh)
 {
   if (this->IsLocked())
     throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
-  this->Mesh = std::move(mesh);
+  this->Mesh = mesh;
   this->TopologyModified();
 }
 

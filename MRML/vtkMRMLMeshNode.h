@@ -31,9 +31,10 @@ public:
   /// For in-place edits by the operation that owns the node; call PointsModified() or
   /// TopologyModified() afterwards.
   meshseg::SurfaceMesh& GetMutableMesh() { return this->Mesh; }
-  /// Replace the mesh (a topology change). Normals are recomputed. Throws std::logic_error while
-  /// the node is locked (vtkMRMLNode::Lock).
-  void SetMesh(meshseg::SurfaceMesh mesh);
+  /// Replace the mesh (a topology change) by a copy of \p mesh (OpenMesh's meshes have no move:
+  /// one assignment, reusing the node's buffers). Normals are recomputed. Throws std::logic_error
+  /// while the node is locked (vtkMRMLNode::Lock).
+  void SetMesh(const meshseg::SurfaceMesh& mesh);
   /// Replace every vertex position (one per vertex, finite). Throws std::invalid_argument for a
   /// wrong count or a non-finite coordinate and std::logic_error while the node is locked; the
   /// mesh is then unchanged.

@@ -455,10 +455,15 @@ void BM_StickyEdges(benchmark::State& state)
 {
   DropScene drop(state.range(0));
   size_t snapped = 0;
+  // One mesh whose positions are reset between iterations (untimed): a mesh copied per iteration
+  // would time the allocator's page faults too.
+  SurfaceMesh dragged = drop.Dropped();
+  const std::vector<Vec3> dropped(dragged.points(), dragged.points() + dragged.n_vertices());
   for (auto _ : state)
   {
     state.PauseTiming();
-    SurfaceMesh dragged = drop.Dropped();
+    for (const auto vh : dragged.vertices())
+      dragged.set_point(vh, dropped[static_cast<size_t>(vh.idx())]);
     state.ResumeTiming();
     snapped = ApplyStickyEdges(dragged, drop.frame, drop.drop, *drop.logic->GetEdgeMap(), *drop.volume)
                 .snapped.size();

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <random>
+
 using namespace meshseg;
 
 TEST(MeshSegSelfIntersection, CleanSphereHasNone)
@@ -60,4 +63,74 @@ TEST(MeshSegSelfIntersection, TrianglePairsCrossTouchOrStayApart)
   EXPECT_FALSE(TrianglesIntersect(t, coplanarApart));
   EXPECT_TRUE(TrianglesIntersect(t, coplanarInside));
   EXPECT_TRUE(TrianglesIntersect(coplanarInside, t));
+}
+
+namespace {
+
+/// Every pair of faces that share no vertex, by TrianglesIntersect alone (no grid): the pairs with
+/// at least one face marked in \p counted.
+size_t BruteForceCount(const SurfaceMesh& mesh, const std::vector<char>& counted)
+{
+  std::vector<std::array<int, 3>> corners;
+  for (const auto fh : mesh.faces())
+  {
+    std::array<int, 3> c{};
+    int i = 0;
+    for (const auto vh : mesh.fv_range(fh))
+      c[i++] = vh.idx();
+    corners.push_back(c);
+  }
+  size_t count = 0;
+  for (size_t f = 0; f < corners.size(); ++f)
+    for (size_t g = f + 1; g < corners.size(); ++g)
+    {
+      if (!counted[f] && !counted[g])
+        continue;
+      bool shared = false;
+      for (int u : corners[f])
+        for (int v : corners[g])
+          shared = shared || u == v;
+      if (shared)
+        continue;
+      OpenMesh::Vec3d t[3], u[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        t[c] = mesh.point(SurfaceMesh::VertexHandle(corners[f][c]));
+        u[c] = mesh.point(SurfaceMesh::VertexHandle(corners[g][c]));
+      }
+      count += TrianglesIntersect(t, u);
+    }
+  return count;
+}
+
+} // namespace
+
+TEST(MeshSegSelfIntersection, GridSearchFindsExactlyThePairsOfABruteForceSearch)
+{
+  // A crumpled sphere: every vertex moved at random by up to a few edge lengths, so that faces of
+  // all sizes cross each other in many places.
+  SurfaceMesh mesh = MakeIcosphere({ 0, 0, 0 }, 10.0, 3);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> offset(-3.0, 3.0);
+  for (const auto vh : mesh.vertices())
+    mesh.set_point(vh, mesh.point(vh) + OpenMesh::Vec3d(offset(random), offset(random), offset(random)));
+  SelfIntersectionFinder finder;
+  const size_t all = BruteForceCount(mesh, std::vector<char>(mesh.n_faces(), 1));
+  ASSERT_GT(all, 100u);
+  EXPECT_EQ(finder.CountAll(mesh), all);
+  // Changed subsets: a patch around one vertex and a random scatter; the same finder reused.
+  for (int trial = 0; trial < 4; ++trial)
+  {
+    std::vector<int> changed;
+    std::vector<char> marked(mesh.n_faces(), 0);
+    if (trial % 2 == 0)
+      changed = FacesAroundVertices(mesh, { trial * 50, trial * 50 + 1, trial * 50 + 2 });
+    else
+      for (int f = trial; f < static_cast<int>(mesh.n_faces()); f += 7)
+        changed.push_back(f);
+    for (int f : changed)
+      marked[f] = 1;
+    EXPECT_EQ(finder.CountChanged(mesh, changed), BruteForceCount(mesh, marked)) << "trial " << trial;
+    EXPECT_EQ(finder.CountChanged(mesh, changed, 1), std::min<size_t>(1, BruteForceCount(mesh, marked)));
+  }
 }

@@ -138,6 +138,33 @@ def test_absurd_declared_sizes_are_refused_before_allocating(tmp_path):
         meshseg.Scene().add_mesh_from_file(str(legacy))
 
 
+def peak_memory_of(command):
+    """Run a command; its return code and its peak resident memory in MB (os.wait4: this child only)."""
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(process.pid, 0)
+    process.stderr.close()
+    return os.waitstatus_to_exitcode(status), usage.ru_maxrss / 1024.0
+
+
+def test_a_long_binary_run_without_line_breaks_is_not_read_into_memory(tmp_path):
+    # A binary legacy file: one triangle, then 64 MB without a line break. The size check reads
+    # the file line by line; a whole-line read held the 64 MB run in memory at once.
+    header = b"# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n"
+    points = struct.pack(">9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+    polygons = b"\nPOLYGONS 1 4\n" + struct.pack(">4i", 3, 0, 1, 2) + b"\n"
+    clean, padded = tmp_path / "clean.vtk", tmp_path / "padded.vtk"
+    clean.write_bytes(header + points + polygons)
+    with open(padded, "wb") as out:
+        out.write(header + points + polygons)
+        for _ in range(64):
+            out.write(b"x" * (1 << 20))
+    code, clean_peak = peak_memory_of([CLI, "info", str(clean)])
+    assert code == 0
+    code, padded_peak = peak_memory_of([CLI, "info", str(padded)])
+    assert code == 1  # VTK's reader does not know the trailing bytes: a clear error
+    assert padded_peak - clean_peak < 16, (clean_peak, padded_peak)
+
+
 def test_the_allocation_limit_can_be_set_from_python_and_the_command_line(tmp_path, demo):
     volume = str(demo / "mr_brain.nrrd")  # 128 x 128 x 48 voxels: 3 MB as float
     default = meshseg.allocation_limit()
