@@ -39,6 +39,19 @@ MeshPointer Snapshot(const meshseg::SurfaceMesh& mesh)
   return std::make_shared<const meshseg::SurfaceMesh>(mesh);
 }
 
+/// The given target items, or when none are given every item but \p source.
+std::vector<int> TargetsOrAllOthers(const std::vector<int>& targets, const vtkMRMLVolumeSequenceNode* sequence,
+                                    int source)
+{
+  if (!targets.empty())
+    return targets;
+  std::vector<int> items;
+  for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
+    if (i != source)
+      items.push_back(i);
+  return items;
+}
+
 /// A whole-mesh part of a group step.
 meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, MeshPointer before, MeshPointer after, const std::string& label)
 {
@@ -159,11 +172,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     throw std::invalid_argument("Propagate: the number of threads must be >= 0");
 
   PropagationResult result;
-  result.items = targets;
-  if (result.items.empty())
-    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
-      if (i != recordedItem)
-        result.items.push_back(i);
+  result.items = TargetsOrAllOthers(targets, sequence, recordedItem);
   std::set<int> seen;
   std::vector<meshseg::PropagationTarget> inputs;
   inputs.reserve(result.items.size());
@@ -301,11 +310,7 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
   if (threads < 0)
     throw std::invalid_argument("TrackMesh: the number of threads must be >= 0");
   TrackingResult result;
-  result.items = targets;
-  if (result.items.empty())
-    for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
-      if (i != this->ActiveItem)
-        result.items.push_back(i);
+  result.items = TargetsOrAllOthers(targets, sequence, this->ActiveItem);
   this->CheckTargetItems(result.items, source, "TrackMesh");
 
   // The tasks read the source mesh and the volumes only (copies and read-only images).

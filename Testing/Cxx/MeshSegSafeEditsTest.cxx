@@ -308,58 +308,6 @@ TEST(MeshSegSafeEdits, TheNormalsMethodTakesTheCentreToTheDropPoint)
   }
 }
 
-TEST(MeshSegSelfIntersection, TheLocalCountAgreesWithABruteForceCount)
-{
-  // Random bumps pushed through a sphere; every changed set is compared with all pairs tested.
-  std::mt19937 random(3);
-  for (int trial = 0; trial < 5; ++trial)
-  {
-    SurfaceMesh mesh = MakeIcosphere({ 0, 0, 0 }, 5.0, 3);
-    std::vector<int> moved;
-    for (int i = 0; i < 30; ++i)
-    {
-      const int v = static_cast<int>(random() % mesh.n_vertices());
-      mesh.set_point(SurfaceMesh::VertexHandle(v), mesh.point(SurfaceMesh::VertexHandle(v)) * -0.8);
-      moved.push_back(v);
-    }
-    const std::vector<int> faces = FacesAroundVertices(mesh, moved);
-    std::vector<char> changed(mesh.n_faces(), 0);
-    for (int f : faces)
-      changed[f] = 1;
-    // Brute force: every pair with a changed face that shares no vertex, tested exactly.
-    std::vector<std::array<int, 3>> corners(mesh.n_faces());
-    for (const auto fh : mesh.faces())
-    {
-      int c = 0;
-      for (const auto vh : mesh.fv_range(fh))
-        corners[fh.idx()][c++] = vh.idx();
-    }
-    size_t brute = 0;
-    for (size_t f = 0; f < mesh.n_faces(); ++f)
-      for (size_t g = f + 1; g < mesh.n_faces(); ++g)
-      {
-        if (!changed[f] && !changed[g])
-          continue;
-        bool shares = false;
-        for (int u : corners[f])
-          for (int v : corners[g])
-            shares = shares || u == v;
-        if (shares)
-          continue;
-        OpenMesh::Vec3d t[3], u[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          t[k] = mesh.point(SurfaceMesh::VertexHandle(corners[f][k]));
-          u[k] = mesh.point(SurfaceMesh::VertexHandle(corners[g][k]));
-        }
-        brute += TrianglesIntersect(t, u);
-      }
-    SelfIntersectionFinder finder;
-    EXPECT_EQ(finder.CountChanged(mesh, faces), brute) << "trial " << trial;
-    EXPECT_GT(brute, 0u);
-  }
-}
-
 TEST(MeshSegAreaRefinement, SplitsStretchedEdgesWithoutChangingTheSurfaceAtThePress)
 {
   LogicFixture f(5, 10.0);

@@ -134,3 +134,28 @@ TEST(MeshSegSelfIntersection, GridSearchFindsExactlyThePairsOfABruteForceSearch)
     EXPECT_EQ(finder.CountChanged(mesh, changed, 1), std::min<size_t>(1, BruteForceCount(mesh, marked)));
   }
 }
+
+TEST(MeshSegSelfIntersection, TheLocalCountAgreesWithABruteForceCount)
+{
+  // Random bumps pushed through a sphere; every changed set is compared with all pairs tested.
+  std::mt19937 random(3);
+  for (int trial = 0; trial < 5; ++trial)
+  {
+    SurfaceMesh mesh = MakeIcosphere({ 0, 0, 0 }, 5.0, 3);
+    std::vector<int> moved;
+    for (int i = 0; i < 30; ++i)
+    {
+      const int v = static_cast<int>(random() % mesh.n_vertices());
+      mesh.set_point(SurfaceMesh::VertexHandle(v), mesh.point(SurfaceMesh::VertexHandle(v)) * -0.8);
+      moved.push_back(v);
+    }
+    const std::vector<int> faces = FacesAroundVertices(mesh, moved);
+    std::vector<char> changed(mesh.n_faces(), 0);
+    for (int f : faces)
+      changed[f] = 1;
+    const size_t brute = BruteForceCount(mesh, changed);
+    SelfIntersectionFinder finder;
+    EXPECT_EQ(finder.CountChanged(mesh, faces), brute) << "trial " << trial;
+    EXPECT_GT(brute, 0u);
+  }
+}
