@@ -90,7 +90,8 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
   volume->SetName(target.volume->GetName());
   volume->SetImage(target.volume->GetImage());
   scene->AddNode(volume);
-  vtkMRMLMeshNode* mesh = AddMesh(scene, *target.mesh, "item mesh");
+  vtkMRMLMeshNode* mesh = AddMesh(scene, SurfaceMesh(), "item mesh");
+  mesh->SetMeshWithCurrentNormals(*target.mesh); // a copy of the item's node
   vtkMRMLEdgeMapNode* edges = nullptr;
   if (target.edges)
   {

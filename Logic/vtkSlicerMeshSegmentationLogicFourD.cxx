@@ -106,7 +106,7 @@ std::string vtkSlicerMeshSegmentationLogic::CommitMeshParts(meshseg::UndoStep st
     for (const meshseg::UndoStep& part : step.parts)
     {
       auto* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(part.meshID));
-      node->SetMesh(*part.meshAfter);
+      node->SetMeshWithCurrentNormals(*part.meshAfter); // a node's copy, or tracked with its normals
       this->RememberVersion(node);
     }
   }
@@ -216,7 +216,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     for (size_t i = 0; i < inputs.size(); ++i)
     {
       auto* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.parts[i].meshID));
-      node->SetMesh(*step.parts[i].meshAfter);
+      node->SetMeshWithCurrentNormals(*step.parts[i].meshAfter); // the task's node kept them
       this->RememberVersion(node);
       if (outcomes[i].edges)
       {

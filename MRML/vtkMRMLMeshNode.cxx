@@ -28,6 +28,15 @@ void vtkMRMLMeshNode::SetMesh(const meshseg::SurfaceMesh& mesh)
   this->TopologyModified();
 }
 
+void vtkMRMLMeshNode::SetMeshWithCurrentNormals(const meshseg::SurfaceMesh& mesh)
+{
+  if (this->IsLocked())
+    throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
+  this->Mesh = mesh;
+  ++this->TopologyVersion;
+  this->MeshChanged();
+}
+
 void vtkMRMLMeshNode::SetPoints(const std::vector<meshseg::SurfaceMesh::Point>& points)
 {
   if (this->IsLocked())
@@ -47,14 +56,17 @@ void vtkMRMLMeshNode::SetPoints(const std::vector<meshseg::SurfaceMesh::Point>& 
 void vtkMRMLMeshNode::PointsModified()
 {
   this->Mesh.update_normals();
-  ++this->PointsVersion;
-  this->InvokeCustomModifiedEvent(MeshModifiedEvent);
-  this->Modified();
+  this->MeshChanged();
 }
 
 void vtkMRMLMeshNode::PointsModified(const std::vector<int>& movedVertices)
 {
   this->UpdateNormals(movedVertices);
+  this->MeshChanged();
+}
+
+void vtkMRMLMeshNode::MeshChanged()
+{
   ++this->PointsVersion;
   this->InvokeCustomModifiedEvent(MeshModifiedEvent);
   this->Modified();

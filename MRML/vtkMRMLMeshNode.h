@@ -35,6 +35,10 @@ public:
   /// one assignment, reusing the node's buffers). Normals are recomputed. Throws std::logic_error
   /// while the node is locked (vtkMRMLNode::Lock).
   void SetMesh(const meshseg::SurfaceMesh& mesh);
+  /// The same for a mesh whose normals are up to date (one another node held, or one whose
+  /// normals the operation updated): they are copied, not recomputed, which is most of
+  /// SetMesh's cost (3 ms of 3.5 at 20480 triangles).
+  void SetMeshWithCurrentNormals(const meshseg::SurfaceMesh& mesh);
   /// Replace every vertex position (one per vertex, finite). Throws std::invalid_argument for a
   /// wrong count or a non-finite coordinate and std::logic_error while the node is locked; the
   /// mesh is then unchanged.
@@ -75,6 +79,9 @@ protected:
   ~vtkMRMLMeshNode() override;
 
 private:
+  /// The points version and the events after any change (the normals already updated).
+  void MeshChanged();
+
   meshseg::SurfaceMesh Mesh;
   std::string DisplayNodeID;
   unsigned long TopologyVersion = 1;

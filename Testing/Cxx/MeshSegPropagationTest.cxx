@@ -241,6 +241,43 @@ TEST(MeshSegPropagation, OneUndoStepRestoresEveryTarget)
     EXPECT_EQ(Points(f.logic->MeshOf(item)), before[static_cast<size_t>(item)]) << "item " << item;
 }
 
+/// The 4D commits take the normals of the meshes they hand over as they are: they must equal a
+/// recomputation, or the next drag on the item would read stale normals.
+::testing::AssertionResult NormalsAreUpToDate(const SurfaceMesh& mesh)
+{
+  SurfaceMesh recomputed = mesh;
+  recomputed.update_normals();
+  for (const auto fh : mesh.faces())
+    if (mesh.normal(fh) != recomputed.normal(fh))
+      return ::testing::AssertionFailure() << "face " << fh.idx() << " has a stale normal";
+  for (const auto vh : mesh.vertices())
+    if (mesh.normal(vh) != recomputed.normal(vh))
+      return ::testing::AssertionFailure() << "vertex " << vh.idx() << " has a stale normal";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(MeshSegPropagation, EveryMeshHandedOverHasItsNormalsUpToDate)
+{
+  SequenceFixture f(4);
+  const auto ops = f.RecordSomeWork();
+  f.logic->Propagate(ops, {}, false);
+  for (int item = 1; item < 4; ++item)
+  {
+    EXPECT_NE(Points(f.logic->MeshOf(item)), Points(f.start)) << "item " << item;
+    EXPECT_TRUE(NormalsAreUpToDate(f.logic->MeshOf(item)->GetMesh())) << "item " << item << ", propagated";
+  }
+  f.logic->SetMeshTo({ 1, 2 });
+  EXPECT_TRUE(NormalsAreUpToDate(f.logic->MeshOf(1)->GetMesh())) << "Set Mesh";
+  // A topology change in the recording (subdivision) replayed on an item.
+  f.logic->StartRecording();
+  f.logic->Subdivide({}, true);
+  f.logic->Translate(Vec3(0.5, 0.0, 0.0));
+  const auto refine = f.logic->StopRecording();
+  f.logic->Propagate(refine, { 3 }, false);
+  EXPECT_EQ(f.logic->MeshOf(3)->GetMesh().n_faces(), f.start->GetMesh().n_faces());
+  EXPECT_TRUE(NormalsAreUpToDate(f.logic->MeshOf(3)->GetMesh())) << "subdivided and moved";
+}
+
 TEST(MeshSegPropagation, ReplayWorksOnAnotherTessellation)
 {
   SequenceFixture f(4);
