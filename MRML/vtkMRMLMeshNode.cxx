@@ -20,18 +20,22 @@ vtkStandardNewMacro(vtkMRMLMeshNode);
 vtkMRMLMeshNode::vtkMRMLMeshNode() = default;
 vtkMRMLMeshNode::~vtkMRMLMeshNode() = default;
 
-void vtkMRMLMeshNode::SetMesh(const meshseg::SurfaceMesh& mesh)
+void vtkMRMLMeshNode::RequireUnlocked() const
 {
   if (this->IsLocked())
     throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
+}
+
+void vtkMRMLMeshNode::SetMesh(const meshseg::SurfaceMesh& mesh)
+{
+  this->RequireUnlocked();
   this->Mesh = mesh;
   this->TopologyModified();
 }
 
 void vtkMRMLMeshNode::SetMeshWithCurrentNormals(const meshseg::SurfaceMesh& mesh)
 {
-  if (this->IsLocked())
-    throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
+  this->RequireUnlocked();
   this->Mesh = mesh;
   ++this->TopologyVersion;
   this->MeshChanged();
@@ -39,8 +43,7 @@ void vtkMRMLMeshNode::SetMeshWithCurrentNormals(const meshseg::SurfaceMesh& mesh
 
 void vtkMRMLMeshNode::SetPoints(const std::vector<meshseg::SurfaceMesh::Point>& points)
 {
-  if (this->IsLocked())
-    throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
+  this->RequireUnlocked();
   if (points.size() != this->Mesh.n_vertices())
     throw std::invalid_argument("SetPoints: " + std::to_string(points.size()) + " positions for " +
                                 std::to_string(this->Mesh.n_vertices()) + " vertices");

@@ -79,6 +79,8 @@ protected:
   ~vtkMRMLMeshNode() override;
 
 private:
+  /// Throws std::logic_error while the node is locked (vtkMRMLNode::Lock).
+  void RequireUnlocked() const;
   /// The points version and the events after any change (the normals already updated).
   void MeshChanged();
 
