@@ -41,6 +41,7 @@ void MeshTransaction::ReplaceMesh(std::shared_ptr<SurfaceMesh> changed)
       before->update_normals();
     this->MeshBefore = std::move(before);
   }
+  changed->update_normals(); // the commit and the undo steps hand it to the node as it is
   this->After = std::move(changed);
 }
 

@@ -43,7 +43,8 @@ public:
 
   /// A topology change: \p changed replaces the mesh at the commit; the mesh before is kept (with
   /// the positions before any position change the transaction holds). Taken by pointer: OpenMesh's
-  /// meshes have no move, and the undo step keeps this very mesh.
+  /// meshes have no move, and the undo step and the node share this very mesh, whose normals are
+  /// brought up to date here (it is not changed afterwards).
   void ReplaceMesh(std::shared_ptr<SurfaceMesh> changed);
   bool ChangesTopology() const { return this->After != nullptr; }
   const SurfaceMesh& Result() const { return this->After ? *this->After : *this->Target; }

@@ -184,7 +184,7 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
       skip(op, e.what()); // e.g. the guard refused the result on this item
     }
   }
-  outcome.mesh = std::make_shared<const SurfaceMesh>(mesh->GetMesh());
+  outcome.mesh = mesh->ShareMesh(); // the private node goes with the task: no copy
   vtkMRMLEdgeMapNode* after = logic->GetEdgeMap();
   if (after && (after != edges || after->GetMTime() != edgesVersion))
   {

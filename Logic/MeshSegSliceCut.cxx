@@ -42,13 +42,20 @@ std::vector<Vec3> SliceCut::PolylinePositions(int polyline) const
 }
 
 SliceCutter::SliceCutter(const SurfaceMesh& mesh, const Vec3& normal, double binWidth)
-  : Mesh(mesh), Normal(normal), BinWidth(binWidth)
+  : Mesh(&mesh), Normal(normal), BinWidth(binWidth)
 {
   if (!(binWidth > 0.0) || !std::isfinite(binWidth))
     throw std::invalid_argument("SliceCutter: the bin width must be positive");
   if (std::abs(normal.norm() - 1.0) > 1e-9)
     throw std::invalid_argument("SliceCutter: the plane normal must be a unit vector");
   this->Rebuild();
+}
+
+void SliceCutter::Rebind(const SurfaceMesh& copy)
+{
+  if (copy.n_faces() != this->FaceStamp.size() || copy.n_edges() != this->EdgeStamp.size()) // as indexed
+    throw std::logic_error("SliceCutter::Rebind: not a copy of the indexed mesh");
+  this->Mesh = &copy;
 }
 
 long long SliceCutter::BinOf(double s) const
@@ -59,13 +66,13 @@ long long SliceCutter::BinOf(double s) const
 void SliceCutter::Rebuild()
 {
   double lower = std::numeric_limits<double>::infinity(), upper = -lower;
-  for (const auto vh : this->Mesh.vertices())
+  for (const auto vh : this->Mesh->vertices())
   {
-    const double s = this->Normal | this->Mesh.point(vh);
+    const double s = this->Normal | this->Mesh->point(vh);
     lower = std::min(lower, s);
     upper = std::max(upper, s);
   }
-  if (this->Mesh.n_vertices() == 0)
+  if (this->Mesh->n_vertices() == 0)
     lower = upper = 0.0;
   // A margin of a quarter of the extent on both sides, so that moving vertices rarely leave it.
   const double margin = 0.25 * (upper - lower) + this->BinWidth;
@@ -73,27 +80,27 @@ void SliceCutter::Rebuild()
   const auto count = static_cast<size_t>(std::ceil((upper - lower + 2 * margin) / this->BinWidth)) + 1;
   this->Bins.assign(count, {});
   this->BinStale.assign(count, 0);
-  this->FaceStamp.assign(this->Mesh.n_faces(), 0);
-  this->FaceRange.assign(this->Mesh.n_faces(), { 0, -1 });
-  this->MovedStamp.assign(this->Mesh.n_faces(), 0);
+  this->FaceStamp.assign(this->Mesh->n_faces(), 0);
+  this->FaceRange.assign(this->Mesh->n_faces(), { 0, -1 });
+  this->MovedStamp.assign(this->Mesh->n_faces(), 0);
   this->MovedCall = 0;
-  for (const auto fh : this->Mesh.faces())
+  for (const auto fh : this->Mesh->faces())
   {
     long long first, last;
     this->FaceBins(fh.idx(), first, last); // inside: the range covers every vertex
     this->AddEntries(fh.idx(), first, last);
   }
-  this->EdgeStamp.assign(this->Mesh.n_edges(), 0);
-  this->EdgePoint.assign(this->Mesh.n_edges(), -1);
+  this->EdgeStamp.assign(this->Mesh->n_edges(), 0);
+  this->EdgePoint.assign(this->Mesh->n_edges(), -1);
   this->CutStamp = 0;
 }
 
 bool SliceCutter::FaceBins(int face, long long& first, long long& last) const
 {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto vh : this->Mesh.fv_range(SurfaceMesh::FaceHandle(face)))
+  for (const auto vh : this->Mesh->fv_range(SurfaceMesh::FaceHandle(face)))
   {
-    const double s = this->Normal | this->Mesh.point(vh);
+    const double s = this->Normal | this->Mesh->point(vh);
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
@@ -112,7 +119,7 @@ void SliceCutter::AddEntries(int face, long long first, long long last)
 
 void SliceCutter::VerticesMoved(const std::vector<int>& vertices)
 {
-  if (this->FaceStamp.size() != this->Mesh.n_faces() || this->EdgeStamp.size() != this->Mesh.n_edges())
+  if (this->FaceStamp.size() != this->Mesh->n_faces() || this->EdgeStamp.size() != this->Mesh->n_edges())
     return this->Rebuild(); // the topology changed
   if (++this->MovedCall == 0)
   {
@@ -121,7 +128,7 @@ void SliceCutter::VerticesMoved(const std::vector<int>& vertices)
   }
   std::vector<int> touchedBins;
   for (int v : vertices)
-    for (const auto fh : this->Mesh.vf_range(SurfaceMesh::VertexHandle(v)))
+    for (const auto fh : this->Mesh->vf_range(SurfaceMesh::VertexHandle(v)))
     {
       const int f = fh.idx();
       if (this->MovedStamp[f] == this->MovedCall)
@@ -176,7 +183,7 @@ SliceCut SliceCutter::Cut(double offset) const
   };
   std::vector<RawPoint> raw;
   raw.reserve(this->Bins[bin].size());
-  const SurfaceMesh& mesh = this->Mesh;
+  const SurfaceMesh& mesh = *this->Mesh;
   auto side = [&](SurfaceMesh::VertexHandle v) { return this->Normal | mesh.point(v); };
   auto pointOf = [&](SurfaceMesh::HalfedgeHandle h, double sFrom, double sTo) {
     const int edge = mesh.edge_handle(h).idx();

@@ -71,6 +71,10 @@ public:
   /// > 0; the slice spacing along the normal is a good choice). Keeps a reference to the mesh.
   SliceCutter(const SurfaceMesh& mesh, const Vec3& normal, double binWidth);
 
+  /// Refer to \p copy instead: a copy of the indexed mesh as it was indexed (the same faces and
+  /// positions), which a node makes before changing a mesh it shares; the index stays valid.
+  void Rebind(const SurfaceMesh& copy);
+
   /// Re-index every face (after a topology change or when many vertices moved).
   void Rebuild();
   /// Re-index the faces of these vertices after they moved.
@@ -92,7 +96,7 @@ private:
   void AddEntries(int face, long long first, long long last);
   long long BinOf(double s) const;
 
-  const SurfaceMesh& Mesh;
+  const SurfaceMesh* Mesh;
   Vec3 Normal;
   double BinWidth;
   double Base = 0.0;                        // offset of bin 0's lower end

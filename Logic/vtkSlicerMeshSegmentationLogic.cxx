@@ -31,6 +31,7 @@ using meshseg::SurfaceMesh;
 struct vtkSlicerMeshSegmentationLogic::CutterCache
 {
   std::string meshID;
+  const SurfaceMesh* mesh = nullptr; // the cutter's: a node copies a shared mesh before changing it
   Vec3 normal;
   double binWidth = 0.0;
   unsigned long topologyVersion = 0, pointsVersion = 0;
@@ -192,11 +193,27 @@ meshseg::SliceCutter& vtkSlicerMeshSegmentationLogic::CutterFor(int axis, const 
     cache->binWidth = plane.binWidth;
     cache->cutter = std::make_unique<meshseg::SliceCutter>(mesh->GetMesh(), plane.normal, plane.binWidth);
   }
-  else if (cache->pointsVersion != mesh->GetPointsVersion())
-    cache->cutter->Rebuild(); // moved by someone else than this logic
+  else
+  {
+    this->FollowCopy(*cache, mesh);
+    if (cache->pointsVersion != mesh->GetPointsVersion())
+      cache->cutter->Rebuild(); // moved by someone else than this logic
+  }
+  cache->mesh = &mesh->GetMesh();
   cache->topologyVersion = mesh->GetTopologyVersion();
   cache->pointsVersion = mesh->GetPointsVersion();
   return *cache->cutter;
+}
+
+void vtkSlicerMeshSegmentationLogic::FollowCopy(CutterCache& cache, vtkMRMLMeshNode* mesh)
+{
+  // The node copied the mesh it shared before changing it (same faces; the changes since are
+  // what the points version tells): the cutter's index still holds.
+  if (cache.mesh != &mesh->GetMesh())
+  {
+    cache.cutter->Rebind(mesh->GetMesh());
+    cache.mesh = &mesh->GetMesh();
+  }
 }
 
 void vtkSlicerMeshSegmentationLogic::VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices)
@@ -207,6 +224,7 @@ void vtkSlicerMeshSegmentationLogic::VerticesMoved(vtkMRMLMeshNode* mesh, const 
     if (cache && cache->meshID == mesh->GetID() && cache->pointsVersion == before &&
         cache->topologyVersion == mesh->GetTopologyVersion())
     {
+      this->FollowCopy(*cache, mesh);
       cache->cutter->VerticesMoved(vertices);
       cache->pointsVersion = mesh->GetPointsVersion();
     }
@@ -282,7 +300,7 @@ void vtkSlicerMeshSegmentationLogic::Commit(vtkMRMLMeshNode* mesh, meshseg::Mesh
   step.meshID = mesh->GetID();
   step.record = record;
   if (transaction.ChangesTopology())
-    mesh->SetMesh(transaction.Result());
+    mesh->SetMeshWithCurrentNormals(transaction.Result()); // copied into the mesh the transaction refers to
   else
     this->VerticesMoved(mesh, transaction.Moved()); // the one event
   this->RememberVersion(mesh);
@@ -994,9 +1012,7 @@ void vtkSlicerMeshSegmentationLogic::Restore(const meshseg::UndoStep& step, bool
   }
   vtkMRMLMeshNode* mesh = this->Scene ? vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.meshID)) : nullptr;
   if (step.ChangesTopology())
-  {
-    mesh->SetMesh(forward ? *step.meshAfter : *step.meshBefore);
-  }
+    mesh->AdoptMesh(forward ? step.meshAfter : step.meshBefore); // their normals are up to date
   else
   {
     const auto& positions = forward ? step.after : step.before;

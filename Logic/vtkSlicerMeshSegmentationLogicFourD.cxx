@@ -30,14 +30,9 @@ vtkMRMLVolumeSequenceNode* RequireSequence(vtkMRMLVolumeSequenceNode* sequence, 
   return sequence;
 }
 
+// OpenMesh's meshes have no move, so a mesh passed by value or "moved" is copied whole; the 4D
+// operations pass shared meshes instead, and take the items' meshes with ShareMesh (no copy).
 using MeshPointer = std::shared_ptr<const meshseg::SurfaceMesh>;
-
-/// A copy that can travel: OpenMesh's meshes have no move, so a mesh passed by value or
-/// "moved" is copied whole; the 4D operations pass these instead.
-MeshPointer Snapshot(const meshseg::SurfaceMesh& mesh)
-{
-  return std::make_shared<const meshseg::SurfaceMesh>(mesh);
-}
 
 /// The given target items, or when none are given every item but \p source.
 std::vector<int> TargetsOrAllOthers(const std::vector<int>& targets, const vtkMRMLVolumeSequenceNode* sequence,
@@ -106,7 +101,7 @@ std::string vtkSlicerMeshSegmentationLogic::CommitMeshParts(meshseg::UndoStep st
     for (const meshseg::UndoStep& part : step.parts)
     {
       auto* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(part.meshID));
-      node->SetMeshWithCurrentNormals(*part.meshAfter); // a node's copy, or tracked with its normals
+      node->AdoptMesh(part.meshAfter); // a node's mesh, or tracked with its normals
       this->RememberVersion(node);
     }
   }
@@ -126,9 +121,9 @@ std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& it
   step.record.type = "set_mesh";
   step.record.label = "Set the mesh of item " + std::to_string(this->ActiveItem) + " to " +
                       std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
-  const MeshPointer copy = Snapshot(source->GetMesh());
+  const MeshPointer copy = source->ShareMesh();
   for (int item : items)
-    step.parts.push_back(MeshPart(this->MeshOf(item), Snapshot(this->MeshOf(item)->GetMesh()), copy, step.record.label));
+    step.parts.push_back(MeshPart(this->MeshOf(item), this->MeshOf(item)->ShareMesh(), copy, step.record.label));
   return this->CommitMeshParts(std::move(step));
 }
 
@@ -189,7 +184,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     meshseg::PropagationTarget target;
     target.item = item;
     target.volume = sequence->GetVolume(item);
-    target.mesh = Snapshot(mesh->GetMesh()); // the tasks never read the scene; also the undo step's before
+    target.mesh = mesh->ShareMesh(); // the tasks never read the scene; also the undo step's before
     for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLEdgeMapNode"))
       if (vtkMRMLEdgeMapNode::SafeDownCast(node)->GetVolumeID() == target.volume->GetID())
         target.edges = vtkMRMLEdgeMapNode::SafeDownCast(node);
@@ -216,7 +211,7 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     for (size_t i = 0; i < inputs.size(); ++i)
     {
       auto* node = vtkMRMLMeshNode::SafeDownCast(this->Scene->GetNodeByID(step.parts[i].meshID));
-      node->SetMeshWithCurrentNormals(*step.parts[i].meshAfter); // the task's node kept them
+      node->AdoptMesh(step.parts[i].meshAfter); // the task's node kept its normals
       this->RememberVersion(node);
       if (outcomes[i].edges)
       {
@@ -314,7 +309,8 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
   this->CheckTargetItems(result.items, source, "TrackMesh");
 
   // The tasks read the source mesh and the volumes only (copies and read-only images).
-  const meshseg::SurfaceMesh sourceMesh = source->GetMesh();
+  const MeshPointer shared = source->ShareMesh();
+  const meshseg::SurfaceMesh& sourceMesh = *shared;
   const vtkMRMLVolumeNode* fixed = sequence->GetVolume(this->ActiveItem);
   std::vector<MeshPointer> carried(result.items.size());
   result.largestMove.assign(result.items.size(), 0.0);
@@ -348,7 +344,7 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
   step.record.label = "Track the mesh of item " + std::to_string(this->ActiveItem) + " to " +
                       std::to_string(result.items.size()) + (result.items.size() == 1 ? " item" : " items");
   for (size_t i = 0; i < result.items.size(); ++i)
-    step.parts.push_back(MeshPart(this->MeshOf(result.items[i]), Snapshot(this->MeshOf(result.items[i])->GetMesh()),
+    step.parts.push_back(MeshPart(this->MeshOf(result.items[i]), this->MeshOf(result.items[i])->ShareMesh(),
                                   carried[i], step.record.label));
   result.label = this->CommitMeshParts(std::move(step));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

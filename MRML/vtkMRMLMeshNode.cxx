@@ -17,8 +17,25 @@
 
 vtkStandardNewMacro(vtkMRMLMeshNode);
 
-vtkMRMLMeshNode::vtkMRMLMeshNode() = default;
+vtkMRMLMeshNode::vtkMRMLMeshNode()
+{
+  auto mesh = std::make_shared<meshseg::SurfaceMesh>();
+  this->Writable = mesh.get();
+  this->Mesh = std::move(mesh);
+}
+
 vtkMRMLMeshNode::~vtkMRMLMeshNode() = default;
+
+meshseg::SurfaceMesh& vtkMRMLMeshNode::Own()
+{
+  if (!this->Writable || this->Mesh.use_count() > 1)
+  {
+    auto copy = std::make_shared<meshseg::SurfaceMesh>(*this->Mesh);
+    this->Writable = copy.get();
+    this->Mesh = std::move(copy);
+  }
+  return *this->Writable;
+}
 
 void vtkMRMLMeshNode::RequireUnlocked() const
 {
@@ -26,39 +43,69 @@ void vtkMRMLMeshNode::RequireUnlocked() const
     throw std::logic_error("The mesh '" + this->GetName() + "' is in use (" + this->GetLockReason() + ")");
 }
 
+void vtkMRMLMeshNode::Store(const meshseg::SurfaceMesh& mesh)
+{
+  if (this->Writable && this->Mesh.use_count() == 1)
+    *this->Writable = mesh; // reuses the buffers
+  else
+  {
+    auto copy = std::make_shared<meshseg::SurfaceMesh>(mesh);
+    this->Writable = copy.get();
+    this->Mesh = std::move(copy);
+  }
+}
+
 void vtkMRMLMeshNode::SetMesh(const meshseg::SurfaceMesh& mesh)
 {
   this->RequireUnlocked();
-  this->Mesh = mesh;
+  this->Store(mesh);
   this->TopologyModified();
 }
 
 void vtkMRMLMeshNode::SetMeshWithCurrentNormals(const meshseg::SurfaceMesh& mesh)
 {
   this->RequireUnlocked();
-  this->Mesh = mesh;
+  this->Store(mesh);
   ++this->TopologyVersion;
   this->MeshChanged();
+}
+
+void vtkMRMLMeshNode::AdoptMesh(std::shared_ptr<const meshseg::SurfaceMesh> mesh)
+{
+  this->RequireUnlocked();
+  if (!mesh)
+    throw std::invalid_argument("AdoptMesh: no mesh given");
+  this->Mesh = std::move(mesh);
+  this->Writable = nullptr;
+  ++this->TopologyVersion;
+  this->MeshChanged();
+}
+
+std::shared_ptr<const meshseg::SurfaceMesh> vtkMRMLMeshNode::ShareMesh() const
+{
+  this->RequireUnlocked();
+  return this->Mesh;
 }
 
 void vtkMRMLMeshNode::SetPoints(const std::vector<meshseg::SurfaceMesh::Point>& points)
 {
   this->RequireUnlocked();
-  if (points.size() != this->Mesh.n_vertices())
+  if (points.size() != this->GetMesh().n_vertices())
     throw std::invalid_argument("SetPoints: " + std::to_string(points.size()) + " positions for " +
-                                std::to_string(this->Mesh.n_vertices()) + " vertices");
+                                std::to_string(this->GetMesh().n_vertices()) + " vertices");
   for (size_t i = 0; i < points.size(); ++i)
     for (int d = 0; d < 3; ++d)
       if (!std::isfinite(points[i][d]))
         throw std::invalid_argument("SetPoints: vertex " + std::to_string(i) + " has a non-finite coordinate");
-  for (const auto vh : this->Mesh.vertices())
-    this->Mesh.set_point(vh, points[vh.idx()]);
+  meshseg::SurfaceMesh& mesh = this->Own();
+  for (const auto vh : mesh.vertices())
+    mesh.set_point(vh, points[vh.idx()]);
   this->PointsModified();
 }
 
 void vtkMRMLMeshNode::PointsModified()
 {
-  this->Mesh.update_normals();
+  this->Own().update_normals();
   this->MeshChanged();
 }
 
@@ -77,11 +124,14 @@ void vtkMRMLMeshNode::MeshChanged()
 
 void vtkMRMLMeshNode::UpdateNormals(const std::vector<int>& movedVertices)
 {
+  if (movedVertices.empty())
+    return;
+  meshseg::SurfaceMesh& mesh = this->Own();
   // Each face and vertex is updated once: stamps mark what this call has seen already.
-  if (this->FaceStamp.size() != this->Mesh.n_faces() || this->VertexStamp.size() != this->Mesh.n_vertices())
+  if (this->FaceStamp.size() != mesh.n_faces() || this->VertexStamp.size() != mesh.n_vertices())
   {
-    this->FaceStamp.assign(this->Mesh.n_faces(), 0);
-    this->VertexStamp.assign(this->Mesh.n_vertices(), 0);
+    this->FaceStamp.assign(mesh.n_faces(), 0);
+    this->VertexStamp.assign(mesh.n_vertices(), 0);
     this->Stamp = 0;
   }
   if (++this->Stamp == 0)
@@ -92,13 +142,13 @@ void vtkMRMLMeshNode::UpdateNormals(const std::vector<int>& movedVertices)
   }
   std::vector<meshseg::SurfaceMesh::VertexHandle> around;
   for (int v : movedVertices)
-    for (const auto fh : this->Mesh.vf_range(meshseg::SurfaceMesh::VertexHandle(v)))
+    for (const auto fh : mesh.vf_range(meshseg::SurfaceMesh::VertexHandle(v)))
     {
       if (this->FaceStamp[fh.idx()] == this->Stamp)
         continue;
       this->FaceStamp[fh.idx()] = this->Stamp;
-      this->Mesh.set_normal(fh, this->Mesh.calc_face_normal(fh));
-      for (const auto vh : this->Mesh.fv_range(fh))
+      mesh.set_normal(fh, mesh.calc_face_normal(fh));
+      for (const auto vh : mesh.fv_range(fh))
         if (this->VertexStamp[vh.idx()] != this->Stamp)
         {
           this->VertexStamp[vh.idx()] = this->Stamp;
@@ -106,7 +156,7 @@ void vtkMRMLMeshNode::UpdateNormals(const std::vector<int>& movedVertices)
         }
     }
   for (const auto vh : around)
-    this->Mesh.set_normal(vh, this->Mesh.calc_vertex_normal(vh));
+    mesh.set_normal(vh, mesh.calc_vertex_normal(vh));
 }
 
 void vtkMRMLMeshNode::TopologyModified()
@@ -118,9 +168,9 @@ void vtkMRMLMeshNode::TopologyModified()
 vtkPolyData* vtkMRMLMeshNode::GetPolyData()
 {
   if (!this->PolyData || this->PolyDataTopologyVersion != this->TopologyVersion)
-    this->PolyData = meshseg::SurfaceMeshToPolyData(this->Mesh);
+    this->PolyData = meshseg::SurfaceMeshToPolyData(this->GetMesh());
   else if (this->PolyDataPointsVersion != this->PointsVersion)
-    meshseg::UpdatePolyDataPoints(this->Mesh, this->PolyData);
+    meshseg::UpdatePolyDataPoints(this->GetMesh(), this->PolyData);
   this->PolyDataTopologyVersion = this->TopologyVersion;
   this->PolyDataPointsVersion = this->PointsVersion;
   return this->PolyData;
@@ -166,7 +216,7 @@ void vtkMRMLMeshNode::WriteXML(vtkXMLDataElement* element, const MeshSegSceneFil
 {
   this->Superclass::WriteXML(element, context);
   const std::string fileName = context.fileStem + "." + this->GetID() + context.generation + ".vtp";
-  meshseg::WriteSurfaceMesh(this->Mesh, (std::filesystem::path(context.folder) / fileName).string());
+  meshseg::WriteSurfaceMesh(this->GetMesh(), (std::filesystem::path(context.folder) / fileName).string());
   element->SetAttribute("fileName", fileName.c_str());
   if (!this->DisplayNodeID.empty())
     element->SetAttribute("displayNodeID", this->DisplayNodeID.c_str());
@@ -181,6 +231,6 @@ void vtkMRMLMeshNode::ReadXML(const vtkXMLDataElement* constElement, const MeshS
   this->Superclass::ReadXML(element, context);
   const char* displayNodeID = element->GetAttribute("displayNodeID");
   this->DisplayNodeID = displayNodeID ? displayNodeID : "";
-  this->Mesh = std::move(mesh);
+  this->Store(mesh);
   ++this->TopologyVersion;
 }

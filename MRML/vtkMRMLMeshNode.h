@@ -3,12 +3,15 @@
 // display node. Whoever changes the mesh calls PointsModified() (positions only) or
 // TopologyModified() (vertices or faces added or removed); both fire MeshModifiedEvent, and the
 // rendering polydata follows: rebuilt after a topology change, points rewritten in place otherwise.
+// The mesh can be shared without a copy (undo steps, 4D tasks): the node copies a shared mesh
+// before it changes it, so a shared mesh never changes.
 
 #include "MeshSegSurfaceMesh.h"
 #include "vtkMRMLNode.h"
 
 #include <vtkSmartPointer.h>
 
+#include <memory>
 #include <vector>
 
 class vtkMRMLMeshDisplayNode;
@@ -27,10 +30,12 @@ public:
     MeshModifiedEvent = vtkCommand::UserEvent + 200,
   };
 
-  const meshseg::SurfaceMesh& GetMesh() const { return this->Mesh; }
+  const meshseg::SurfaceMesh& GetMesh() const { return *this->Mesh; }
   /// For in-place edits by the operation that owns the node; call PointsModified() or
-  /// TopologyModified() afterwards.
-  meshseg::SurfaceMesh& GetMutableMesh() { return this->Mesh; }
+  /// TopologyModified() afterwards. While ShareMesh() has handed the mesh out, the node first
+  /// makes its own copy (copy on write): a reference from GetMesh() taken before then still
+  /// shows the shared state, not the edit.
+  meshseg::SurfaceMesh& GetMutableMesh() { return this->Own(); }
   /// Replace the mesh (a topology change) by a copy of \p mesh (OpenMesh's meshes have no move:
   /// one assignment, reusing the node's buffers). Normals are recomputed. Throws std::logic_error
   /// while the node is locked (vtkMRMLNode::Lock).
@@ -39,6 +44,13 @@ public:
   /// normals the operation updated): they are copied, not recomputed, which is most of
   /// SetMesh's cost (3 ms of 3.5 at 20480 triangles).
   void SetMeshWithCurrentNormals(const meshseg::SurfaceMesh& mesh);
+  /// The same without copying: the node shares \p mesh (normals up to date) with whoever holds
+  /// it, and copies it before its first change (an undo step's after-state, a task's result).
+  void AdoptMesh(std::shared_ptr<const meshseg::SurfaceMesh> mesh);
+  /// The mesh as it is now, without copying it: it never changes afterwards, since the node
+  /// copies it before its next change, so undo steps keep it and tasks on other threads read it.
+  /// Throws std::logic_error while the node is locked (a live drag edits it in place).
+  std::shared_ptr<const meshseg::SurfaceMesh> ShareMesh() const;
   /// Replace every vertex position (one per vertex, finite). Throws std::invalid_argument for a
   /// wrong count or a non-finite coordinate and std::logic_error while the node is locked; the
   /// mesh is then unchanged.
@@ -83,8 +95,15 @@ private:
   void RequireUnlocked() const;
   /// The points version and the events after any change (the normals already updated).
   void MeshChanged();
+  /// The mesh to change in place: copied first unless this node alone holds it and made it.
+  meshseg::SurfaceMesh& Own();
+  /// Copy \p mesh into the node's own mesh (its buffers reused when no one shares them).
+  void Store(const meshseg::SurfaceMesh& mesh);
 
-  meshseg::SurfaceMesh Mesh;
+  // Never null. Writable is the same object while the node made it itself (not adopted): a
+  // const-made object is never changed; the node changes it only while no one shares it.
+  std::shared_ptr<const meshseg::SurfaceMesh> Mesh;
+  meshseg::SurfaceMesh* Writable = nullptr;
   std::string DisplayNodeID;
   unsigned long TopologyVersion = 1;
   unsigned long PointsVersion = 1;

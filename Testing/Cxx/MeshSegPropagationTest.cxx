@@ -18,6 +18,7 @@
 #include <itkImage.h>
 #include <vtkNew.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace meshseg;
@@ -130,6 +131,14 @@ TEST(MeshSegPropagation, SetMeshCopiesTheActiveMeshAndUndoesInOneStep)
   EXPECT_EQ(Points(f.logic->MeshOf(3)), item3);
   f.logic->Redo();
   EXPECT_EQ(Points(f.logic->MeshOf(3)), Points(f.start));
+  // The items share the active mesh without a copy; editing it later leaves them as they were.
+  const auto copied = Points(f.start);
+  f.logic->Translate(Vec3(0, 3, 0));
+  EXPECT_NE(Points(f.start), copied);
+  EXPECT_EQ(Points(f.logic->MeshOf(2)), copied);
+  EXPECT_EQ(Points(f.logic->MeshOf(3)), copied);
+  f.logic->Undo();
+  EXPECT_EQ(Points(f.start), copied);
   // Refused before anything changes.
   EXPECT_THROW(f.logic->SetMeshTo({ 0 }), std::invalid_argument) << "the active item";
   EXPECT_THROW(f.logic->SetMeshTo({ 2, 2 }), std::invalid_argument);
@@ -276,6 +285,63 @@ TEST(MeshSegPropagation, EveryMeshHandedOverHasItsNormalsUpToDate)
   f.logic->Propagate(refine, { 3 }, false);
   EXPECT_EQ(f.logic->MeshOf(3)->GetMesh().n_faces(), f.start->GetMesh().n_faces());
   EXPECT_TRUE(NormalsAreUpToDate(f.logic->MeshOf(3)->GetMesh())) << "subdivided and moved";
+}
+
+namespace {
+
+/// Distance from \p p to the segment ab.
+double DistanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double t = std::clamp(((p - a) | ab) / std::max(ab.sqrnorm(), 1e-300), 0.0, 1.0);
+  return (p - (a + ab * t)).norm();
+}
+
+} // namespace
+
+TEST(MeshSegPropagation, AnItemsFirstEditAfterAPropagationLeavesItsUndoStepsAndFollowsTheOutline)
+{
+  // The propagation's undo step shares the items' meshes with their nodes; the first edit of an
+  // item then works on a copy, and the outline the logic cuts follows that copy.
+  SequenceFixture f(4);
+  const auto ops = f.RecordSomeWork();
+  const auto before = Points(f.logic->MeshOf(2));
+  f.logic->Propagate(ops, {}, false);
+  const auto propagated = Points(f.logic->MeshOf(2));
+  ASSERT_NE(propagated, before);
+  f.logic->SetActive(f.logic->MeshOf(2), f.sequence, 2);
+  SliceCut cut = f.logic->CutSlice(2, f.axialSlice); // indexes the shared mesh
+  ASSERT_FALSE(cut.points.empty());
+  const Vec3 centre = MeshCentre(f.logic->MeshOf(2)->GetMesh());
+  const Vec3 press = cut.points[0].position;
+  Vec3 outwards = press - centre;
+  outwards[2] = 0.0;
+  DeformationSettings settings;
+  settings.kernelSize = 10.0;
+  ASSERT_GT(f.logic->Deform(2, f.axialSlice, press, press + outwards.normalized() * 2.0, settings).moved, 0);
+  const auto dragged = Points(f.logic->MeshOf(2));
+  ASSERT_NE(dragged, propagated);
+
+  cut = f.logic->CutSlice(2, f.axialSlice);
+  ASSERT_FALSE(cut.points.empty());
+  const SurfaceMesh& mesh = f.logic->MeshOf(2)->GetMesh();
+  for (const CutPoint& point : cut.points)
+  {
+    const auto heh = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(point.edge), 0);
+    EXPECT_LT(DistanceToSegment(point.position, mesh.point(mesh.from_vertex_handle(heh)),
+                                mesh.point(mesh.to_vertex_handle(heh))),
+              1e-9)
+      << "a cut point off the dragged mesh's edge " << point.edge;
+  }
+
+  f.logic->Undo();
+  EXPECT_EQ(Points(f.logic->MeshOf(2)), propagated) << "the drag undone";
+  f.logic->Undo();
+  EXPECT_EQ(Points(f.logic->MeshOf(2)), before) << "the propagation undone";
+  f.logic->Redo();
+  EXPECT_EQ(Points(f.logic->MeshOf(2)), propagated);
+  f.logic->Redo();
+  EXPECT_EQ(Points(f.logic->MeshOf(2)), dragged);
 }
 
 TEST(MeshSegPropagation, ReplayWorksOnAnotherTessellation)

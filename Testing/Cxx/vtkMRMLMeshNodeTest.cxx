@@ -69,6 +69,63 @@ TEST(vtkMRMLMeshNode, MovingPointsUpdatesThePolyDataInPlace)
   EXPECT_NE(node->GetPolyData()->GetPolys(), cells);
 }
 
+TEST(vtkMRMLMeshNode, ASharedMeshNeverChangesAfterwards)
+{
+  // ShareMesh hands the mesh out without a copy; the node copies it before its next change.
+  vtkNew<vtkMRMLMeshNode> node;
+  node->SetMesh(MakeTestCube());
+  const std::shared_ptr<const SurfaceMesh> shared = node->ShareMesh();
+  EXPECT_EQ(shared.get(), &node->GetMesh()) << "shared, not copied";
+  node->GetMutableMesh().set_point(SurfaceMesh::VertexHandle(0), SurfaceMesh::Point(-5.0, -6.0, -7.0));
+  node->PointsModified();
+  EXPECT_NE(shared.get(), &node->GetMesh());
+  EXPECT_EQ(node->GetMesh().point(SurfaceMesh::VertexHandle(0)), SurfaceMesh::Point(-5.0, -6.0, -7.0));
+  EXPECT_EQ(shared->point(SurfaceMesh::VertexHandle(0)), MakeTestCube().point(SurfaceMesh::VertexHandle(0)));
+  EXPECT_EQ(node->GetPolyData()->GetPoint(0)[0], -5.0);
+
+  // Once no one else holds it, the node changes its own mesh in place.
+  const SurfaceMesh* own = &node->GetMesh();
+  node->GetMutableMesh().set_point(SurfaceMesh::VertexHandle(1), SurfaceMesh::Point(1.0, 2.0, 3.0));
+  EXPECT_EQ(&node->GetMesh(), own);
+
+  // The moving vertices' normals and SetPoints copy a shared mesh too.
+  const std::shared_ptr<const SurfaceMesh> second = node->ShareMesh();
+  std::vector<SurfaceMesh::Point> points(second->points(), second->points() + second->n_vertices());
+  points[2] = SurfaceMesh::Point(9.0, 9.0, 9.0);
+  node->SetPoints(points);
+  EXPECT_EQ(second->point(SurfaceMesh::VertexHandle(2)), MakeTestCube().point(SurfaceMesh::VertexHandle(2)));
+  EXPECT_EQ(node->GetMesh().point(SurfaceMesh::VertexHandle(2)), SurfaceMesh::Point(9.0, 9.0, 9.0));
+
+  node->Lock("a drag in progress");
+  EXPECT_THROW(node->ShareMesh(), std::logic_error) << "a live drag edits the mesh in place";
+  node->Unlock();
+}
+
+TEST(vtkMRMLMeshNode, AnAdoptedMeshIsCopiedBeforeTheFirstChange)
+{
+  vtkNew<vtkMRMLMeshNode> node;
+  node->SetMesh(MakeTestCube());
+  EventCounter meshEvents(node, vtkMRMLMeshNode::MeshModifiedEvent);
+  const unsigned long topology = node->GetTopologyVersion();
+  auto bigger = std::make_shared<SurfaceMesh>(MakeTestCube(3.0));
+  bigger->update_normals();
+  const std::shared_ptr<const SurfaceMesh> adopted = bigger;
+  node->AdoptMesh(adopted);
+  EXPECT_EQ(&node->GetMesh(), adopted.get());
+  EXPECT_EQ(meshEvents.Count, 1);
+  EXPECT_GT(node->GetTopologyVersion(), topology);
+  EXPECT_EQ(node->GetPolyData()->GetPoint(7)[0], adopted->point(SurfaceMesh::VertexHandle(7))[0]);
+
+  const SurfaceMesh::Point before = adopted->point(SurfaceMesh::VertexHandle(3));
+  node->GetMutableMesh().set_point(SurfaceMesh::VertexHandle(3), SurfaceMesh::Point(0.5, 0.5, 0.5));
+  node->PointsModified(std::vector<int>{ 3 });
+  EXPECT_EQ(adopted->point(SurfaceMesh::VertexHandle(3)), before) << "the adopted mesh stays as it was";
+  EXPECT_EQ(node->GetMesh().point(SurfaceMesh::VertexHandle(3)), SurfaceMesh::Point(0.5, 0.5, 0.5));
+  const SurfaceMesh* current = &node->GetMesh();
+  EXPECT_THROW(node->AdoptMesh(nullptr), std::invalid_argument);
+  EXPECT_EQ(&node->GetMesh(), current);
+}
+
 TEST(vtkMRMLMeshNode, ModifyBlockerFiresEachEventOnce)
 {
   vtkNew<vtkMRMLMeshNode> node;
