@@ -76,6 +76,8 @@ void ValidateMotionTrackingSettings(const MotionTrackingSettings& s)
     throw std::invalid_argument("Motion tracking: iterations must be 1 to 1000, got " + std::to_string(s.iterations));
   if (!(s.smoothing > 0.0) || !std::isfinite(s.smoothing))
     throw std::invalid_argument("Motion tracking: the smoothing must be a positive number of mm");
+  if (!(s.updateSmoothing >= 0.0 && s.updateSmoothing <= 10.0))
+    throw std::invalid_argument("Motion tracking: the update smoothing must be 0 to 10 voxels");
   if (!(s.margin >= 0.0) || !std::isfinite(s.margin))
     throw std::invalid_argument("Motion tracking: the margin must be a non-negative number of mm");
 }
@@ -102,7 +104,13 @@ std::vector<Vec3> TrackVertices(const vtkMRMLVolumeNode& fixedVolume, const vtkM
     deviations[c] = std::max(1.0, settings.smoothing / fixed.GetSpacing()[c]); // voxels, and at least one
   demons->SetStandardDeviations(deviations);
   demons->SmoothDisplacementFieldOn();
-  demons->SmoothUpdateFieldOff();
+  demons->SetSmoothUpdateField(settings.updateSmoothing > 0.0);
+  if (settings.updateSmoothing > 0.0)
+  {
+    Demons::StandardDeviationsType update;
+    update.Fill(settings.updateSmoothing); // voxels: the forces' noise is per voxel
+    demons->SetUpdateFieldStandardDeviations(update);
+  }
 
   // Coarse to fine: a flat region has no force of its own, and on the full grid the smoothing
   // fills it from the edges only slowly; on a coarser grid the same iterations reach further.

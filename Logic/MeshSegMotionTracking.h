@@ -12,14 +12,16 @@
 //      forces) on the mesh's bounding box plus a margin, coarse to fine over three levels
 //      (MultiResolutionPDEDeformableRegistration; a thick-slice axis is not coarsened), the field
 //      smoothed each iteration by a Gaussian of the given standard deviation (mm, at least a
-//      voxel). The field is the exponential of a smooth velocity field, so the map is one to
+//      voxel), and each iteration's update by a Gaussian of a few voxels (ITK's fluid
+//      regularisation: the demons' forces are noisy voxel by voxel, and on noisy frames with
+//      thick slices the field otherwise follows the noise). The field is the exponential of a smooth velocity field, so the map is one to
 //      one; the mesh's triangles are straight, so the caller still checks the carried mesh for
 //      self-intersections. The field is sampled at each vertex by linear interpolation. The two
 //      items must show the same contrast (time points, not modalities).
 //
-// Measured (docs/evaluation.md, "4D propagation"): on the real MRI warped by up to 2.5 mm the
-// carried mesh keeps item 0's Dice on every item where a copy loses up to 0.06; on the 11 mm-slice
-// ventricle phantom it is closer to the moving wall than a copy from the third item on.
+// Measured (docs/evaluation.md, "4D propagation"; docs/fourd.md for the settings): on the real MRI
+// warped by up to 2.5 mm the carried mesh keeps item 0's Dice on every item where a copy loses up
+// to 0.06; on the 11 mm-slice ventricle phantom it is above the copy on every item.
 
 #include "MeshSegLogicExport.h"
 #include "MeshSegSurfaceMesh.h"
@@ -35,9 +37,10 @@ using Vec3 = OpenMesh::Vec3d;
 
 struct MotionTrackingSettings
 {
-  int iterations = 40;       ///< demons iterations, 1 to 1000
-  double smoothing = 1.5;    ///< mm, the field's Gaussian standard deviation, > 0
-  double margin = 5.0;       ///< mm around the mesh's box that the registration sees, >= 0
+  int iterations = 40;         ///< demons iterations, 1 to 1000
+  double smoothing = 2.5;      ///< mm, the field's Gaussian standard deviation, > 0
+  double updateSmoothing = 4.0; ///< voxels, the Gaussian of each iteration's update, 0 (none) to 10
+  double margin = 5.0;         ///< mm around the mesh's box that the registration sees, >= 0
 };
 
 /// Throws std::invalid_argument for settings out of range.

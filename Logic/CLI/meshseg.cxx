@@ -193,6 +193,8 @@ void Track(const std::vector<std::string>& args)
       settings.iterations = static_cast<int>(NumberArgument(arg, value()));
     else if (arg == "--smoothing")
       settings.smoothing = NumberArgument(arg, value());
+    else if (arg == "--update-smoothing")
+      settings.updateSmoothing = NumberArgument(arg, value());
     else
       throw UsageError("unexpected argument '" + arg + "'");
   }
@@ -520,7 +522,8 @@ std::map<std::string, Subcommand> Subcommands()
                         "guarded against self-intersection. OUT is a folder: OUT/item_<i>.obj for every item.\n"
                         "Options:\n"
                         "  --iterations N   demons iterations per resolution level (40)\n"
-                        "  --smoothing S    the motion field's Gaussian, mm (1.5)\n"
+                        "  --smoothing S    the motion field's Gaussian, mm (2.5)\n"
+                        "  --update-smoothing U  each iteration's update's Gaussian, voxels (4; 0: none)\n"
                         "  --threads N      one task per item on N threads (default: all cores)",
                         Track };
   return commands;

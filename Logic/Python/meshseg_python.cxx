@@ -599,11 +599,13 @@ PYBIND11_MODULE(meshseg, m)
        "the Gaussian over the item distance (sigma in items; default a third of the items); one task per\n"
        "target on `threads` threads (0: all cores); one undo step. targets=None: every other item.\n"
        "-> dict(label, items, applied, skipped, skipped_why, seconds)")
-    .def("track_mesh", [](Logic& l, py::object targets, int iterations, double smoothing, double margin, int threads) {
+    .def("track_mesh", [](Logic& l, py::object targets, int iterations, double smoothing, double updateSmoothing,
+                          double margin, int threads) {
       const std::vector<int> items = targets.is_none() ? std::vector<int>() : targets.cast<std::vector<int>>();
       meshseg::MotionTrackingSettings settings;
       settings.iterations = iterations;
       settings.smoothing = smoothing;
+      settings.updateSmoothing = updateSmoothing;
       settings.margin = margin;
       vtkSlicerMeshSegmentationLogic::TrackingResult result;
       {
@@ -619,9 +621,11 @@ PYBIND11_MODULE(meshseg, m)
       return d;
     }, py::arg("targets") = py::none(), py::arg("iterations") = meshseg::MotionTrackingSettings().iterations,
        py::arg("smoothing") = meshseg::MotionTrackingSettings().smoothing,
+       py::arg("update_smoothing") = meshseg::MotionTrackingSettings().updateSmoothing,
        py::arg("margin") = meshseg::MotionTrackingSettings().margin, py::arg("threads") = 0,
        "Carry the active item's mesh to other time points along the image motion (diffeomorphic demons\n"
        "between the active item and each target, in the mesh's box plus `margin` mm; `smoothing`: the\n"
-       "field's Gaussian, mm); guarded against self-intersection; one undo step. Time series only.\n"
+       "field's Gaussian, mm; `update_smoothing`: each iteration's update's Gaussian, voxels, 0: none);\n"
+       "guarded against self-intersection; one undo step. Time series only.\n"
        "targets=None: every other item. -> dict(label, items, largest_move, scaled_to, seconds)");
 }

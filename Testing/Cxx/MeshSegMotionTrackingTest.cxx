@@ -123,6 +123,12 @@ TEST(MeshSegMotionTracking, SettingsAndGeometryAreChecked)
   bad = {};
   bad.margin = -1.0;
   EXPECT_THROW(TrackVertices(*image, *image, mesh, bad), std::invalid_argument);
+  for (double updateSmoothing : { -1.0, 10.5, double(NAN) })
+  {
+    bad = {};
+    bad.updateSmoothing = updateSmoothing;
+    EXPECT_THROW(TrackVertices(*image, *image, mesh, bad), std::invalid_argument) << updateSmoothing;
+  }
   auto otherImage = BallImage(Vec3(0, 0, 0));
   auto spacing = otherImage->GetSpacing();
   spacing[2] = 2.0;

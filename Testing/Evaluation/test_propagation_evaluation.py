@@ -66,8 +66,10 @@ def test_track_mesh_beats_the_copy_on_every_item_of_the_real_mri(results):
     assert sum(v["dice"] for v in tracked.values()) > sum(v["dice"] for v in copy.values()) + 0.1
 
 
-def test_track_mesh_beats_the_copy_on_average_on_the_ventricle_phantom(results):
+def test_track_mesh_beats_the_copy_on_every_item_of_the_ventricle_phantom(results):
     r = case(results, "beating ventricle")
     copy, tracked = r["rows"]["copy"], r["rows"]["tracked"]
+    for item in copy:
+        assert tracked[item]["dice"] >= copy[item]["dice"], item
     assert sum(v["dice"] for v in tracked.values()) > sum(v["dice"] for v in copy.values())
     assert sum(v["distance"] for v in tracked.values()) < sum(v["distance"] for v in copy.values())
