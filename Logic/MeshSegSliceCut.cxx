@@ -53,6 +53,8 @@ SliceCutter::SliceCutter(const SurfaceMesh& mesh, const Vec3& normal, double bin
 
 void SliceCutter::Rebind(const SurfaceMesh& copy)
 {
+  if (&copy == this->Mesh)
+    return;
   if (copy.n_faces() != this->FaceStamp.size() || copy.n_edges() != this->EdgeStamp.size()) // as indexed
     throw std::logic_error("SliceCutter::Rebind: not a copy of the indexed mesh");
   this->Mesh = &copy;

@@ -73,6 +73,7 @@ public:
 
   /// Refer to \p copy instead: a copy of the indexed mesh as it was indexed (the same faces and
   /// positions), which a node makes before changing a mesh it shares; the index stays valid.
+  /// Nothing to do when \p copy is the indexed mesh itself.
   void Rebind(const SurfaceMesh& copy);
 
   /// Re-index every face (after a topology change or when many vertices moved).

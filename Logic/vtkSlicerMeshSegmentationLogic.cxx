@@ -31,7 +31,6 @@ using meshseg::SurfaceMesh;
 struct vtkSlicerMeshSegmentationLogic::CutterCache
 {
   std::string meshID;
-  const SurfaceMesh* mesh = nullptr; // the cutter's: a node copies a shared mesh before changing it
   Vec3 normal;
   double binWidth = 0.0;
   unsigned long topologyVersion = 0, pointsVersion = 0;
@@ -195,25 +194,13 @@ meshseg::SliceCutter& vtkSlicerMeshSegmentationLogic::CutterFor(int axis, const 
   }
   else
   {
-    this->FollowCopy(*cache, mesh);
+    cache->cutter->Rebind(mesh->GetMesh()); // the node's copy of a mesh it shared
     if (cache->pointsVersion != mesh->GetPointsVersion())
       cache->cutter->Rebuild(); // moved by someone else than this logic
   }
-  cache->mesh = &mesh->GetMesh();
   cache->topologyVersion = mesh->GetTopologyVersion();
   cache->pointsVersion = mesh->GetPointsVersion();
   return *cache->cutter;
-}
-
-void vtkSlicerMeshSegmentationLogic::FollowCopy(CutterCache& cache, vtkMRMLMeshNode* mesh)
-{
-  // The node copied the mesh it shared before changing it (same faces; the changes since are
-  // what the points version tells): the cutter's index still holds.
-  if (cache.mesh != &mesh->GetMesh())
-  {
-    cache.cutter->Rebind(mesh->GetMesh());
-    cache.mesh = &mesh->GetMesh();
-  }
 }
 
 void vtkSlicerMeshSegmentationLogic::VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices)
@@ -224,7 +211,7 @@ void vtkSlicerMeshSegmentationLogic::VerticesMoved(vtkMRMLMeshNode* mesh, const 
     if (cache && cache->meshID == mesh->GetID() && cache->pointsVersion == before &&
         cache->topologyVersion == mesh->GetTopologyVersion())
     {
-      this->FollowCopy(*cache, mesh);
+      cache->cutter->Rebind(mesh->GetMesh()); // the node's copy of a mesh it shared
       cache->cutter->VerticesMoved(vertices);
       cache->pointsVersion = mesh->GetPointsVersion();
     }

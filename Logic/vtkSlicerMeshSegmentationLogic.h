@@ -277,8 +277,6 @@ private:
   meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
   /// Tell the mesh node and the in-sync cutters which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
-  /// Point a cutter at the node's copy of the mesh it indexed (vtkMRMLMeshNode::ShareMesh).
-  void FollowCopy(CutterCache& cache, vtkMRMLMeshNode* mesh);
   /// UpdateDrag without telling the mesh node and the cutters (Deform: the drop's commit does).
   int MoveDrag(const Vec3& release);
   void Stage(const char* name) const;

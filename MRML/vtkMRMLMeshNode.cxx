@@ -19,21 +19,27 @@ vtkStandardNewMacro(vtkMRMLMeshNode);
 
 vtkMRMLMeshNode::vtkMRMLMeshNode()
 {
-  auto mesh = std::make_shared<meshseg::SurfaceMesh>();
-  this->Writable = mesh.get();
-  this->Mesh = std::move(mesh);
+  this->StoreCopy(meshseg::SurfaceMesh());
 }
 
 vtkMRMLMeshNode::~vtkMRMLMeshNode() = default;
 
+bool vtkMRMLMeshNode::SoleOwner() const
+{
+  return this->Writable && this->Mesh.use_count() == 1;
+}
+
+void vtkMRMLMeshNode::StoreCopy(const meshseg::SurfaceMesh& mesh)
+{
+  auto copy = std::make_shared<meshseg::SurfaceMesh>(mesh);
+  this->Writable = copy.get();
+  this->Mesh = std::move(copy);
+}
+
 meshseg::SurfaceMesh& vtkMRMLMeshNode::Own()
 {
-  if (!this->Writable || this->Mesh.use_count() > 1)
-  {
-    auto copy = std::make_shared<meshseg::SurfaceMesh>(*this->Mesh);
-    this->Writable = copy.get();
-    this->Mesh = std::move(copy);
-  }
+  if (!this->SoleOwner())
+    this->StoreCopy(*this->Mesh);
   return *this->Writable;
 }
 
@@ -45,14 +51,10 @@ void vtkMRMLMeshNode::RequireUnlocked() const
 
 void vtkMRMLMeshNode::Store(const meshseg::SurfaceMesh& mesh)
 {
-  if (this->Writable && this->Mesh.use_count() == 1)
+  if (this->SoleOwner())
     *this->Writable = mesh; // reuses the buffers
   else
-  {
-    auto copy = std::make_shared<meshseg::SurfaceMesh>(mesh);
-    this->Writable = copy.get();
-    this->Mesh = std::move(copy);
-  }
+    this->StoreCopy(mesh);
 }
 
 void vtkMRMLMeshNode::SetMesh(const meshseg::SurfaceMesh& mesh)

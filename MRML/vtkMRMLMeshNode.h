@@ -95,10 +95,14 @@ private:
   void RequireUnlocked() const;
   /// The points version and the events after any change (the normals already updated).
   void MeshChanged();
-  /// The mesh to change in place: copied first unless this node alone holds it and made it.
+  /// This node made its mesh and no one else holds it: it may change it in place.
+  bool SoleOwner() const;
+  /// The mesh to change in place: copied first unless SoleOwner().
   meshseg::SurfaceMesh& Own();
-  /// Copy \p mesh into the node's own mesh (its buffers reused when no one shares them).
+  /// Copy \p mesh into the node's own mesh (its buffers reused when SoleOwner()).
   void Store(const meshseg::SurfaceMesh& mesh);
+  /// Make a new mesh of the node's own from \p mesh.
+  void StoreCopy(const meshseg::SurfaceMesh& mesh);
 
   // Never null. Writable is the same object while the node made it itself (not adopted): a
   // const-made object is never changed; the node changes it only while no one shares it.

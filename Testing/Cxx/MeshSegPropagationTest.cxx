@@ -250,6 +250,8 @@ TEST(MeshSegPropagation, OneUndoStepRestoresEveryTarget)
     EXPECT_EQ(Points(f.logic->MeshOf(item)), before[static_cast<size_t>(item)]) << "item " << item;
 }
 
+namespace {
+
 /// The 4D commits take the normals of the meshes they hand over as they are: they must equal a
 /// recomputation, or the next drag on the item would read stale normals.
 ::testing::AssertionResult NormalsAreUpToDate(const SurfaceMesh& mesh)
@@ -264,6 +266,8 @@ TEST(MeshSegPropagation, OneUndoStepRestoresEveryTarget)
       return ::testing::AssertionFailure() << "vertex " << vh.idx() << " has a stale normal";
   return ::testing::AssertionSuccess();
 }
+
+} // namespace
 
 TEST(MeshSegPropagation, EveryMeshHandedOverHasItsNormalsUpToDate)
 {
