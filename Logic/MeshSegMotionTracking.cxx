@@ -7,6 +7,7 @@
 #include <itkImage.h>
 #include <itkMultiResolutionPDEDeformableRegistration.h>
 #include <itkRegionOfInterestImageFilter.h>
+#include <itkSmoothingRecursiveGaussianImageFilter.h>
 #include <itkVectorLinearInterpolateImageFunction.h>
 
 #include <algorithm>
@@ -20,7 +21,56 @@ namespace meshseg {
 namespace {
 
 using Field = itk::Image<itk::Vector<float, 3>, 3>;
-using Demons = itk::DiffeomorphicDemonsRegistrationFilter<FloatImage3, FloatImage3, Field>;
+using ITKDemons = itk::DiffeomorphicDemonsRegistrationFilter<FloatImage3, FloatImage3, Field>;
+
+/// ITK's demons, with the field and each update smoothed by a recursive Gaussian (Deriche; ITK's
+/// SmoothingRecursiveGaussianImageFilter) instead of ITK's truncated discrete Gaussian applied as
+/// a neighbourhood operator: perf showed that operator taking 59 % of Track Mesh's time, and the
+/// recursive filter's cost does not grow with the width. The deviations stay in voxels, as ITK's.
+/// An axis of fewer than four voxels (a thick-slice axis on a coarse level), which the recursive
+/// filter cannot take, is smoothed by ITK's operator.
+class Demons : public ITKDemons
+{
+public:
+  using Self = Demons;
+  using Pointer = itk::SmartPointer<Self>;
+  itkNewMacro(Self);
+
+protected:
+  void SmoothDisplacementField() override
+  {
+    if (!Recursive(*this->GetOutput()))
+      return ITKDemons::SmoothDisplacementField();
+    this->GraftOutput(Smoothed(*this->GetOutput(), this->GetStandardDeviations()));
+  }
+  void SmoothUpdateField() override
+  {
+    Field& update = *this->GetUpdateBuffer();
+    if (!Recursive(update))
+      return ITKDemons::SmoothUpdateField();
+    update.SetPixelContainer(Smoothed(update, this->GetUpdateFieldStandardDeviations())->GetPixelContainer());
+  }
+
+private:
+  static bool Recursive(const Field& field)
+  {
+    const auto& size = field.GetBufferedRegion().GetSize();
+    return size[0] >= 4 && size[1] >= 4 && size[2] >= 4;
+  }
+  static Field::Pointer Smoothed(const Field& field, const StandardDeviationsType& voxels)
+  {
+    using Smoother = itk::SmoothingRecursiveGaussianImageFilter<Field, Field>;
+    auto smoother = Smoother::New();
+    smoother->SetInput(&field);
+    Smoother::SigmaArrayType sigma;
+    for (unsigned c = 0; c < 3; ++c)
+      sigma[c] = voxels[c] * field.GetSpacing()[c]; // the filter works in mm
+    smoother->SetSigmaArray(sigma);
+    smoother->Update();
+    return smoother->GetOutput();
+  }
+};
+
 using MultiResolution = itk::MultiResolutionPDEDeformableRegistration<FloatImage3, FloatImage3, Field, float>;
 constexpr unsigned PyramidLevels = 3;
 

@@ -14,7 +14,8 @@
 //      smoothed each iteration by a Gaussian of the given standard deviation (mm, at least a
 //      voxel), and each iteration's update by a Gaussian of a few voxels (ITK's fluid
 //      regularisation: the demons' forces are noisy voxel by voxel, and on noisy frames with
-//      thick slices the field otherwise follows the noise). The field is the exponential of a smooth velocity field, so the map is one to
+//      thick slices the field otherwise follows the noise); both Gaussians are recursive (Deriche).
+//      The field is the exponential of a smooth velocity field, so the map is one to
 //      one; the mesh's triangles are straight, so the caller still checks the carried mesh for
 //      self-intersections. The field is sampled at each vertex by linear interpolation. The two
 //      items must show the same contrast (time points, not modalities).

@@ -8,21 +8,27 @@ namespace {
 /// Points, normals and status per vertex; connectivity and status per halfedge, edge and face.
 size_t MeshBytes(const SurfaceMesh* mesh)
 {
-  if (!mesh)
-    return 0;
   return mesh->n_vertices() * (2 * sizeof(OpenMesh::Vec3d) + 8) + mesh->n_halfedges() * 20 + mesh->n_edges() * 8 +
     mesh->n_faces() * (sizeof(OpenMesh::Vec3d) + 8);
 }
 } // namespace
 
-size_t UndoStep::Bytes() const
+size_t UndoStep::BytesBesidesMeshes() const
 {
   size_t bytes = sizeof(UndoStep) + this->vertices.size() * sizeof(int) +
-    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + this->record.label.size() +
-    MeshBytes(this->meshBefore.get()) + MeshBytes(this->meshAfter.get());
+    (this->before.size() + this->after.size()) * sizeof(OpenMesh::Vec3d) + this->record.label.size();
   for (const UndoStep& part : this->parts)
-    bytes += part.Bytes();
+    bytes += part.BytesBesidesMeshes();
   return bytes;
+}
+
+void UndoStep::ForEachMesh(const std::function<void(const SurfaceMesh*)>& visit) const
+{
+  for (const SurfaceMesh* mesh : { this->meshBefore.get(), this->meshAfter.get() })
+    if (mesh)
+      visit(mesh);
+  for (const UndoStep& part : this->parts)
+    part.ForEachMesh(visit);
 }
 
 bool UndoStep::Touches(const std::string& mesh) const
@@ -35,12 +41,34 @@ bool UndoStep::Touches(const std::string& mesh) const
   return false;
 }
 
+void UndoHistory::Count(const UndoStep& step)
+{
+  this->MemoryUsed += step.BytesBesidesMeshes();
+  step.ForEachMesh([this](const SurfaceMesh* mesh) {
+    if (this->MeshUses[mesh]++ == 0)
+      this->MemoryUsed += MeshBytes(mesh);
+  });
+}
+
+void UndoHistory::Uncount(const UndoStep& step)
+{
+  this->MemoryUsed -= step.BytesBesidesMeshes();
+  step.ForEachMesh([this](const SurfaceMesh* mesh) {
+    const auto uses = this->MeshUses.find(mesh);
+    if (--uses->second == 0)
+    {
+      this->MemoryUsed -= MeshBytes(mesh);
+      this->MeshUses.erase(uses);
+    }
+  });
+}
+
 void UndoHistory::Push(UndoStep step)
 {
   for (const UndoStep& undone : this->Undone)
-    this->MemoryUsed -= undone.Bytes();
+    this->Uncount(undone);
   this->Undone.clear();
-  this->MemoryUsed += step.Bytes();
+  this->Count(step);
   this->Done.push_back(std::move(step));
   this->Trim();
 }
@@ -84,6 +112,7 @@ void UndoHistory::Clear()
   this->Done.clear();
   this->Undone.clear();
   this->MemoryUsed = 0;
+  this->MeshUses.clear();
 }
 
 void UndoHistory::DropMesh(const std::string& meshID)
@@ -92,7 +121,7 @@ void UndoHistory::DropMesh(const std::string& meshID)
     for (auto it = steps.begin(); it != steps.end();)
       if (it->Touches(meshID))
       {
-        this->MemoryUsed -= it->Bytes();
+        this->Uncount(*it);
         it = steps.erase(it);
       }
       else
@@ -112,7 +141,7 @@ void UndoHistory::Trim()
 {
   while (this->MemoryUsed > this->MemoryLimit && this->Done.size() > 1)
   {
-    this->MemoryUsed -= this->Done.front().Bytes();
+    this->Uncount(this->Done.front());
     this->Done.pop_front();
   }
 }

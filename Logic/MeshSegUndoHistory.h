@@ -3,15 +3,18 @@
 // the moved vertices with their positions before and after, so that undo and redo restore them
 // bit for bit; an operation that changes the topology (subdivision, decimation) keeps the whole
 // mesh before and after. The history drops its oldest steps when it holds more than its memory
-// limit.
+// limit; a whole mesh that several steps or parts share (Set Mesh's items, a propagation's
+// before-states; mesh nodes copy on write) is counted once.
 
 #include "MeshSegLogicExport.h"
 #include "MeshSegOperation.h"
 #include "MeshSegSurfaceMesh.h"
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace meshseg {
@@ -30,7 +33,10 @@ struct UndoStep
   bool IsGroup() const { return !this->parts.empty(); }
   /// Does the step change this mesh (itself or one of its parts)?
   bool Touches(const std::string& mesh) const;
-  size_t Bytes() const;
+  /// What the step holds besides whole meshes (those are counted by the history, once each).
+  size_t BytesBesidesMeshes() const;
+  /// Every whole mesh the step and its parts hold.
+  void ForEachMesh(const std::function<void(const SurfaceMesh*)>& visit) const;
 };
 
 class MESHSEGLOGIC_EXPORT UndoHistory
@@ -61,11 +67,14 @@ public:
   size_t GetMemoryUsed() const { return this->MemoryUsed; }
 
 private:
+  void Count(const UndoStep& step);
+  void Uncount(const UndoStep& step);
   void Trim();
   std::deque<UndoStep> Done;
   std::vector<UndoStep> Undone;
   size_t MemoryLimit = size_t(256) << 20;
   size_t MemoryUsed = 0;
+  std::unordered_map<const SurfaceMesh*, int> MeshUses; ///< distinct whole meshes held, and by how many
 };
 
 } // namespace meshseg

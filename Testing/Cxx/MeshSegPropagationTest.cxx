@@ -146,6 +146,30 @@ TEST(MeshSegPropagation, SetMeshCopiesTheActiveMeshAndUndoesInOneStep)
   EXPECT_THROW(f.logic->SetMeshTo({}), std::invalid_argument);
 }
 
+TEST(MeshSegPropagation, TheHistoryCountsAMeshThatItemsShareOnce)
+{
+  // After a first Set Mesh the items share one mesh; after a translation the active item has
+  // its own. A second Set Mesh then holds that shared mesh as every item's before-state and the
+  // active mesh as every item's after-state: one new mesh, whatever the number of items.
+  auto growth = [](const std::vector<int>& items) {
+    SequenceFixture f(6);
+    f.logic->SetMeshTo({ 1, 2, 3, 4, 5 });
+    f.logic->Translate(Vec3(2, 0, 0));
+    const size_t before = f.logic->GetUndoHistory().GetMemoryUsed();
+    f.logic->SetMeshTo(items);
+    const size_t after = f.logic->GetUndoHistory().GetMemoryUsed();
+    // Undoing keeps the step for redo; dropping the mesh's history gives back what it counted.
+    f.logic->Undo();
+    EXPECT_EQ(f.logic->GetUndoHistory().GetMemoryUsed(), after);
+    f.logic->GetUndoHistory().DropMesh(f.logic->MeshOf(items.back())->GetID());
+    EXPECT_LT(f.logic->GetUndoHistory().GetMemoryUsed(), before);
+    return after - before;
+  };
+  const size_t one = growth({ 1 }), five = growth({ 1, 2, 3, 4, 5 });
+  EXPECT_GT(one, 100000u) << "a 2562-vertex mesh";
+  EXPECT_LT(five, one + 4 * 2000) << "a part's own record, not another two meshes per item";
+}
+
 TEST(MeshSegPropagation, UnweightedTransformsGiveEveryItemTheRecordedResult)
 {
   SequenceFixture f(5);
