@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 namespace meshseg {
@@ -66,6 +67,20 @@ void CollectAreaEdges(const SurfaceMesh& mesh, DeformationFrame& frame)
       if (found != order.end() && found->first == w.idx())
         frame.edges.emplace_back(static_cast<int>(i), found->second);
     }
+  frame.neighbourStart.assign(n + 1, 0);
+  for (const auto& [a, b] : frame.edges)
+  {
+    ++frame.neighbourStart[static_cast<size_t>(a) + 1];
+    ++frame.neighbourStart[static_cast<size_t>(b) + 1];
+  }
+  std::partial_sum(frame.neighbourStart.begin(), frame.neighbourStart.end(), frame.neighbourStart.begin());
+  frame.neighbours.resize(2 * frame.edges.size());
+  std::vector<int> fill(frame.neighbourStart.begin(), frame.neighbourStart.end() - 1);
+  for (const auto& [a, b] : frame.edges)
+  {
+    frame.neighbours[static_cast<size_t>(fill[a]++)] = b;
+    frame.neighbours[static_cast<size_t>(fill[b]++)] = a;
+  }
 }
 
 int DeformationSubSteps(const DeformationSettings& settings, double length, double fieldSlope)
@@ -96,24 +111,26 @@ double NormalFade(double alignment)
 /// made the method as fold-free as the simple one on the real-MRI evaluation (docs/deformation.md).
 constexpr int DirectionSmoothingSweeps = 100;
 
-void SmoothOverArea(const std::vector<std::pair<int, int>>& edges, int sweeps, std::vector<Vec3>& field)
+void SmoothOverArea(const DeformationFrame& frame, int sweeps, std::vector<Vec3>& field)
 {
-  std::vector<Vec3> sum(field.size());
-  std::vector<int> count(field.size());
+  const std::vector<int>& start = frame.neighbourStart;
+  std::vector<Vec3> next(field.size());
   for (int sweep = 0; sweep < sweeps; ++sweep)
   {
-    std::fill(sum.begin(), sum.end(), Vec3(0, 0, 0));
-    std::fill(count.begin(), count.end(), 0);
-    for (const auto& [a, b] : edges)
-    {
-      sum[a] += field[b];
-      sum[b] += field[a];
-      ++count[a];
-      ++count[b];
-    }
     for (size_t i = 0; i < field.size(); ++i)
-      if (count[i] > 0)
-        field[i] = 0.5 * (field[i] + sum[i] / count[i]);
+    {
+      const int count = start[i + 1] - start[i];
+      if (count == 0)
+      {
+        next[i] = field[i];
+        continue;
+      }
+      Vec3 sum(0, 0, 0);
+      for (int e = start[i]; e < start[i + 1]; ++e)
+        sum += field[static_cast<size_t>(frame.neighbours[static_cast<size_t>(e)])];
+      next[i] = 0.5 * (field[i] + sum / count);
+    }
+    field.swap(next);
   }
 }
 
@@ -217,7 +234,7 @@ int ApplyDeformation(const DeformationFrame& frame, const Vec3& d, SurfaceMesh& 
       directions[i] = (turned * frame.alignments[i] + centreCorrection) * along + direction * (1.0 - along);
     }
   if (frame.settings.method == DeformationMethod::Normals)
-    SmoothOverArea(frame.edges, DirectionSmoothingSweeps, directions);
+    SmoothOverArea(frame, DirectionSmoothingSweeps, directions);
   // Each vertex' fixed factor: the border taper, and the 90 degree rule of sec. 4.7.1 (continuous,
   // NormalFade) for the vertices behind the centre along d (a smoothstep over k / 4): the back
   // wall of a thin part stays while the front one is pulled away from it (figure 4.7), but no

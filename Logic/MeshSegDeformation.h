@@ -96,10 +96,13 @@ struct DeformationFrame
   std::vector<double> alignments;     ///< n_v . n_c of each
   std::vector<double> tapers;         ///< the border taper of each, in [0, 1]
   std::vector<std::pair<int, int>> edges; ///< mesh edges between area vertices (indices into `vertices`)
+  /// The same edges as rows: vertex i's area neighbours are neighbours[neighbourStart[i]] up to
+  /// neighbours[neighbourStart[i + 1]] (exclusive), in the order of `edges`.
+  std::vector<int> neighbourStart, neighbours;
   double medianEdgeLength = 0.0;      ///< of those edges at the press, mm
 };
 
-/// Fill frame.edges with the mesh edges between the frame's vertices.
+/// Fill frame.edges and the neighbour rows with the mesh edges between the frame's vertices.
 MESHSEGLOGIC_EXPORT void CollectAreaEdges(const SurfaceMesh& mesh, DeformationFrame& frame);
 
 /// The number of sub-steps a drag by d takes: \p length = |d|, \p fieldSlope = L_f (1/mm).

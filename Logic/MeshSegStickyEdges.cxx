@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace meshseg {
 
@@ -212,23 +211,9 @@ StickyEdgesResult ApplyStickyEdges(SurfaceMesh& mesh, const DeformationFrame& fr
   if (result.snapped.empty())
     return result;
 
-  // 3. One smooth displacement of the area (Jacobi sweeps), zero on the area's border. The
-  // area's edges as compressed rows (neighbours of i: neighbours[start[i]] to [start[i + 1]]).
-  std::vector<int> start(n + 1, 0), neighbours(2 * frame.edges.size());
-  for (const auto& [a, b] : frame.edges)
-  {
-    ++start[static_cast<size_t>(a) + 1];
-    ++start[static_cast<size_t>(b) + 1];
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const auto& [a, b] : frame.edges)
-    {
-      neighbours[static_cast<size_t>(fill[a]++)] = b;
-      neighbours[static_cast<size_t>(fill[b]++)] = a;
-    }
-  }
+  // 3. One smooth displacement of the area (Jacobi sweeps), zero on the area's border.
+  const std::vector<int>& start = frame.neighbourStart;
+  const std::vector<int>& neighbours = frame.neighbours;
   const double lambda = 0.1;
   std::vector<char> border(n, 0);
   std::vector<Vec3> pull(n);     // the snap weighted by its confidence

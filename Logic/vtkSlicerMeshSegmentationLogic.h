@@ -286,7 +286,8 @@ private:
   void RunItemTasks(size_t count, int threads, const char* stage,
                     const std::function<void(size_t, const std::atomic<bool>&)>& task);
   /// Throws before anything changes for a target item of a whole-mesh 4D operation that is out of
-  /// range, given twice, the active item itself, without a mesh of its own or with one in use.
+  /// range, given twice, without a mesh of its own or with one in use; and, for an operation that
+  /// carries the \p source mesh (the active item's) to others, the active item itself.
   void CheckTargetItems(const std::vector<int>& items, const vtkMRMLMeshNode* source, const char* what) const;
   /// Commits a group step of whole-mesh parts: the meshes in one scene batch, then the history.
   /// Returns the step's label.

@@ -82,7 +82,7 @@ void vtkSlicerMeshSegmentationLogic::CheckTargetItems(const std::vector<int>& it
   for (int item : items)
   {
     vtkMRMLMeshNode* target = this->MeshOf(item); // range checked
-    if (item == this->ActiveItem)
+    if (source && item == this->ActiveItem)
       throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " is the active item");
     if (!seen.insert(item).second)
       throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " is given twice");
@@ -168,23 +168,15 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
 
   PropagationResult result;
   result.items = TargetsOrAllOthers(targets, sequence, recordedItem);
-  std::set<int> seen;
+  this->CheckTargetItems(result.items, nullptr, "Propagate"); // the operations replay on any item
   std::vector<meshseg::PropagationTarget> inputs;
   inputs.reserve(result.items.size());
   for (int item : result.items)
   {
-    vtkMRMLMeshNode* mesh = this->MeshOf(item);
-    if (!seen.insert(item).second)
-      throw std::invalid_argument("Propagate: item " + std::to_string(item) + " is given twice");
-    if (!mesh)
-      throw std::invalid_argument("Propagate: item " + std::to_string(item) + " has no mesh");
-    if (mesh->IsLocked())
-      throw std::logic_error("Propagate: the mesh of item " + std::to_string(item) + " is in use (" +
-                             mesh->GetLockReason() + ")");
     meshseg::PropagationTarget target;
     target.item = item;
     target.volume = sequence->GetVolume(item);
-    target.mesh = mesh->ShareMesh(); // the tasks never read the scene; also the undo step's before
+    target.mesh = this->MeshOf(item)->ShareMesh(); // the tasks never read the scene; also the undo step's before
     for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLEdgeMapNode"))
       if (vtkMRMLEdgeMapNode::SafeDownCast(node)->GetVolumeID() == target.volume->GetID())
         target.edges = vtkMRMLEdgeMapNode::SafeDownCast(node);

@@ -7,6 +7,7 @@ include(GoogleTest)
 # Python and numpy keep their objects at exit, and Mesa's and Qt's libraries unloaded at exit leave
 # blocks LeakSanitizer cannot name. Leaks are checked in the C++ tests and the benchmark smoke test.
 set(MESHSEG_SANITIZED_PYTHON_ENVIRONMENT)
+set(MESHSEG_SANITIZED_MEMORY_PYTHON_ENVIRONMENT)
 set(MESHSEG_SANITIZED_GUI_ENVIRONMENT)
 if(MESHSEG_SANITIZERS)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
@@ -15,6 +16,12 @@ if(MESHSEG_SANITIZERS)
                   OUTPUT_VARIABLE MESHSEG_LIBSTDCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(MESHSEG_NO_LEAK_CHECK "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_init_order=1")
   set(MESHSEG_SANITIZED_PYTHON_ENVIRONMENT "LD_PRELOAD=${MESHSEG_LIBASAN}:${MESHSEG_LIBSTDCXX}" "${MESHSEG_NO_LEAK_CHECK}")
+  # For the Python tests that compare their resident memory over rounds: ASan's quarantine keeps
+  # up to 256 MB of freed blocks resident, which they would see as growth (the bad-input corpus'
+  # mesh reader: 576 -> 814 -> 822 -> 589 -> 829 MB over five rounds, flat with 8 MB); 8 MB still
+  # catches a use of a block freed shortly before.
+  set(MESHSEG_SANITIZED_MEMORY_PYTHON_ENVIRONMENT "LD_PRELOAD=${MESHSEG_LIBASAN}:${MESHSEG_LIBSTDCXX}"
+      "${MESHSEG_NO_LEAK_CHECK}:quarantine_size_mb=8")
   set(MESHSEG_SANITIZED_GUI_ENVIRONMENT "${MESHSEG_NO_LEAK_CHECK}")
 endif()
 

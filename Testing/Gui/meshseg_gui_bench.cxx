@@ -57,7 +57,8 @@ struct Session
       window->sliceViewWidget(v)->renderWidget()->setFixedSize(800, 600);
     window->threeDViewWidget()->renderWidget()->setFixedSize(800, 600);
     window->show();
-    QTest::qWaitForWindowExposed(window.get());
+    if (!QTest::qWaitForWindowExposed(window.get()))
+      throw std::runtime_error("the main window was not shown (is there a display?)");
     if (!window->openVolumes({ QDir(DemoFolder->path()).filePath("mr_brain.nrrd") }))
       throw std::runtime_error("cannot open the demo MR");
     int subdivisions = 0;
