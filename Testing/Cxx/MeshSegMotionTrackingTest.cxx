@@ -1,7 +1,8 @@
 // Track Mesh (MeshSegMotionTracking.h): a mesh carried along the image motion between time points.
-// The displacement of a blob that moved, the beating ventricle's contraction followed closer than
-// a copy, identical results on one and two threads, one undo step, a Cancel that changes nothing,
-// and the refusals (a multimodal set, bad settings and items).
+// The displacement of a blob that moved (also across three thick slices), the beating
+// ventricle's contraction followed closer than a copy, identical results on one and two threads,
+// one undo step, a Cancel that changes nothing, and the refusals (a multimodal set, bad settings
+// and items).
 #include "MeshSegIcosphere.h"
 #include "MeshSegMeshInvariants.h"
 #include "MeshSegMotionTracking.h"
@@ -27,16 +28,23 @@ using namespace meshseg;
 namespace {
 
 /// A 1 mm grid of 48^3 voxels centred on the origin with a ball of radius 10 mm at \p centre,
-/// its edge a smooth sigmoid 1 mm wide (what a scanner's blur gives).
-FloatImage3::Pointer BallImage(const Vec3& centre)
+/// its edge a smooth sigmoid 1 mm wide (what a scanner's blur gives); or \p slices slices of
+/// \p thickness mm along k.
+FloatImage3::Pointer BallImage(const Vec3& centre, unsigned slices = 48, double thickness = 1.0)
 {
   auto image = FloatImage3::New();
   FloatImage3::SizeType size;
   size.Fill(48);
+  size[2] = slices;
   image->SetRegions(FloatImage3::RegionType(size));
   FloatImage3::PointType origin;
   origin.Fill(-23.5);
+  origin[2] = -0.5 * (slices - 1) * thickness;
   image->SetOrigin(origin);
+  FloatImage3::SpacingType spacing;
+  spacing.Fill(1.0);
+  spacing[2] = thickness;
+  image->SetSpacing(spacing);
   image->Allocate();
   for (itk::ImageRegionIteratorWithIndex<FloatImage3> it(image, image->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
   {
@@ -108,6 +116,22 @@ TEST(MeshSegMotionTracking, TheVerticesFollowABallThatMoved)
   for (const Vec3& d : TrackVertices(*before, *before, mesh, {}))
     largest = std::max(largest, d.norm());
   EXPECT_LT(largest, 1e-3);
+}
+
+TEST(MeshSegMotionTracking, AVolumeOfThreeThickSlicesIsTracked)
+{
+  // Three 8 mm slices: fewer than the four voxels the recursive Gaussian needs along an axis, so
+  // ITK's own smoothing operator smooths there; the in-plane motion is still found.
+  const Vec3 shift(2.0, -1.5, 0.0);
+  const auto before = Volume(BallImage(Vec3(0, 0, 0), 3, 8.0)), after = Volume(BallImage(shift, 3, 8.0));
+  const SurfaceMesh mesh = MakeIcosphere({ 0, 0, 0 }, 10.0, 3);
+  const std::vector<Vec3> moved = TrackVertices(*before, *after, mesh, {});
+  Vec3 mean(0, 0, 0);
+  for (const Vec3& d : moved)
+    mean += d / static_cast<double>(moved.size());
+  EXPECT_NEAR(mean[0], shift[0], 0.5);
+  EXPECT_NEAR(mean[1], shift[1], 0.5);
+  EXPECT_NEAR(mean[2], 0.0, 0.5);
 }
 
 TEST(MeshSegMotionTracking, SettingsAndGeometryAreChecked)
