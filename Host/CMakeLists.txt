@@ -12,6 +12,7 @@ add_library(MeshStudioApp
   qMeshStudioMainWindow.cxx
   qMeshStudioPluginManager.cxx
   qMeshStudioRenderSurface.cxx
+  qMeshStudioSafeApplication.cxx
   qMeshStudioSliceViewWidget.cxx
   qMeshStudioThreeDViewWidget.cxx
   qMeshStudioVolumeDisplay.cxx

@@ -10,8 +10,8 @@
 #include "MeshSegVTKMessageCapture.h"
 #include "qMeshStudioMainWindow.h"
 #include "qMeshStudioPluginManager.h"
+#include "qMeshStudioSafeApplication.h"
 
-#include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QSurfaceFormat>
@@ -24,7 +24,7 @@ int main(int argc, char* argv[])
 {
   meshseg::SilenceToolkitLogging();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
+  qMeshStudioSafeApplication app(argc, argv); // an exception in an event handler is shown, not fatal
   QCoreApplication::setOrganizationName("MeshSegmentation");
   QCoreApplication::setApplicationName("MeshStudio");
   QCoreApplication::setApplicationVersion("0.1.0");

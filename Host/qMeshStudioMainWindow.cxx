@@ -6,6 +6,7 @@
 #include "MeshSegVolumeIO.h"
 #include "qMeshStudioModuleInterface.h"
 #include "qMeshStudioPluginManager.h"
+#include "qMeshStudioSafeApplication.h"
 #include "qMeshStudioSliceViewWidget.h"
 #include "qMeshStudioThreeDViewWidget.h"
 #include "qMeshStudioVolumeDisplay.h"
@@ -20,7 +21,10 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -43,6 +47,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTextBrowser>
 #include <QThread>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -135,6 +140,16 @@ qMeshStudioMainWindow::qMeshStudioMainWindow(QWidget* parent)
         if (other != view)
           other->scheduleRender();
       this->ThreeDView->scheduleRender();
+      this->updateWindowLevelBoxes();
+    });
+    connect(view, &qMeshStudioSliceViewWidget::cursorMoved, this, [this](double x, double y, double z) {
+      const double world[3] = { x, y, z };
+      this->CursorLabel->setText(this->cursorText(world));
+    });
+    connect(view, &qMeshStudioSliceViewWidget::cursorLeft, this, [this] { this->CursorLabel->clear(); });
+    connect(view, &qMeshStudioSliceViewWidget::crosshairRequested, this, [this](double x, double y, double z) {
+      const double world[3] = { x, y, z };
+      this->placeCrosshair(world);
     });
   }
 
@@ -150,7 +165,11 @@ qMeshStudioMainWindow::qMeshStudioMainWindow(QWidget* parent)
   this->CancelButton->setToolTip("Stop the running task; the scene stays as it was");
   this->CancelButton->hide();
   connect(this->CancelButton, &QPushButton::clicked, this, &qMeshStudioMainWindow::cancelTask);
+  this->CursorLabel = new QLabel(this);
+  this->CursorLabel->setToolTip("Under the mouse: position (mm, LPS), voxel index (i, j, k) and the voxel's value");
+  this->CursorLabel->setMinimumWidth(420);
   this->statusBar()->addWidget(this->MessageLabel, 1);
+  this->statusBar()->addPermanentWidget(this->CursorLabel);
   this->statusBar()->addPermanentWidget(this->Progress);
   this->statusBar()->addPermanentWidget(this->CancelButton);
 
@@ -172,8 +191,15 @@ qMeshStudioMainWindow::qMeshStudioMainWindow(QWidget* parent)
     if (auto* sequence = this->displayedSequence())
       this->setCurrentItem(sequence->GetCurrentItem() + 1);
   });
+  // The net below every operation's own checks: an exception that reaches the event loop is shown
+  // and the views are brought in line with the scene, instead of ending the process.
+  if (auto* safe = qobject_cast<qMeshStudioSafeApplication*>(QCoreApplication::instance()))
+    connect(safe, &qMeshStudioSafeApplication::errorCaught, this, [this](const QString& message) {
+      this->showMessage("Error: " + message, true);
+      this->refreshFromScene();
+    });
   this->resize(1280, 900);
-  this->showMessage("Open a volume (File > Open Volume) and a module (Plugins)", false);
+  this->showMessage("Open a volume (File > Open Volume); the Mesh Segmentation panel opens with it", false);
 }
 
 qMeshStudioMainWindow::~qMeshStudioMainWindow()
@@ -230,7 +256,7 @@ void qMeshStudioMainWindow::buildMenus()
     const QString mesh = QFileDialog::getSaveFileName(this, "Save Mesh", QString(), MeshFilter);
     if (!mesh.isEmpty())
       this->saveMesh(mesh);
-  });
+  }, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
   this->updateRecentMenu();
@@ -253,6 +279,65 @@ void qMeshStudioMainWindow::buildMenus()
   });
   connect(this->Plugins, &qMeshStudioPluginManager::refused, this,
           [this](const QString& message) { this->showMessage("Plugin refused: " + message, true); });
+
+  QMenu* view = this->menuBar()->addMenu("&View");
+  this->CrosshairAction = view->addAction("&Crosshair");
+  this->CrosshairAction->setCheckable(true);
+  this->CrosshairAction->setToolTip("The linked crosshair: ctrl + left click in a slice view puts it, and the other "
+                                    "views, on that point");
+  this->CrosshairAction->setEnabled(false);
+  connect(this->CrosshairAction, &QAction::toggled, this, [this](bool on) {
+    if (!on)
+      this->hideCrosshair();
+  });
+  view->addAction("&Reset 3D View", this, [this] { this->ThreeDView->resetCamera(); });
+
+  QMenu* help = this->menuBar()->addMenu("&Help");
+  help->addAction("&Shortcuts", this, [this] {
+    QDialog dialog(this);
+    dialog.setWindowTitle("MeshStudio shortcuts");
+    auto* layout = new QVBoxLayout(&dialog);
+    auto* text = new QTextBrowser(&dialog);
+    text->setPlainText(this->shortcutsText());
+    text->setMinimumSize(560, 480);
+    layout->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    layout->addWidget(buttons);
+    dialog.exec();
+  }, QKeySequence::HelpContents);
+}
+
+QString qMeshStudioMainWindow::shortcutsText() const
+{
+  QStringList lines = {
+    "Slice views",
+    "  ctrl + wheel, up / down, page up / page down    slice",
+    "  wheel                                           zoom",
+    "  left drag                                       pan (when the module does not use it)",
+    "  middle drag                                     window / level (right: wider, down: higher)",
+    "  ctrl + left click                               crosshair: the other views go to that point",
+    "  r                                               reset the view",
+    "3D view",
+    "  left drag / wheel / middle drag                 rotate / zoom / pan",
+    "  r                                               reset the view",
+    "4D data sets",
+    "  left / right                                    previous / next volume",
+    "",
+    "Actions",
+  };
+  std::set<QString> seen;
+  for (const QAction* action : this->findChildren<QAction*>())
+  {
+    if (action->shortcut().isEmpty())
+      continue;
+    QString name = action->text();
+    name.remove('&');
+    const QString line = QString("  %1%2").arg(action->shortcut().toString(QKeySequence::NativeText), -48).arg(name);
+    if (seen.insert(line).second)
+      lines << line;
+  }
+  return lines.join('\n');
 }
 
 void qMeshStudioMainWindow::buildNavigation()
@@ -287,13 +372,48 @@ void qMeshStudioMainWindow::buildNavigation()
                                   "(right: wider window, down: higher level). Each volume keeps its own window.");
   volumeForm->addRow("Window", this->WindowPresets);
   connect(this->WindowPresets, QOverload<int>::of(&QComboBox::activated), this, [this](int index) {
-    if (auto* volume = this->displayedVolume())
-    {
-      qMeshStudioVolumeDisplay* display = this->displayFor(volume);
-      display->applyPreset(display->presets().at(static_cast<size_t>(index)));
-      this->scheduleRenderAll();
-    }
+    auto* volume = this->displayedVolume();
+    if (!volume)
+      return;
+    qMeshStudioVolumeDisplay* display = this->displayFor(volume);
+    const auto presets = display->presets();
+    if (index < 0 || static_cast<size_t>(index) >= presets.size())
+      return; // "Custom": the boxes hold it
+    display->applyPreset(presets[static_cast<size_t>(index)]);
+    this->updateWindowLevelBoxes();
+    this->scheduleRenderAll();
   });
+  // The window in numbers, as 3D Slicer's and ITK-SNAP's users read and type it.
+  this->WindowBox = new QDoubleSpinBox(volumeBox);
+  this->LevelBox = new QDoubleSpinBox(volumeBox);
+  for (QDoubleSpinBox* box : { this->WindowBox, this->LevelBox })
+  {
+    box->setRange(-1e9, 1e9);
+    box->setDecimals(1);
+    box->setKeyboardTracking(false);
+    box->setEnabled(false);
+  }
+  this->WindowBox->setMinimum(1e-3);
+  this->WindowBox->setToolTip("Window width: the intensity range from black to white");
+  this->LevelBox->setToolTip("Level: the intensity at the middle grey");
+  auto* windowRow = new QHBoxLayout;
+  windowRow->addWidget(new QLabel("W", volumeBox));
+  windowRow->addWidget(this->WindowBox, 1);
+  windowRow->addWidget(new QLabel("L", volumeBox));
+  windowRow->addWidget(this->LevelBox, 1);
+  volumeForm->addRow("", windowRow);
+  auto typed = [this] {
+    auto* volume = this->displayedVolume();
+    if (!volume)
+      return;
+    vtkImageProperty* property = this->displayFor(volume)->property();
+    property->SetColorWindow(this->WindowBox->value());
+    property->SetColorLevel(this->LevelBox->value());
+    this->updateWindowLevelBoxes();
+    this->scheduleRenderAll();
+  };
+  connect(this->WindowBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, typed);
+  connect(this->LevelBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, typed);
   layout->addWidget(volumeBox);
 
   auto* planeBox = new QGroupBox("Planes in the 3D view", panel);
@@ -321,6 +441,12 @@ void qMeshStudioMainWindow::buildNavigation()
     const int side = this->ClipSide->currentIndex() == 0 ? 0 : (this->ClipSide->currentIndex() == 1 ? 1 : -1);
     this->ThreeDView->setClipping(this->ClipAxis->currentIndex(), side);
   };
+  // Narrow combo boxes: the views get the width.
+  for (QComboBox* box : { this->VolumeSelector, this->WindowPresets, this->ClipSide, this->ClipAxis })
+  {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(8);
+  }
   connect(this->ClipSide, QOverload<int>::of(&QComboBox::currentIndexChanged), this, applyClipping);
   connect(this->ClipAxis, QOverload<int>::of(&QComboBox::currentIndexChanged), this, applyClipping);
   layout->addWidget(planeBox);
@@ -371,6 +497,13 @@ bool qMeshStudioMainWindow::activateModule(const QString& name)
   return false;
 }
 
+void qMeshStudioMainWindow::showFirstModule()
+{
+  if (!this->ModuleDock->isHidden() || this->Plugins->modules().empty())
+    return;
+  this->activateModule(this->Plugins->modules().front()->name);
+}
+
 QWidget* qMeshStudioMainWindow::modulePanel(const QString& name) const
 {
   const auto it = this->Panels.find(name);
@@ -393,6 +526,8 @@ bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
     return this->openScene(files[0]);
   if (files.size() == 1 && IsMeshFile(files[0]))
     return this->openMesh(files[0]);
+  const std::set<std::string> before = this->nodeIDs();
+  const std::string displayed = this->DisplayedID;
   try
   {
     vtkMRMLNode* added = nullptr;
@@ -420,17 +555,45 @@ bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
         paths.push_back(f.toStdString());
       added = meshseg::AddVolumeSequenceFromFiles(this->Scene, paths, kind.toStdString());
     }
+    // Each view takes its slice range from the volume it shows; another size or geometry is a
+    // volume of its own, shown on its own grid.
+    this->setDisplayedVolume(added);
     for (const QString& f : files)
       this->addRecentFile(f);
-    this->setDisplayedVolume(added);
+    this->showFirstModule();
     this->showMessage(QString("Opened %1").arg(QString::fromStdString(added->GetName())), false);
     return true;
   }
   catch (const std::exception& e)
   {
+    this->rollBack(before, displayed);
     this->showMessage(QString("Cannot open %1: %2").arg(files.join(", "), e.what()), true);
     return false;
   }
+}
+
+std::set<std::string> qMeshStudioMainWindow::nodeIDs() const
+{
+  std::set<std::string> ids;
+  for (vtkMRMLNode* node : this->Scene->GetNodes())
+    ids.insert(node->GetID());
+  return ids;
+}
+
+void qMeshStudioMainWindow::rollBack(const std::set<std::string>& before, const std::string& displayed)
+{
+  std::vector<vtkSmartPointer<vtkMRMLNode>> added;
+  for (vtkMRMLNode* node : this->Scene->GetNodes())
+    if (!before.count(node->GetID()))
+      added.emplace_back(node);
+  if (!added.empty())
+  {
+    vtkMeshSegSceneBatch batch(this->Scene);
+    for (vtkMRMLNode* node : added)
+      this->Scene->RemoveNode(node);
+  }
+  this->DisplayedID = this->Scene->GetNodeByID(displayed) ? displayed : std::string();
+  this->refreshFromScene();
 }
 
 bool qMeshStudioMainWindow::openFiles(const QStringList& files)
@@ -446,6 +609,8 @@ bool qMeshStudioMainWindow::openFiles(const QStringList& files)
 
 bool qMeshStudioMainWindow::openMesh(const QString& file)
 {
+  const std::set<std::string> before = this->nodeIDs();
+  const std::string displayed = this->DisplayedID;
   try
   {
     meshseg::MeshCheckReport report;
@@ -461,6 +626,7 @@ bool qMeshStudioMainWindow::openMesh(const QString& file)
   }
   catch (const std::exception& e)
   {
+    this->rollBack(before, displayed);
     this->showMessage(QString("Cannot open %1: %2").arg(file, e.what()), true);
     return false;
   }
@@ -481,6 +647,7 @@ bool qMeshStudioMainWindow::openScene(const QString& file)
     const auto sequences = this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode");
     const auto volumes = this->Scene->GetNodesByClass("vtkMRMLVolumeNode");
     this->setDisplayedVolume(!sequences.empty() ? sequences[0] : (!volumes.empty() ? volumes[0] : nullptr));
+    this->showFirstModule();
     this->showMessage(QString("Opened scene %1 (%2 nodes)").arg(file).arg(this->Scene->GetNumberOfNodes()), false);
     return true;
   }
@@ -544,6 +711,8 @@ void qMeshStudioMainWindow::openDicom(const QString& folder)
 {
   auto loaded = std::make_shared<meshseg::LoadedVolume>();
   const std::string path = folder.toStdString();
+  const std::set<std::string> before = this->nodeIDs();
+  const std::string displayed = this->DisplayedID;
   this->runTask(
     "Reading DICOM " + folder,
     [loaded, path](const std::atomic<bool>& cancelled, const std::function<void(double)>& progress) {
@@ -553,7 +722,7 @@ void qMeshStudioMainWindow::openDicom(const QString& folder)
         throw std::runtime_error("Cancelled");
       progress(1.0);
     },
-    [this, loaded, folder](const QString& error) {
+    [this, loaded, folder, before, displayed](const QString& error) {
       if (!error.isEmpty())
       {
         this->showMessage(QString("Cannot open DICOM %1: %2").arg(folder, error), error != "Cancelled");
@@ -568,9 +737,11 @@ void qMeshStudioMainWindow::openDicom(const QString& folder)
         this->Scene->AddNode(node);
         this->addRecentFile(folder);
         this->setDisplayedVolume(node);
+        this->showFirstModule();
       }
       catch (const std::exception& e)
       {
+        this->rollBack(before, displayed);
         this->showMessage(QString("Cannot open DICOM %1: %2").arg(folder, e.what()), true);
       }
     });
@@ -660,8 +831,12 @@ void qMeshStudioMainWindow::showVolume(vtkMRMLVolumeNode* volume)
     this->ThreeDView->setSlice(view->axis(), view->sliceIndex());
   this->WindowPresets->clear();
   if (display)
+  {
     for (const auto& preset : display->presets())
       this->WindowPresets->addItem(preset.name);
+    this->WindowPresets->addItem("Custom");
+  }
+  this->updateWindowLevelBoxes();
   emit this->displayedVolumeChanged();
   emit this->App->displayedVolumeChanged();
   this->scheduleRenderAll();
@@ -729,6 +904,77 @@ void qMeshStudioMainWindow::centreSlicesOn(const double world[3])
     view->setSliceIndex(static_cast<int>(std::lround(index[view->axis()])));
 }
 
+void qMeshStudioMainWindow::placeCrosshair(const double world[3])
+{
+  if (!this->displayedVolume())
+    return;
+  this->centreSlicesOn(world);
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    view->setCrosshair(world);
+  this->CrosshairAction->setEnabled(true);
+  const QSignalBlocker blocker(this->CrosshairAction);
+  this->CrosshairAction->setChecked(true);
+  this->CursorLabel->setText(this->cursorText(world));
+}
+
+void qMeshStudioMainWindow::hideCrosshair()
+{
+  for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+    view->hideCrosshair();
+  const QSignalBlocker blocker(this->CrosshairAction);
+  this->CrosshairAction->setChecked(false);
+}
+
+QString qMeshStudioMainWindow::cursorText(const double world[3]) const
+{
+  const QString position = QString("(%1, %2, %3) mm").arg(world[0], 0, 'f', 1).arg(world[1], 0, 'f', 1).arg(world[2], 0, 'f', 1);
+  vtkMRMLVolumeNode* volume = this->displayedVolume();
+  if (!volume)
+    return position;
+  const auto index = volume->PhysicalToIndex({ world[0], world[1], world[2] });
+  const auto dims = volume->GetDimensions();
+  int ijk[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    ijk[a] = static_cast<int>(std::lround(index[a]));
+    if (ijk[a] < 0 || ijk[a] >= static_cast<int>(dims[a]))
+      return position + "   outside the volume";
+  }
+  const auto it = this->Displays.find(volume->GetID());
+  const QString value = it == this->Displays.end()
+    ? QString("-")
+    : QString::number(it->second->image()->GetScalarComponentAsDouble(ijk[0], ijk[1], ijk[2], 0), 'g', 6);
+  return QString("%1   voxel (%2, %3, %4)   value %5").arg(position).arg(ijk[0]).arg(ijk[1]).arg(ijk[2]).arg(value);
+}
+
+void qMeshStudioMainWindow::updateWindowLevelBoxes()
+{
+  vtkMRMLVolumeNode* volume = this->displayedVolume();
+  for (QDoubleSpinBox* box : { this->WindowBox, this->LevelBox })
+    box->setEnabled(volume != nullptr);
+  if (!volume)
+    return;
+  qMeshStudioVolumeDisplay* display = this->displayFor(volume);
+  const double window = display->property()->GetColorWindow(), level = display->property()->GetColorLevel();
+  {
+    const QSignalBlocker blockWindow(this->WindowBox), blockLevel(this->LevelBox);
+    this->WindowBox->setValue(window);
+    this->LevelBox->setValue(level);
+  }
+  // The preset that gives this window, or "Custom" (the last entry).
+  const auto presets = display->presets();
+  int shown = static_cast<int>(presets.size());
+  for (size_t p = 0; p < presets.size(); ++p)
+    if (std::abs(presets[p].window - window) <= 1e-6 * std::max(1.0, std::abs(window)) &&
+        std::abs(presets[p].level - level) <= 1e-6 * std::max(1.0, std::abs(level)))
+    {
+      shown = static_cast<int>(p);
+      break;
+    }
+  const QSignalBlocker blocker(this->WindowPresets);
+  this->WindowPresets->setCurrentIndex(std::min(shown, this->WindowPresets->count() - 1));
+}
+
 void qMeshStudioMainWindow::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* self = static_cast<qMeshStudioMainWindow*>(clientData);
@@ -762,6 +1008,11 @@ void qMeshStudioMainWindow::onSceneEvent(unsigned long event, vtkMRMLNode* node)
   if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLMeshNode::SafeDownCast(node))
   {
     this->ThreeDView->meshesModified();
+    return;
+  }
+  if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLMeshDisplayNode::SafeDownCast(node))
+  {
+    this->ThreeDView->updateMeshes(this->Scene); // colour, opacity, visibility
     return;
   }
   if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLVolumeSequenceNode::SafeDownCast(node))

@@ -16,11 +16,13 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 class QAction;
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -86,6 +88,23 @@ public:
   void setCurrentItem(int item);
   /// Centre the slices on a world point (mm).
   void centreSlicesOn(const double world[3]);
+  /// The linked crosshair (ctrl + left click in a slice view): every slice view shows the point's
+  /// slice and the crosshair through it.
+  void placeCrosshair(const double world[3]);
+  void hideCrosshair();
+
+  /// The status line's text for the mouse at a world point: position (mm, LPS), voxel index and
+  /// value of the displayed volume ("outside the volume" beyond its voxels).
+  QString cursorText(const double world[3]) const;
+  QLabel* cursorLabel() const { return this->CursorLabel; }
+  /// The displayed volume's window and level boxes (editable; a middle drag updates them).
+  QDoubleSpinBox* windowBox() const { return this->WindowBox; }
+  QDoubleSpinBox* levelBox() const { return this->LevelBox; }
+  QComboBox* windowPresets() const { return this->WindowPresets; }
+  QComboBox* volumeSelector() const { return this->VolumeSelector; }
+  /// Help > Shortcuts: the host's mouse and keys, and every action of the window (the modules'
+  /// included) that has a shortcut.
+  QString shortcutsText() const;
 
   /// Headless: errors are not shown in dialogs (tests, --screenshot).
   void setHeadless(bool headless) { this->Headless = headless; }
@@ -113,6 +132,13 @@ private:
   void updateRecentMenu();
   void updateVolumeList();
   void updateItemSlider();
+  void updateWindowLevelBoxes();
+  /// Every node added since \p before goes again and the display is \p displayed again: a failed
+  /// open leaves the scene as it was.
+  void rollBack(const std::set<std::string>& before, const std::string& displayed);
+  std::set<std::string> nodeIDs() const;
+  /// A volume opened from a bare start shows the first loaded module's panel.
+  void showFirstModule();
   void onSceneEvent(unsigned long event, vtkMRMLNode* node);
   void refreshFromScene();
   qMeshStudioVolumeDisplay* displayFor(vtkMRMLVolumeNode* volume);
@@ -140,6 +166,10 @@ private:
   QSlider* ItemSlider = nullptr;
   QLabel* ItemLabel = nullptr;
   QComboBox* WindowPresets = nullptr;
+  QDoubleSpinBox* WindowBox = nullptr;
+  QDoubleSpinBox* LevelBox = nullptr;
+  QAction* CrosshairAction = nullptr;
+  QLabel* CursorLabel = nullptr;
   std::array<QCheckBox*, 3> PlaneCheckBoxes{};
   QComboBox* ClipAxis = nullptr;
   QComboBox* ClipSide = nullptr;

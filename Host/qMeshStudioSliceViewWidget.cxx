@@ -11,9 +11,16 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkImageProperty.h>
 #include <vtkImageSlice.h>
 #include <vtkImageSliceMapper.h>
@@ -64,6 +71,7 @@ qMeshStudioSliceViewWidget::qMeshStudioSliceViewWidget(int axis, QWidget* parent
   // The view's interaction is ours (eventFilter) and the modules'; VTK's styles stay out of it.
   this->renderWidget()->renderWindow()->GetInteractor()->SetInteractorStyle(nullptr);
   this->renderWidget()->installEventFilter(this);
+  this->renderWidget()->setMouseTracking(true); // the status line follows the mouse
   layout->addWidget(this->renderWidget(), 1);
 
   this->Slider = new QSlider(Qt::Horizontal, this->Container);
@@ -78,6 +86,18 @@ qMeshStudioSliceViewWidget::qMeshStudioSliceViewWidget(int axis, QWidget* parent
   this->Slice->SetMapper(this->Mapper);
   this->Slice->VisibilityOff();
   this->renderer()->AddViewProp(this->Slice);
+
+  this->Crosshair = vtkSmartPointer<vtkActor>::New();
+  vtkNew<vtkPolyDataMapper> crosshairMapper;
+  vtkNew<vtkPolyData> empty;
+  crosshairMapper->SetInputData(empty);
+  this->Crosshair->SetMapper(crosshairMapper);
+  this->Crosshair->GetProperty()->SetColor(CrosshairColour[0], CrosshairColour[1], CrosshairColour[2]);
+  this->Crosshair->GetProperty()->SetLineWidth(1.0f);
+  this->Crosshair->GetProperty()->LightingOff();
+  this->Crosshair->PickableOff();
+  this->Crosshair->VisibilityOff();
+  this->renderer()->AddActor(this->Crosshair);
   this->TitleLabel->setText(this->title());
 }
 
@@ -101,6 +121,7 @@ void qMeshStudioSliceViewWidget::setVolume(qMeshStudioVolumeDisplay* display)
   if (!display)
   {
     this->Slice->VisibilityOff();
+    this->hideCrosshair();
     this->Slider->setEnabled(false);
     this->updatePositionLabel();
     this->scheduleRender();
@@ -146,8 +167,66 @@ void qMeshStudioSliceViewWidget::setSliceIndex(int index)
   }
   this->placeCamera(true);
   this->updatePositionLabel();
+  this->updateCrosshair();
   emit this->sliceIndexChanged(index);
   this->renderNow();
+}
+
+void qMeshStudioSliceViewWidget::setCrosshair(const double world[3])
+{
+  this->HasCrosshair = true;
+  std::copy(world, world + 3, this->CrosshairPoint);
+  this->updateCrosshair();
+  this->scheduleRender();
+}
+
+void qMeshStudioSliceViewWidget::hideCrosshair()
+{
+  this->HasCrosshair = false;
+  this->Crosshair->VisibilityOff();
+  this->scheduleRender();
+}
+
+bool qMeshStudioSliceViewWidget::isCrosshairVisible() const
+{
+  return this->Crosshair->GetVisibility() != 0;
+}
+
+void qMeshStudioSliceViewWidget::updateCrosshair()
+{
+  if (!this->HasCrosshair || !this->Display)
+  {
+    this->Crosshair->VisibilityOff();
+    return;
+  }
+  // Two lines across the volume along its in-plane axes, through the point, on this slice,
+  // nudged a tenth of a voxel towards the camera (as the module's overlays are).
+  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const auto dims = volume->GetDimensions();
+  Vector3 at = volume->PhysicalToIndex({ this->CrosshairPoint[0], this->CrosshairPoint[1], this->CrosshairPoint[2] });
+  double towards[3];
+  this->renderer()->GetActiveCamera()->GetDirectionOfProjection(towards);
+  const double facing = Dot(Column(volume->GetDirection(), this->Axis), { towards[0], towards[1], towards[2] });
+  at[this->Axis] = this->Index - (facing >= 0 ? 0.1 : -0.1);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (a == this->Axis)
+      continue;
+    Vector3 from = at, to = at;
+    from[a] = -0.5;
+    to[a] = dims[a] - 0.5;
+    const Vector3 p = volume->IndexToPhysical(from), q = volume->IndexToPhysical(to);
+    lines->InsertNextCell(2);
+    lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+    lines->InsertCellPoint(points->InsertNextPoint(q.data()));
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  vtkPolyDataMapper::SafeDownCast(this->Crosshair->GetMapper())->SetInputData(data);
+  this->Crosshair->VisibilityOn();
 }
 
 void qMeshStudioSliceViewWidget::updatePositionLabel()
@@ -279,6 +358,12 @@ bool qMeshStudioSliceViewWidget::eventFilter(QObject* watched, QEvent* event)
         this->DragWindow = this->Display->property()->GetColorWindow();
         this->DragLevel = this->Display->property()->GetColorLevel();
       }
+      else if (mouse->button() == Qt::LeftButton && (mouse->modifiers() & Qt::ControlModifier))
+      {
+        double world[3];
+        if (this->displayToSlice(mouse->pos(), world))
+          emit this->crosshairRequested(world[0], world[1], world[2]);
+      }
       else if (mouse->button() == Qt::LeftButton)
         this->Dragging = Drag::Pan;
       return true;
@@ -287,6 +372,9 @@ bool qMeshStudioSliceViewWidget::eventFilter(QObject* watched, QEvent* event)
     {
       auto* mouse = static_cast<QMouseEvent*>(event);
       const QPoint delta = mouse->pos() - this->DragStart;
+      double under[3];
+      if (this->displayToSlice(mouse->pos(), under))
+        emit this->cursorMoved(under[0], under[1], under[2]);
       if (this->Dragging == Drag::WindowLevel && this->Display)
       {
         // Right: wider window; down: higher level (as in ITK-SNAP and Slicer).
@@ -323,6 +411,9 @@ bool qMeshStudioSliceViewWidget::eventFilter(QObject* watched, QEvent* event)
       return true;
     case QEvent::MouseButtonDblClick:
       return true;
+    case QEvent::Leave:
+      emit this->cursorLeft();
+      return false;
     case QEvent::KeyPress:
     {
       auto* key = static_cast<QKeyEvent*>(event);

@@ -3,6 +3,8 @@
 // displayed volume, seen as radiologists see it (axial from the feet, coronal from the front,
 // sagittal from the patient's left), with a slider and ctrl+wheel for the slice, wheel to zoom,
 // left drag to pan, middle drag for window/level, and the slice position in mm and as an index.
+// It reports the point under the mouse (the window's status line) and draws the linked crosshair
+// (ctrl + left click puts the other views on a point, as ITK-SNAP's crosshair does).
 
 #include "qMeshStudioModuleInterface.h"
 #include "qMeshStudioRenderSurface.h"
@@ -16,6 +18,7 @@ class QLabel;
 class QSlider;
 class QWidget;
 class qMeshStudioVolumeDisplay;
+class vtkActor;
 class vtkImageSlice;
 class vtkImageSliceMapper;
 
@@ -46,12 +49,25 @@ public:
   void setSliceIndex(int index) override;
   bool displayToSlice(const QPoint& pixel, double world[3]) const override;
 
+  /// The linked crosshair through a world point (mm), drawn on the current slice along the
+  /// volume's two in-plane axes; it follows the slice.
+  void setCrosshair(const double world[3]);
+  void hideCrosshair();
+  bool isCrosshairVisible() const;
+  /// Colour of the crosshair lines (RGB in [0, 1]).
+  static constexpr double CrosshairColour[3] = { 0.35, 0.6, 1.0 };
+
   /// Renders so far (tests and benchmarks count them).
   int renderCount() const { return this->Surface->renderCount(); }
 
 signals:
   /// A middle-button drag changed the volume's window or level.
   void windowLevelChanged();
+  /// The mouse is over the slice at a world point (mm); cursorLeft when it leaves the view.
+  void cursorMoved(double x, double y, double z);
+  void cursorLeft();
+  /// Ctrl + left click: the user asks for the crosshair (and the other views) at a world point.
+  void crosshairRequested(double x, double y, double z);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -59,6 +75,7 @@ protected:
 private:
   void updatePositionLabel();
   void placeCamera(bool keepZoom);
+  void updateCrosshair();
 
   int Axis;
   int Index = 0;
@@ -69,6 +86,9 @@ private:
   qMeshStudioRenderSurface* Surface;
   vtkSmartPointer<vtkImageSliceMapper> Mapper;
   vtkSmartPointer<vtkImageSlice> Slice;
+  vtkSmartPointer<vtkActor> Crosshair;
+  bool HasCrosshair = false;
+  double CrosshairPoint[3] = { 0, 0, 0 };
   qMeshStudioVolumeDisplay* Display = nullptr;
   enum class Drag { None, Pan, WindowLevel } Dragging = Drag::None;
   QPoint DragStart;

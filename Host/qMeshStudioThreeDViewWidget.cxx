@@ -22,7 +22,10 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <vtkMath.h>
+
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 qMeshStudioThreeDViewWidget::qMeshStudioThreeDViewWidget(QWidget* parent)
@@ -183,10 +186,14 @@ void qMeshStudioThreeDViewWidget::meshesModified()
 void qMeshStudioThreeDViewWidget::resetCamera()
 {
   vtkCamera* camera = this->renderer()->GetActiveCamera();
-  // Seen from the front (anterior, LPS -y), head up.
+  // Seen from the front (anterior, LPS -y), head up, turned 30 degrees towards the patient's left
+  // and raised 20 degrees: oblique, so that the three planes and the mesh's depth are seen (a view
+  // straight along an axis shows a plane edge-on).
+  const double azimuth = vtkMath::RadiansFromDegrees(30.0), elevation = vtkMath::RadiansFromDegrees(20.0);
   camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(0, -1, 0);
+  camera->SetPosition(std::sin(azimuth) * std::cos(elevation), -std::cos(azimuth) * std::cos(elevation), std::sin(elevation));
   camera->SetViewUp(0, 0, 1);
+  camera->OrthogonalizeViewUp();
   // Frame the meshes (with room around them) when there are any, else the volume's planes.
   double bounds[6] = { 1, -1, 1, -1, 1, -1 };
   for (auto& [id, actor] : this->MeshActors)
@@ -204,7 +211,7 @@ void qMeshStudioThreeDViewWidget::resetCamera()
   {
     for (int i = 0; i < 3; ++i)
     {
-      const double middle = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]), half = bounds[2 * i + 1] - bounds[2 * i];
+      const double middle = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]), half = 0.7 * (bounds[2 * i + 1] - bounds[2 * i]);
       bounds[2 * i] = middle - half;
       bounds[2 * i + 1] = middle + half;
     }

@@ -75,12 +75,19 @@ Vec3 TranslationFromMouse(const Vec3& press, const Vec3& current) { return curre
 
 double RotationFromMouse(const Vec3& centre, const Vec3& press, const Vec3& current, const Vec3& viewNormal, Vec3& axis)
 {
-  const Vec3 a = press - centre, b = current - centre;
+  // The rotation turns about the view's normal (sec. 5.4.2): the vectors from the centre are
+  // projected onto the view plane first, so that a centre off the slice plane tilts nothing.
+  if (!(viewNormal.norm() > 0.0))
+    throw std::invalid_argument("The view normal must not be zero");
+  const Vec3 n = viewNormal.normalized();
+  Vec3 a = press - centre, b = current - centre;
+  a -= n * (a | n);
+  b -= n * (b | n);
   if (a.norm() < 1e-12 || b.norm() < 1e-12)
-    throw std::invalid_argument("The press and the current position must differ from the mesh centre");
-  const Vec3 normal = a % b;
-  axis = normal.norm() > 1e-12 * a.norm() * b.norm() ? normal.normalized() : viewNormal;
-  return std::atan2(normal.norm(), a | b) * 180.0 / M_PI;
+    throw std::invalid_argument("The press and the current position must differ from the mesh centre in the view plane");
+  const double turn = (a % b) | n;
+  axis = turn >= 0.0 ? n : Vec3(0, 0, 0) - n; // 0 - n: no negative zeros in the labels
+  return std::atan2(std::abs(turn), a | b) * 180.0 / M_PI;
 }
 
 double ScaleFactorFromMouse(const Vec3& extent, const Vec3& press, const Vec3& current)

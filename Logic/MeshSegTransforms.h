@@ -27,8 +27,9 @@ MESHSEGLOGIC_EXPORT void ScaleMesh(SurfaceMesh& mesh, double factor, const Vec3&
 
 /// Sec. 5.4.2 translation: current - press.
 MESHSEGLOGIC_EXPORT Vec3 TranslationFromMouse(const Vec3& press, const Vec3& current);
-/// Sec. 5.4.2 rotation: the angle (degrees) between centre->press and centre->current, about
-/// their common normal (returned in axis; the slice normal when the two are parallel).
+/// Sec. 5.4.2 rotation about the view's normal: the angle (degrees, in [0, 180]) between
+/// centre->press and centre->current projected onto the view plane; axis is the normal, signed so
+/// that the turn is positive. Throws std::invalid_argument when either projection is a point.
 MESHSEGLOGIC_EXPORT double RotationFromMouse(const Vec3& centre, const Vec3& press, const Vec3& current,
                                              const Vec3& viewNormal, Vec3& axis);
 /// Sec. 5.4.2 scaling: 1 + (the largest coordinate difference of current - press, with its sign)

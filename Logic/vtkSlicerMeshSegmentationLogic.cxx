@@ -133,6 +133,20 @@ void vtkSlicerMeshSegmentationLogic::SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVol
   this->ActiveItem = item;
 }
 
+void vtkSlicerMeshSegmentationLogic::SetActiveVolume(vtkMRMLVolumeNode* volume)
+{
+  if (!this->Scene)
+    throw std::logic_error("The logic has no scene");
+  if (!volume || volume->GetScene() != this->Scene)
+    throw std::invalid_argument("SetActiveVolume: the volume must be a node of the logic's scene");
+  if (this->Drag || this->LiveTransform)
+    throw std::logic_error("SetActiveVolume: a drag is in progress");
+  this->ActiveMeshID.clear();
+  this->ActiveVolumeID = volume->GetID();
+  this->ActiveSequenceID.clear();
+  this->ActiveItem = -1;
+}
+
 vtkMRMLVolumeSequenceNode* vtkSlicerMeshSegmentationLogic::GetActiveSequence() const
 {
   return this->Scene ? vtkMRMLVolumeSequenceNode::SafeDownCast(this->Scene->GetNodeByID(this->ActiveSequenceID)) : nullptr;

@@ -60,6 +60,9 @@ public:
   /// Edit mesh on item \p item of a sequence: the mesh becomes that item's mesh, and the items
   /// that have none get a copy (sec. 4.15.1).
   void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeSequenceNode* sequence, int item);
+  /// A volume on display that has no mesh yet (a bare start): the volume becomes active, the
+  /// mesh and the sequence none, so that a start mesh can be placed on it. Throws as SetActive.
+  void SetActiveVolume(vtkMRMLVolumeNode* volume);
   vtkMRMLMeshNode* GetActiveMesh() const;
   vtkMRMLVolumeNode* GetActiveVolume() const;
   /// The sequence and item of the last SetActive(mesh, sequence, item); nullptr and -1 after

@@ -36,7 +36,7 @@ protected:
   ~vtkMRMLMeshDisplayNode() override = default;
 
 private:
-  std::array<double, 3> Color{ { 1.0, 0.8, 0.1 } };
+  std::array<double, 3> Color{ { 1.0, 0.3, 0.75 } }; // the thesis' pink of the cut (figure 5.9); the area is yellow
   double Opacity = 1.0;
   bool Visibility3D = true;
   bool Visibility2D = true;

@@ -13,6 +13,7 @@
 #include "qMeshSegTransformDeformWidget.h"
 #include "qMeshStudioModuleInterface.h"
 #include "vtkMRMLEdgeMapNode.h"
+#include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
@@ -20,28 +21,53 @@
 #include "vtkSlicerMeshSegmentationLogic.h"
 
 #include <QAction>
+#include <QActionGroup>
+#include <QCheckBox>
+#include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QInputDialog>
+#include <QMessageBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QPointer>
 #include <QScrollArea>
+#include <QScrollBar>
+#include <QSlider>
+#include <QSplitter>
 #include <QThread>
 #include <QTimer>
+#include <QToolBar>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkCallbackCommand.h>
+#include <vtkPolyData.h>
+
+#include <QLineEdit>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
 namespace {
 const char* const MeshFilter = "Meshes (*.obj *.stl *.ply *.off *.vtk *.vtp)";
+
+/// An operation's label, or what the user is told when it had nothing to do (no undo step).
+QString ResultMessage(const vtkSlicerMeshSegmentationLogic::OptimisationResult& result, const QString& nothingToDo)
+{
+  if (result.label.empty())
+    return nothingToDo;
+  QString message = QString::fromStdString(result.label);
+  if (result.selfIntersectionsPrevented)
+    message += QString(" (scaled back to %1 %: all of it would have made the surface cross itself)").arg(100.0 * result.scaledTo, 0, 'f', 0);
+  return message;
 }
+} // namespace
 
 qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshStudioApplication* app, QWidget* parent)
   : QWidget(parent)
@@ -51,30 +77,51 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   this->Logic->SetScene(app->scene());
   this->Settings = new qMeshSegEditSettings(this);
 
+  // The toolbar (undo, redo, the modes) on top; the areas of figure 5.6 scroll; the history and
+  // the last message stay in sight below them.
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
-  auto* scroll = new QScrollArea(this);
+  this->ToolBar = new QToolBar("Mesh Segmentation", this);
+  this->ToolBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  outer->addWidget(this->ToolBar);
+  this->ModeBar = new QToolBar("Modes", this);
+  this->ModeBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  outer->addWidget(this->ModeBar);
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  outer->addWidget(splitter, 1);
+  auto* scroll = new QScrollArea(splitter);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* content = new QWidget(scroll);
   auto* layout = new QVBoxLayout(content);
   scroll->setWidget(content);
-  outer->addWidget(scroll);
 
   this->buildMeshArea();
   layout->addWidget(this->MeshSelector->parentWidget());
   this->TransformDeform = new qMeshSegTransformDeformWidget(this->Settings, content);
   this->Optimisation = new qMeshSegOptimisationWidget(this->Settings, content);
   this->EdgeDetection = new qMeshSegEdgeDetectionWidget(content);
-  this->History = new qMeshSegHistoryWidget(content);
   layout->addWidget(this->TransformDeform);
   layout->addWidget(this->Optimisation);
   layout->addWidget(this->EdgeDetection);
-  layout->addWidget(this->History);
-  this->Status = new QLabel(content);
-  this->Status->setWordWrap(true);
-  layout->addWidget(this->Status);
   layout->addStretch();
+  // As wide as the areas need: no horizontal scrolling.
+  scroll->setMinimumWidth(content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+
+  auto* bottom = new QWidget(splitter);
+  auto* bottomLayout = new QVBoxLayout(bottom);
+  bottomLayout->setContentsMargins(0, 0, 0, 0);
+  this->History = new qMeshSegHistoryWidget(bottom);
+  bottomLayout->addWidget(this->History, 1);
+  this->Status = new QLabel(bottom);
+  this->Status->setWordWrap(true);
+  bottomLayout->addWidget(this->Status);
+  splitter->addWidget(scroll);
+  splitter->addWidget(bottom);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
+  splitter->setCollapsible(1, false);
 
   // The editors in the host's views.
   for (int v = 0; v < app->sliceViewCount(); ++v)
@@ -90,6 +137,13 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
     auto* editor = new qMeshSegSliceCutEditor(this->Logic, this->Settings, hooks, this);
     this->SliceEditors.push_back(editor);
     connect(view, &qMeshStudioSliceView::sliceIndexChanged, editor, [editor] { editor->refresh(); });
+    connect(editor, &qMeshSegSliceCutEditor::guardScaledBack, this, [this](double scaledTo) {
+      this->showStatus(QString("The drop was scaled back to %1 % of the drag: all of it would have made the surface "
+                               "cross itself. The orange mark is where the mesh stopped, the line leads to where you "
+                               "dropped.")
+                         .arg(100.0 * scaledTo, 0, 'f', 0),
+                       false);
+    });
     connect(editor, &qMeshSegSliceCutEditor::meshMoved, this, [this, editor] {
       // The dragged view rendered itself; the others follow, coalesced.
       for (qMeshSegSliceCutEditor* other : this->SliceEditors)
@@ -97,10 +151,10 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
           other->scheduleFollow();
       this->App->threeDView()->scheduleRender(); // the 3D highlights share the mesh's points
     });
-    connect(editor, &qMeshSegSliceCutEditor::operationFinished, this, [this](const QString& label) {
+    connect(editor, &qMeshSegSliceCutEditor::operationFinished, this, [this, view](const QString& label) {
       if (!label.isEmpty())
         this->showStatus(label, false);
-      this->refreshAll();
+      this->refreshAll(view); // the dropped-on view first, the others in turn
     });
     connect(editor, &qMeshSegSliceCutEditor::areaChanged, this, [this](const std::vector<int>& area) {
       this->ThreeDEditor->setArea(area);
@@ -127,27 +181,36 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   connect(this->Optimisation, &qMeshSegOptimisationWidget::smoothRequested, this,
           [this](meshseg::SmoothingMethod method, int iterations) {
             this->runOperation("Smoothing", [this, method, iterations] {
-              return QString::fromStdString(this->Logic->Smooth(method, iterations).label);
+              return ResultMessage(this->Logic->Smooth(method, iterations),
+                                   "Smoothing: nothing to do (no vertex would move, or every move would make the "
+                                   "surface cross itself)");
             });
           });
   connect(this->Optimisation, &qMeshSegOptimisationWidget::decimateRequested, this, [this](double threshold) {
     this->runOperation("Decimation", [this, threshold] {
-      const auto result = this->Logic->Decimate(threshold);
-      return QString("%1: %2 -> %3 triangles").arg(QString::fromStdString(result.label)).arg(result.facesBefore).arg(result.facesAfter);
+      return ResultMessage(this->Logic->Decimate(threshold),
+                           QString("Decimation: nothing to do (no vertex is below the visual importance %1)").arg(threshold));
     });
   });
   connect(this->Optimisation, &qMeshSegOptimisationWidget::subdivideRequested, this, [this] {
     const std::vector<int> faces(this->Settings->markedFaces().begin(), this->Settings->markedFaces().end());
     this->runOperation("Subdivision", [this, faces] {
-      const auto result = this->Logic->Subdivide(faces);
-      return QString("%1: %2 -> %3 triangles").arg(QString::fromStdString(result.label)).arg(result.facesBefore).arg(result.facesAfter);
+      return ResultMessage(this->Logic->Subdivide(faces),
+                           faces.empty() ? QString("Subdivision: nothing to do (no triangle is marked, and no edge of "
+                                                   "the mesh is sharper than 40 degrees; mark triangles in the 3D view)")
+                                         : QString("Subdivision: nothing to do for the marked triangles"));
     });
   });
   connect(this->Optimisation, &qMeshSegOptimisationWidget::interpolateRequested, this, [this] {
     vtkMRMLMeshNode* node = this->Logic->GetActiveMesh();
     const int vertex = this->Settings->interpolationVertex();
     if (!node || vertex < 0)
+    {
+      this->showStatus("Interpolation: nothing to do: mark the vertex with i + click and its sampling triangles with "
+                       "clicks in the 3D view first",
+                       false);
       return;
+    }
     // Sec. 5.4.5: every vertex of a marked triangle samples the surface.
     const meshseg::SurfaceMesh& mesh = node->GetMesh();
     std::set<int> sampling;
@@ -158,7 +221,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
             sampling.insert(vh.idx());
     const std::vector<int> samples(sampling.begin(), sampling.end());
     this->runOperation("Interpolation", [this, vertex, samples] {
-      return QString::fromStdString(this->Logic->Interpolate(vertex, samples).label);
+      return ResultMessage(this->Logic->Interpolate(vertex, samples), "Interpolation: nothing to do (the vertex is already there)");
     });
   });
   connect(this->EdgeDetection, &qMeshSegEdgeDetectionWidget::detectRequested, this, &qSlicerMeshSegmentationModuleWidget::detectEdges);
@@ -253,6 +316,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   connect(this->RedoAction, &QAction::triggered, this, &qSlicerMeshSegmentationModuleWidget::redo);
   this->addAction(this->UndoAction);
   this->addAction(this->RedoAction);
+  this->buildToolBar();
 
   // Follow the host and the scene.
   connect(app, &qMeshStudioApplication::displayedVolumeChanged, this, [this] { this->syncActive(); });
@@ -260,7 +324,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   this->FollowTimer = new QTimer(this);
   this->FollowTimer->setSingleShot(true);
   this->FollowTimer->setInterval(50);
-  connect(this->FollowTimer, &QTimer::timeout, this, &qSlicerMeshSegmentationModuleWidget::refreshAll);
+  connect(this->FollowTimer, &QTimer::timeout, this, [this] { this->refreshAll(); });
   this->SceneObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->SceneObserver->SetClientData(this);
   this->SceneObserver->SetCallback(&qSlicerMeshSegmentationModuleWidget::SceneCallback);
@@ -281,16 +345,79 @@ qSlicerMeshSegmentationModuleWidget::~qSlicerMeshSegmentationModuleWidget()
   delete this->ThreeDEditor;
 }
 
+void qSlicerMeshSegmentationModuleWidget::buildToolBar()
+{
+  using Mode = qMeshSegEditSettings::Mode;
+  this->UndoAction->setToolTip("Undo the last step (ctrl+z)");
+  this->RedoAction->setToolTip("Redo the last undone step (ctrl+shift+z)");
+  this->ToolBar->addAction(this->UndoAction);
+  this->ToolBar->addAction(this->RedoAction);
+  this->ToolBar->addSeparator();
+  QAction* sphere = this->ToolBar->addAction("Place sphere");
+  sphere->setShortcut(QKeySequence(Qt::Key_P));
+  sphere->setShortcutContext(Qt::WindowShortcut);
+  sphere->setToolTip("Place start sphere (p): the next left click in a slice view puts it there; Escape stops");
+  sphere->setObjectName("Place start sphere");
+  connect(sphere, &QAction::triggered, this, [this] { this->Settings->setPlacingSphere(!this->Settings->isPlacingSphere()); });
+  // The modes of the Transform / Deform area, one key each (keys 1 to 6).
+  auto* modes = new QActionGroup(this);
+  const struct
+  {
+    Mode mode;
+    const char* text;
+    const char* name;
+  } entries[] = {
+    { Mode::Navigate, "Nav", "Navigate" },           { Mode::Translate, "Move", "Translate" },
+    { Mode::Rotate, "Rot", "Rotate" },               { Mode::Scale, "Scale", "Scale" },
+    { Mode::SimpleDeformation, "Deform", "Simple deformation" },
+    { Mode::NormalsDeformation, "Normals", "Deformation using the normals" },
+  };
+  int key = 1;
+  for (const auto& entry : entries)
+  {
+    QAction* action = this->ModeBar->addAction(entry.text);
+    action->setCheckable(true);
+    action->setData(static_cast<int>(entry.mode));
+    action->setShortcut(QKeySequence(QString::number(key++)));
+    action->setShortcutContext(Qt::WindowShortcut);
+    action->setToolTip(QString("%1 (%2)").arg(entry.name, action->shortcut().toString()));
+    action->setObjectName(QString("mode ") + entry.name);
+    modes->addAction(action);
+    this->ModeActions.push_back(action);
+    connect(action, &QAction::triggered, this, [this, mode = entry.mode] { this->Settings->setMode(mode); });
+  }
+  auto showMode = [this] {
+    for (QAction* action : this->ModeActions)
+      action->setChecked(action->data().toInt() == static_cast<int>(this->Settings->mode()));
+  };
+  connect(this->Settings, &qMeshSegEditSettings::modeChanged, this, showMode);
+  showMode();
+}
+
 void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
 {
   auto* box = new QGroupBox("Mesh", this);
   auto* grid = new QGridLayout(box);
   this->MeshSelector = new QComboBox(box);
-  this->MeshSelector->setToolTip("The mesh being segmented (for a 4D data set, the displayed volume's own mesh)");
+  this->MeshSelector->setToolTip("The mesh being segmented, one of the scene's meshes (for a 4D data set, the "
+                                 "displayed volume's own mesh)");
+  auto* rename = new QPushButton("Rename...", box);
+  rename->setToolTip("Rename the chosen mesh");
+  this->DeleteButton = new QPushButton("Delete", box);
+  this->DeleteButton->setToolTip("Remove the chosen mesh from the scene (its history goes with it)");
   auto* load = new QPushButton("Load...", box);
   load->setToolTip("Load a mesh (OBJ, STL, PLY, OFF, VTK, VTP; millimetres, LPS) and edit it");
   auto* save = new QPushButton("Save...", box);
   save->setToolTip("Save the mesh being segmented");
+  this->Visible3D = new QCheckBox("3D", box);
+  this->Visible3D->setToolTip("Show the mesh in the 3D view");
+  this->Visible2D = new QCheckBox("Slices", box);
+  this->Visible2D->setToolTip("Show the mesh's cut in the slice views");
+  this->ColourButton = new QPushButton("Colour...", box);
+  this->ColourButton->setToolTip("The mesh's colour in the 3D view and of its cut in the slice views");
+  this->Opacity = new QSlider(Qt::Horizontal, box);
+  this->Opacity->setRange(0, 100);
+  this->Opacity->setToolTip("The mesh's opacity in the 3D view and of its cut in the slice views (%)");
   this->SphereRadius = new QDoubleSpinBox(box);
   this->SphereRadius->setRange(0.5, 500.0);
   this->SphereRadius->setValue(10.0);
@@ -298,13 +425,64 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   this->SphereRadius->setToolTip("Radius of the start sphere (20480 triangles, sec. 6.2.2)");
   this->PlaceSphere = new QPushButton("Place start sphere", box);
   this->PlaceSphere->setCheckable(true);
-  this->PlaceSphere->setToolTip("Then click in a slice view: a start sphere is placed at that point");
-  grid->addWidget(new QLabel("Mesh", box), 0, 0);
-  grid->addWidget(this->MeshSelector, 0, 1, 1, 2);
-  grid->addWidget(load, 1, 1);
-  grid->addWidget(save, 1, 2);
-  grid->addWidget(this->SphereRadius, 2, 1);
-  grid->addWidget(this->PlaceSphere, 2, 2);
+  this->PlaceSphere->setToolTip("Then click in a slice view: a start sphere is placed at that point (p; Escape stops)");
+  grid->addWidget(this->MeshSelector, 0, 0, 1, 4);
+  grid->addWidget(rename, 1, 0, 1, 2);
+  grid->addWidget(this->DeleteButton, 1, 2, 1, 2);
+  grid->addWidget(load, 2, 0, 1, 2);
+  grid->addWidget(save, 2, 2, 1, 2);
+  grid->addWidget(this->Visible3D, 3, 0);
+  grid->addWidget(this->Visible2D, 3, 1);
+  grid->addWidget(this->ColourButton, 3, 2);
+  grid->addWidget(this->Opacity, 3, 3);
+  grid->addWidget(this->SphereRadius, 4, 0, 1, 2);
+  grid->addWidget(this->PlaceSphere, 4, 2, 1, 2);
+  connect(rename, &QPushButton::clicked, this, [this] {
+    vtkMRMLMeshNode* mesh = this->chosenMesh();
+    if (!mesh)
+      return;
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, "Rename mesh", "Name", QLineEdit::Normal,
+                                               QString::fromStdString(mesh->GetName()), &ok);
+    if (ok)
+      this->renameMesh(name);
+  });
+  connect(this->DeleteButton, &QPushButton::clicked, this, [this] {
+    vtkMRMLMeshNode* mesh = this->chosenMesh();
+    if (!mesh)
+      return;
+    if (QMessageBox::question(this, "Delete mesh",
+                              QString("Remove %1 from the scene? Its history goes with it.").arg(QString::fromStdString(mesh->GetName()))) ==
+        QMessageBox::Yes)
+      this->deleteMesh();
+  });
+  connect(this->Visible3D, &QCheckBox::toggled, this, [this](bool on) {
+    if (vtkMRMLMeshDisplayNode* display = this->chosenDisplay())
+      display->SetVisibility3D(on);
+  });
+  connect(this->Visible2D, &QCheckBox::toggled, this, [this](bool on) {
+    if (vtkMRMLMeshDisplayNode* display = this->chosenDisplay())
+    {
+      display->SetVisibility2D(on);
+      this->refreshAll();
+    }
+  });
+  connect(this->Opacity, &QSlider::valueChanged, this, [this](int percent) {
+    if (vtkMRMLMeshDisplayNode* display = this->chosenDisplay())
+    {
+      display->SetOpacity(percent / 100.0);
+      this->refreshAll();
+    }
+  });
+  connect(this->ColourButton, &QPushButton::clicked, this, [this] {
+    vtkMRMLMeshDisplayNode* display = this->chosenDisplay();
+    if (!display)
+      return;
+    const auto& c = display->GetColor();
+    const QColor chosen = QColorDialog::getColor(QColor::fromRgbF(c[0], c[1], c[2]), this, "Mesh colour");
+    if (chosen.isValid())
+      this->setMeshColour(chosen);
+  });
   connect(load, &QPushButton::clicked, this, [this] {
     const QString file = QFileDialog::getOpenFileName(this, "Load Mesh", QString(), MeshFilter);
     if (!file.isEmpty())
@@ -319,31 +497,117 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   connect(this->Settings, &qMeshSegEditSettings::placingSphereChanged, this->PlaceSphere, &QPushButton::setChecked);
   connect(this->MeshSelector, QOverload<int>::of(&QComboBox::activated), this, [this](int) {
     // The user's choice: it becomes the displayed volume's mesh.
-    vtkMRMLMeshNode* mesh = vtkMRMLMeshNode::SafeDownCast(
-      this->App->scene()->GetNodeByID(this->MeshSelector->currentData().toString().toStdString()));
-    vtkMRMLVolumeNode* volume = this->App->displayedVolume();
-    vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
-    if (!mesh || !volume)
-      return;
-    try
-    {
-      this->Syncing = true;
-      if (sequence)
-        this->Logic->SetActive(mesh, sequence, sequence->GetCurrentItem());
-      else
-        this->Logic->SetActive(mesh, volume);
-      this->Syncing = false;
-      this->Settings->clearMarks();
-      this->Settings->clearCentre();
-    }
-    catch (const std::exception& e)
-    {
-      this->Syncing = false;
-      this->showStatus(e.what(), true);
-    }
-    this->updateMeshList();
-    this->refreshAll();
+    this->makeActive(this->chosenMesh());
   });
+}
+
+void qSlicerMeshSegmentationModuleWidget::makeActive(vtkMRMLMeshNode* mesh)
+{
+  vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+  vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
+  if (!mesh || !volume)
+    return;
+  try
+  {
+    this->Syncing = true;
+    if (sequence)
+      this->Logic->SetActive(mesh, sequence, sequence->GetCurrentItem());
+    else
+      this->Logic->SetActive(mesh, volume);
+    this->Syncing = false;
+    this->Settings->clearMarks();
+    this->Settings->clearCentre();
+  }
+  catch (const std::exception& e)
+  {
+    this->Syncing = false;
+    this->showStatus(e.what(), true);
+  }
+  this->updateMeshList();
+  this->refreshAll();
+}
+
+vtkMRMLMeshNode* qSlicerMeshSegmentationModuleWidget::chosenMesh() const
+{
+  return vtkMRMLMeshNode::SafeDownCast(this->App->scene()->GetNodeByID(this->MeshSelector->currentData().toString().toStdString()));
+}
+
+vtkMRMLMeshDisplayNode* qSlicerMeshSegmentationModuleWidget::chosenDisplay() const
+{
+  vtkMRMLMeshNode* mesh = this->chosenMesh();
+  return mesh ? mesh->GetDisplayNode() : nullptr;
+}
+
+bool qSlicerMeshSegmentationModuleWidget::renameMesh(const QString& name)
+{
+  vtkMRMLMeshNode* mesh = this->chosenMesh();
+  if (!mesh || name.trimmed().isEmpty())
+  {
+    this->showStatus("A mesh's name cannot be empty", true);
+    return false;
+  }
+  mesh->SetName(name.trimmed().toStdString());
+  this->updateMeshList();
+  return true;
+}
+
+bool qSlicerMeshSegmentationModuleWidget::deleteMesh()
+{
+  vtkMRMLMeshNode* mesh = this->chosenMesh();
+  if (!mesh)
+    return false;
+  if (mesh->IsLocked() || this->App->isTaskRunning())
+  {
+    this->showStatus("The mesh is in use; finish or cancel the operation first", true);
+    return false;
+  }
+  const QString name = QString::fromStdString(mesh->GetName());
+  this->Settings->clearMarks();
+  this->Settings->clearCentre();
+  this->App->scene()->RemoveNode(mesh); // the panel follows the scene event (syncActive)
+  this->showStatus("Deleted " + name, false);
+  return true;
+}
+
+void qSlicerMeshSegmentationModuleWidget::setMeshColour(const QColor& colour)
+{
+  if (vtkMRMLMeshDisplayNode* display = this->chosenDisplay())
+  {
+    display->SetColor({ colour.redF(), colour.greenF(), colour.blueF() });
+    this->updateDisplayControls();
+    this->refreshAll();
+  }
+}
+
+void qSlicerMeshSegmentationModuleWidget::updateDisplayControls()
+{
+  vtkMRMLMeshDisplayNode* display = this->chosenDisplay();
+  for (QWidget* control : std::initializer_list<QWidget*>{ this->Visible3D, this->Visible2D, this->ColourButton, this->Opacity, this->DeleteButton })
+    control->setEnabled(display != nullptr);
+  if (!display)
+    return;
+  const QSignalBlocker b3(this->Visible3D), b2(this->Visible2D), bo(this->Opacity);
+  this->Visible3D->setChecked(display->GetVisibility3D());
+  this->Visible2D->setChecked(display->GetVisibility2D());
+  this->Opacity->setValue(static_cast<int>(std::lround(100.0 * display->GetOpacity())));
+  const auto& c = display->GetColor();
+  this->ColourButton->setStyleSheet(QString("background-color: %1").arg(QColor::fromRgbF(c[0], c[1], c[2]).name()));
+}
+
+void qSlicerMeshSegmentationModuleWidget::showPoint(const std::array<double, 3>& world)
+{
+  vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+  if (!volume)
+    return;
+  const auto index = volume->PhysicalToIndex(world);
+  const auto dims = volume->GetDimensions();
+  for (int v = 0; v < this->App->sliceViewCount(); ++v)
+  {
+    qMeshStudioSliceView* view = this->App->sliceView(v);
+    const long i = std::lround(index[view->axis()]);
+    if (i >= 0 && i < static_cast<long>(dims[view->axis()]))
+      view->setSliceIndex(static_cast<int>(i));
+  }
 }
 
 QString qSlicerMeshSegmentationModuleWidget::statusText() const
@@ -367,6 +631,7 @@ void qSlicerMeshSegmentationModuleWidget::updateMeshList()
     this->MeshSelector->addItem(QString::fromStdString(node->GetName()), QString::fromStdString(node->GetID()));
   if (vtkMRMLMeshNode* active = this->Logic->GetActiveMesh())
     this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(active->GetID())));
+  this->updateDisplayControls();
 }
 
 void qSlicerMeshSegmentationModuleWidget::syncActive()
@@ -383,6 +648,18 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
     const auto meshes = this->App->scene()->GetNodesByClass("vtkMRMLMeshNode");
     if (!meshes.empty())
       mesh = vtkMRMLMeshNode::SafeDownCast(meshes.back());
+  }
+  if (!mesh && volume && volume != this->Logic->GetActiveVolume())
+  {
+    // A bare start: no mesh yet, the volume is active so that a start sphere can be placed on it.
+    try
+    {
+      this->Logic->SetActiveVolume(volume);
+    }
+    catch (const std::exception& e)
+    {
+      this->showStatus(e.what(), true);
+    }
   }
   if (mesh && volume && (mesh != this->Logic->GetActiveMesh() || volume != this->Logic->GetActiveVolume()))
   {
@@ -417,11 +694,32 @@ void qSlicerMeshSegmentationModuleWidget::updateHistory()
   this->TransformDeform->setRecording(this->Logic->IsRecording());
 }
 
-void qSlicerMeshSegmentationModuleWidget::refreshAll()
+void qSlicerMeshSegmentationModuleWidget::refreshAll(qMeshStudioView* first)
 {
   this->FollowTimer->stop();
   if (this->App->isTaskRunning())
     return;
+  if (first)
+  {
+    // After a drop: the view the user looks at first (its cut and its render), the rest from the
+    // event loop.
+    for (int v = 0; v < this->App->sliceViewCount(); ++v)
+      if (this->App->sliceView(v) == first)
+        this->SliceEditors[static_cast<size_t>(v)]->refresh();
+    first->renderNow();
+    this->updateHistory(); // the new step is listed at once
+    const unsigned long turn = ++this->RenderTurn;
+    QTimer::singleShot(0, this, [this, turn, view = QPointer<qMeshStudioView>(first)] {
+      if (turn == this->RenderTurn)
+        this->refreshRest(view);
+    });
+    return;
+  }
+  this->refreshRest(nullptr);
+}
+
+void qSlicerMeshSegmentationModuleWidget::refreshRest(qMeshStudioView* rendered)
+{
   for (qMeshSegSliceCutEditor* editor : this->SliceEditors)
     editor->refresh();
   this->ThreeDEditor->refresh();
@@ -431,9 +729,29 @@ void qSlicerMeshSegmentationModuleWidget::refreshAll()
                                      .arg(map->GetEdges().size())
                                      .arg(map->GetNumberOfClasses())
                                      .arg(QString::fromStdString(map->GetDescription())));
+  this->renderInTurn(rendered);
+}
+
+void qSlicerMeshSegmentationModuleWidget::renderInTurn(qMeshStudioView* rendered)
+{
+  // One view per event: the first now, each of the others from the event loop after the one
+  // before, so that the mouse and keys are served between two renders (a software-rendered view
+  // takes 20 to 50 ms; all four at once blocked the window for 100 to 400 ms after every drop).
+  std::vector<QPointer<qMeshStudioView>> views;
   for (int v = 0; v < this->App->sliceViewCount(); ++v)
-    this->App->sliceView(v)->renderNow();
-  this->App->threeDView()->renderNow();
+    if (this->App->sliceView(v) != rendered)
+      views.emplace_back(this->App->sliceView(v));
+  views.emplace_back(this->App->threeDView());
+  const unsigned long turn = ++this->RenderTurn; // a newer refresh takes over the views still waiting
+  auto next = std::make_shared<std::function<void(size_t)>>();
+  *next = [this, views, turn, next](size_t i) {
+    if (turn != this->RenderTurn || i >= views.size())
+      return;
+    if (views[i])
+      views[i]->renderNow();
+    QTimer::singleShot(0, this, [next, i] { (*next)(i + 1); });
+  };
+  (*next)(0);
 }
 
 void qSlicerMeshSegmentationModuleWidget::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)
@@ -584,8 +902,10 @@ bool qSlicerMeshSegmentationModuleWidget::loadMesh(const QString& file)
   {
     meshseg::MeshCheckReport report;
     vtkMRMLMeshNode* mesh = meshseg::AddMeshFromFile(this->App->scene(), file.toStdString(), &report);
-    this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(mesh->GetID())));
-    emit this->MeshSelector->activated(this->MeshSelector->currentIndex());
+    this->makeActive(mesh);
+    double bounds[6];
+    mesh->GetPolyData()->GetBounds(bounds);
+    this->showPoint({ 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) });
     this->showStatus(QString("Loaded %1 (%2 triangles)").arg(file).arg(mesh->GetMesh().n_faces()), false);
     return true;
   }
@@ -623,9 +943,7 @@ void qSlicerMeshSegmentationModuleWidget::addStartSphere(double x, double y, dou
   try
   {
     vtkMRMLMeshNode* mesh = meshseg::AddIcosphere(this->App->scene(), { x, y, z }, this->SphereRadius->value(), 5, "Sphere");
-    this->updateMeshList();
-    this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(mesh->GetID())));
-    emit this->MeshSelector->activated(this->MeshSelector->currentIndex());
+    this->makeActive(mesh);
     this->showStatus(QString("Start sphere at (%1, %2, %3) mm, radius %4 mm").arg(x, 0, 'f', 1).arg(y, 0, 'f', 1).arg(z, 0, 'f', 1).arg(this->SphereRadius->value()),
                      false);
   }

@@ -14,12 +14,17 @@
 #include <QString>
 #include <QWidget>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
 
 class QAction;
+class QCheckBox;
+class QColor;
 class QComboBox;
+class QSlider;
+class QToolBar;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -32,8 +37,10 @@ class qMeshSegSliceCutEditor;
 class qMeshSegThreeDEditor;
 class qMeshSegTransformDeformWidget;
 class qMeshStudioApplication;
+class qMeshStudioView;
 class vtkCallbackCommand;
 class vtkObject;
+class vtkMRMLMeshDisplayNode;
 class vtkMRMLMeshNode;
 
 class qSlicerMeshSegmentationModuleWidget : public QWidget
@@ -52,6 +59,10 @@ public:
   qMeshSegSliceCutEditor* sliceEditor(int view) const { return this->SliceEditors.at(static_cast<size_t>(view)); }
   qMeshSegThreeDEditor* threeDEditor() const { return this->ThreeDEditor; }
   QComboBox* meshSelector() const { return this->MeshSelector; }
+  QToolBar* toolBar() const { return this->ToolBar; }
+  QCheckBox* visible3DBox() const { return this->Visible3D; }
+  QCheckBox* visible2DBox() const { return this->Visible2D; }
+  QSlider* opacitySlider() const { return this->Opacity; }
   /// The last message the panel showed (tests read it).
   QString statusText() const;
 
@@ -66,15 +77,32 @@ public slots:
   void addStartSphere(double x, double y, double z);
   /// Edge detection with the area's settings, off the GUI thread.
   void detectEdges();
+  /// The chosen mesh (the Mesh box) renamed, deleted from the scene, or coloured; false (with a
+  /// message) when there is none or it is in use.
+  bool renameMesh(const QString& name);
+  bool deleteMesh();
+  void setMeshColour(const QColor& colour);
 
 private:
   void buildMeshArea();
+  void buildToolBar();
+  /// Make a mesh the one edited on the displayed volume (or item).
+  void makeActive(vtkMRMLMeshNode* mesh);
+  vtkMRMLMeshNode* chosenMesh() const;
+  vtkMRMLMeshDisplayNode* chosenDisplay() const;
+  void updateDisplayControls();
+  /// Put the slice views on a world point (mm), where it is inside the displayed volume.
+  void showPoint(const std::array<double, 3>& world);
   /// Make the displayed volume's mesh (a sequence item's own mesh, or the chosen one) the logic's.
   void syncActive();
   void updateMeshList();
   void updateHistory();
-  /// Every editor and view shows the current state now.
-  void refreshAll();
+  /// Every editor and view shows the current state: with \p first (the view of a drop) that view's
+  /// cut and render now and the rest from the event loop; the views render one per event.
+  void refreshAll(qMeshStudioView* first = nullptr);
+  /// The editors now, then every view but \p rendered in turn.
+  void refreshRest(qMeshStudioView* rendered);
+  void renderInTurn(qMeshStudioView* rendered);
   void onSceneEvent(unsigned long event, void* node);
   /// Undo (forward false) or redo one step; the marks go when the topology changed.
   void restoreStep(bool forward);
@@ -98,9 +126,18 @@ private:
   QComboBox* MeshSelector = nullptr;
   QDoubleSpinBox* SphereRadius = nullptr;
   QPushButton* PlaceSphere = nullptr;
+  QPushButton* DeleteButton = nullptr;
+  QPushButton* ColourButton = nullptr;
+  QCheckBox* Visible3D = nullptr;
+  QCheckBox* Visible2D = nullptr;
+  QSlider* Opacity = nullptr;
+  QToolBar* ToolBar = nullptr;
+  QToolBar* ModeBar = nullptr;
+  std::vector<QAction*> ModeActions;
   QLabel* Status = nullptr;
   QAction* UndoAction = nullptr;
   QAction* RedoAction = nullptr;
   QTimer* FollowTimer = nullptr;
   bool Syncing = false;
+  unsigned long RenderTurn = 0;
 };

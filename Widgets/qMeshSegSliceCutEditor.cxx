@@ -2,6 +2,7 @@
 
 #include "qMeshSegEditSettings.h"
 #include "vtkMRMLEdgeMapNode.h"
+#include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -91,8 +92,9 @@ qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* l
   this->CentreMark = MakeOverlay(AreaColour, 1, 9);
   this->Edges = MakeOverlay(NeighbourCutColour, 1, 3);
   this->Edges->GetProperty()->SetColor(EdgeColour[0], EdgeColour[1], EdgeColour[2]);
+  this->GuardMark = MakeOverlay(GuardColour, 2.0, 12);
   for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
-                           this->CentreMark.Get() })
+                           this->CentreMark.Get(), this->GuardMark.Get() })
     this->Hooks.renderer->AddActor(actor);
   this->Hooks.eventWidget->installEventFilter(this);
 
@@ -114,7 +116,7 @@ qMeshSegSliceCutEditor::~qMeshSegSliceCutEditor()
 {
   this->cancelAll();
   for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
-                           this->CentreMark.Get() })
+                           this->CentreMark.Get(), this->GuardMark.Get() })
     this->Hooks.renderer->RemoveActor(actor);
 }
 
@@ -146,15 +148,45 @@ void qMeshSegSliceCutEditor::refresh()
   this->FollowTimer->stop();
   vtkMRMLMeshNode* meshNode = this->Logic->GetActiveMesh();
   vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
-  if (!this->Enabled || !meshNode || !volume)
+  const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
+  const vtkMRMLMeshDisplayNode* display = meshNode ? meshNode->GetDisplayNode() : nullptr;
+  // The view may already show another volume than the logic edits on (its slice range then need
+  // not fit): nothing is drawn until the logic follows.
+  const bool fits = volume && index >= 0 && index < static_cast<int>(volume->GetDimensions()[axis]);
+  if (!this->Enabled || !meshNode || !fits || (display && !display->GetVisibility2D()))
   {
     for (vtkActor* actor : { this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
       actor->VisibilityOff();
+    if (!fits)
+      this->GuardMark->VisibilityOff();
     this->updateEdgeOverlay();
     return;
   }
-  const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
+  try
+  {
+    this->drawCuts(meshNode, volume, axis, index);
+  }
+  catch (const std::exception& e)
+  {
+    // Never out of an event handler: the overlays go, the view keeps working.
+    for (vtkActor* actor : { this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
+      actor->VisibilityOff();
+    emit this->message(QString("Cannot draw the cut: %1").arg(QString::fromUtf8(e.what())), false);
+  }
+  this->updateEdgeOverlay();
+}
+
+void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLVolumeNode* volume, int axis, int index)
+{
   const int slices = static_cast<int>(volume->GetDimensions()[axis]);
+  // The cut in the mesh's colour and opacity (default the thesis' pink, figure 5.9).
+  if (const vtkMRMLMeshDisplayNode* display = meshNode->GetDisplayNode())
+  {
+    const auto& c = display->GetColor();
+    this->CurrentCut->GetProperty()->SetColor(c[0], c[1], c[2]);
+    for (vtkActor* actor : { this->CurrentCut.Get(), this->NeighbourCuts.Get() })
+      actor->GetProperty()->SetOpacity(display->GetOpacity());
+  }
   const auto d = volume->GetDirection();
   const Vec3 n(d[0][axis], d[1][axis], d[2][axis]);
   vtkMRMLVolumeNode::Vector3 at{ 0, 0, 0 };
@@ -166,7 +198,8 @@ void qMeshSegSliceCutEditor::refresh()
   double towards[3];
   this->Hooks.renderer->GetActiveCamera()->GetDirectionOfProjection(towards);
   const double nudge = 0.1 * volume->GetSpacing()[axis];
-  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
+  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
+                           this->CentreMark.Get(), this->GuardMark.Get() })
     actor->SetPosition(-nudge * towards[0], -nudge * towards[1], -nudge * towards[2]);
 
   const meshseg::SliceCut cut = this->Logic->CutSlice(axis, index);
@@ -253,7 +286,33 @@ void qMeshSegSliceCutEditor::refresh()
     data->SetVerts(verts);
     SetPolyData(this->CentreMark, data);
   }
-  this->updateEdgeOverlay();
+}
+
+bool qMeshSegSliceCutEditor::isGuardMarkShown() const
+{
+  return this->GuardMark->GetVisibility() != 0;
+}
+
+void qMeshSegSliceCutEditor::showGuardMark(const Vec3Array& stopped, const Vec3Array& dropped)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts, lines;
+  const vtkIdType a = points->InsertNextPoint(stopped.data()), b = points->InsertNextPoint(dropped.data());
+  verts->InsertNextCell(1);
+  verts->InsertCellPoint(a);
+  lines->InsertNextCell(2);
+  lines->InsertCellPoint(a);
+  lines->InsertCellPoint(b);
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(verts);
+  data->SetLines(lines);
+  SetPolyData(this->GuardMark, data);
+}
+
+void qMeshSegSliceCutEditor::hideGuardMark()
+{
+  this->GuardMark->VisibilityOff();
 }
 
 void qMeshSegSliceCutEditor::updateEdgeOverlay()
@@ -356,10 +415,15 @@ void qMeshSegSliceCutEditor::updatePreview()
   }
   if (this->Dragging)
     return;
-  if (area != this->Area)
+  // Only a view whose area or centre mark changes renders (a centre cleared after a drop used to
+  // render all three slice views on the GUI thread, 50 ms in software rendering).
+  const bool markShown = this->CentreMark->GetVisibility() != 0;
+  const bool areaChanged = area != this->Area;
+  if (areaChanged)
     this->setArea(std::move(area));
   this->refresh();
-  this->Hooks.renderNow();
+  if (areaChanged || markShown || this->CentreMark->GetVisibility())
+    this->Hooks.renderNow();
 }
 
 bool qMeshSegSliceCutEditor::pressDeformation(const QPoint& pixel, bool right)
@@ -383,8 +447,11 @@ bool qMeshSegSliceCutEditor::pressDeformation(const QPoint& pixel, bool right)
     const Vec3 press = centre && centre->axis == axis && centre->index == index
                          ? Vec3(centre->position[0], centre->position[1], centre->position[2])
                          : Vec3(world[0], world[1], world[2]);
+    this->hideGuardMark();
     this->Logic->BeginDrag(axis, index, press, settings);
     this->Dragging = true;
+    this->DragCentre = { press[0], press[1], press[2] };
+    this->LastDrop = this->DragCentre;
     this->setArea(this->Logic->GetDragArea());
     this->refresh();
     this->Hooks.renderNow();
@@ -405,8 +472,21 @@ void qMeshSegSliceCutEditor::finishDrag()
     if (this->Dragging)
     {
       this->Dragging = false;
-      label = QString::fromStdString(this->Logic->EndDrag().label);
+      const auto result = this->Logic->EndDrag();
+      label = QString::fromStdString(result.label);
+      this->setArea({});
       this->Settings->clearCentre(); // the centre has moved with the mesh: the next drag is clicked anew
+      if (result.selfIntersectionsPrevented && result.scaledTo < 1.0)
+      {
+        // Where the mesh stopped (the centre moved by the kept share of the drag) and where the
+        // user dropped: a drop that does not follow the mouse is explained, not a mystery.
+        const Vec3Array& c = this->DragCentre;
+        const Vec3Array& d = this->LastDrop;
+        const Vec3Array stopped{ c[0] + result.scaledTo * (d[0] - c[0]), c[1] + result.scaledTo * (d[1] - c[1]),
+                                 c[2] + result.scaledTo * (d[2] - c[2]) };
+        this->showGuardMark(stopped, d);
+        emit this->guardScaledBack(result.scaledTo);
+      }
     }
     else if (this->Transforming)
     {
@@ -438,7 +518,29 @@ void qMeshSegSliceCutEditor::cancelAll()
 
 bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
 {
-  if (watched != this->Hooks.eventWidget || !this->Enabled || !this->Logic->GetActiveVolume())
+  if (watched != this->Hooks.eventWidget || !this->Enabled)
+    return false;
+  // Placing a start sphere needs only the view's volume (a bare start has no mesh yet).
+  if (this->Settings->isPlacingSphere() && !this->isDragging())
+  {
+    if (event->type() == QEvent::MouseButtonPress && static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton &&
+        !(static_cast<QMouseEvent*>(event)->modifiers() & Qt::ControlModifier))
+    {
+      double world[3];
+      if (this->Hooks.displayToSlice(static_cast<QMouseEvent*>(event)->pos(), world))
+        emit this->sphereRequested(world[0], world[1], world[2]);
+      else
+        emit this->message("Open a volume first: the start sphere is placed on its slice", true);
+      return true;
+    }
+    if (event->type() == QEvent::KeyPress && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape)
+    {
+      this->Settings->setPlacingSphere(false);
+      emit this->message("Placing the start sphere: stopped", false);
+      return true;
+    }
+  }
+  if (!this->Logic->GetActiveVolume())
     return false;
   switch (event->type())
   {
@@ -447,13 +549,8 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
       auto* mouse = static_cast<QMouseEvent*>(event);
       if (this->isDragging())
         return true;
-      if (mouse->button() == Qt::LeftButton && this->Settings->isPlacingSphere())
-      {
-        double world[3];
-        if (this->Hooks.displayToSlice(mouse->pos(), world))
-          emit this->sphereRequested(world[0], world[1], world[2]);
-        return true;
-      }
+      if (mouse->modifiers() & Qt::ControlModifier)
+        return false; // ctrl + click: the host's crosshair
       if (!this->Logic->GetActiveMesh())
         return false;
       if (this->Settings->isDeformationMode() && (mouse->button() == Qt::LeftButton || mouse->button() == Qt::RightButton))
@@ -491,7 +588,10 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
       try
       {
         if (this->Dragging)
+        {
           this->Logic->UpdateDrag(Vec3(world[0], world[1], world[2]));
+          this->LastDrop = { world[0], world[1], world[2] };
+        }
         else
           this->Logic->UpdateTransform(Vec3(world[0], world[1], world[2]));
       }

@@ -18,6 +18,7 @@
 #include <QObject>
 #include <QPoint>
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ class QTimer;
 class QWidget;
 class qMeshSegEditSettings;
 class vtkActor;
+class vtkMRMLMeshNode;
+class vtkMRMLVolumeNode;
 class vtkRenderer;
 class vtkSlicerMeshSegmentationLogic;
 
@@ -49,6 +52,7 @@ public:
   static constexpr double NeighbourCutColour[3] = { 0.2, 0.95, 0.3 }; ///< green
   static constexpr double AreaColour[3] = { 1.0, 1.0, 0.0 };        ///< yellow
   static constexpr double EdgeColour[3] = { 0.0, 0.8, 1.0 };        ///< cyan: edge voxels (one colour)
+  static constexpr double GuardColour[3] = { 1.0, 0.55, 0.0 };      ///< orange: where a scaled-back drop stopped
   /// The cuts shown on each side of the current slice (figure 5.9: two above, two below).
   static constexpr int NeighbourSlices = 2;
 
@@ -66,6 +70,8 @@ public:
   bool isDragging() const { return this->Dragging || this->Transforming; }
   /// The deformation area shown (the clicked centre's preview, or the live drag's area).
   const std::vector<int>& areaVertices() const { return this->Area; }
+  /// The mark of the last drop the self-intersection guard scaled back (until the next press).
+  bool isGuardMarkShown() const;
   int axis() const { return this->Hooks.axis(); }
 
 signals:
@@ -75,25 +81,33 @@ signals:
   void operationFinished(const QString& label);
   void areaChanged(const std::vector<int>& vertices);
   void sphereRequested(double x, double y, double z);
+  /// The self-intersection guard kept only \p scaledTo of the drag (< 1); the view shows where.
+  void guardScaledBack(double scaledTo);
   void message(const QString& text, bool error);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+  using Vec3Array = std::array<double, 3>;
   bool pressDeformation(const QPoint& pixel, bool right);
   void updatePreview();
+  void drawCuts(vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* volume, int axis, int index);
   /// The area shown, its vertex mask, and areaChanged.
   void setArea(std::vector<int> area);
   void updateEdgeOverlay();
   void finishDrag();
+  /// The orange mark from where the scaled-back drop stopped to where the user dropped.
+  void showGuardMark(const Vec3Array& stopped, const Vec3Array& dropped);
+  void hideGuardMark();
   void cancelAll();
 
   vtkSlicerMeshSegmentationLogic* Logic;
   qMeshSegEditSettings* Settings;
   qMeshSegSliceViewHooks Hooks;
   QTimer* FollowTimer;
-  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges;
+  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges, GuardMark;
+  Vec3Array DragCentre{}, LastDrop{};
   std::vector<int> Area;
   std::vector<char> AreaMask; // per mesh vertex: in the area
   bool Enabled = true;

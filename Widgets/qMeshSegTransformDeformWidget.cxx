@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QPushButton>
@@ -99,7 +100,7 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
   boxLayout->addWidget(this->AutoSmoothBox);
   // Sec. 5.4.4: Set Mesh copies this volume's mesh into chosen volumes; Prop. Start records the
   // operations from now on, Prop. End propagates them to the other volumes.
-  auto* fourD = new QHBoxLayout;
+  auto* fourD = new QGridLayout;
   this->SetMeshButton = new QPushButton("Set Mesh...", box);
   this->SetMeshButton->setToolTip("Copy the mesh of the volume on display into the volumes you choose (alg. 4.16); one undo step");
   this->PropStartButton = new QPushButton("Prop. Start", box);
@@ -110,10 +111,10 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
   this->TrackMeshButton = new QPushButton("Track Mesh", box);
   this->TrackMeshButton->setToolTip("Carry the mesh of the time point on display to every other time point along the "
                                     "image motion between them, instead of copying it (diffeomorphic demons); one undo step");
-  fourD->addWidget(this->SetMeshButton);
-  fourD->addWidget(this->PropStartButton);
-  fourD->addWidget(this->PropEndButton);
-  fourD->addWidget(this->TrackMeshButton);
+  fourD->addWidget(this->SetMeshButton, 0, 0);
+  fourD->addWidget(this->TrackMeshButton, 0, 1);
+  fourD->addWidget(this->PropStartButton, 1, 0);
+  fourD->addWidget(this->PropEndButton, 1, 1);
   boxLayout->addLayout(fourD);
   this->WeightDeformBox = new QCheckBox("Weight Deform", box);
   this->WeightDeformBox->setToolTip("Scale each propagated operation by the Gaussian of the number of volumes between "

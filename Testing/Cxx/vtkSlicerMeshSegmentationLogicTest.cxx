@@ -97,6 +97,24 @@ TEST(vtkSlicerMeshSegmentationLogic, TransformationsFromTheMouseFollowSection5_4
   (void)centre;
 }
 
+TEST(vtkSlicerMeshSegmentationLogic, RotationFromASliceTurnsAboutTheViewNormal)
+{
+  // A slice view's plane seldom passes through the mesh centre: the rotation still turns about
+  // the view's normal (sec. 5.4.2), not about the tilted normal of the two 3D vectors.
+  LogicFixture f(3, 20.0);
+  const Vec3 c = MeshCentre(f.mesh->GetMesh());
+  const Vec3 press = c + Vec3(10, 0, 6), current = c + Vec3(0, 10, 6); // a slice 6 mm above the centre
+  const auto before = f.Positions();
+  const std::string label = f.logic->TransformFromMouse("rotate", press, current, Vec3(0, 0, 1));
+  EXPECT_EQ(label, "Rotate 90 degrees about (0, 0, 1)");
+  const Vec3 q = before[5] - c, expected = c + Vec3(-q[1], q[0], q[2]);
+  EXPECT_NEAR((f.mesh->GetMesh().point(SurfaceMesh::VertexHandle(5)) - expected).norm(), 0.0, 1e-9);
+  // Turning the other way gives the opposite axis, the same angle.
+  EXPECT_EQ(f.logic->TransformFromMouse("rotate", current, press, Vec3(0, 0, 1)), "Rotate 90 degrees about (0, 0, -1)");
+  // A press straight above the centre has no direction in the view plane.
+  EXPECT_THROW(f.logic->TransformFromMouse("rotate", c + Vec3(0, 0, 6), current, Vec3(0, 0, 1)), std::invalid_argument);
+}
+
 TEST(vtkSlicerMeshSegmentationLogic, LiveTransformCommitsWhatTransformFromMouseDoes)
 {
   // Sec. 5.4.2: the mesh transforms with the mouse; the release is one step, equal to the

@@ -16,6 +16,7 @@
 #include "qMeshStudioPluginManager.h"
 #include "qMeshStudioSliceViewWidget.h"
 #include "qMeshStudioThreeDViewWidget.h"
+#include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
@@ -42,7 +43,9 @@
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -380,6 +383,7 @@ private slots:
     for (QCheckBox* box : this->Window->findChildren<QCheckBox*>())
       if (box->toolTip().startsWith("Show or hide this slice plane"))
         box->setChecked(false);
+    view->renderer()->GetActiveCamera()->Zoom(3.0); // a triangle of the sphere covers a few pixels, not one
     view->renderNow();
     double bounds[6];
     this->mesh()->GetPolyData()->GetBounds(bounds);
@@ -604,6 +608,7 @@ private slots:
   void theMeshCanBeCutOffAtAPlaneInTheThreeDView()
   {
     qMeshStudioThreeDViewWidget* view = this->Window->threeDViewWidget();
+    this->mesh()->GetDisplayNode()->SetColor({ 1.0, 0.8, 0.1 }); // orange: the pixels counted below
     for (QCheckBox* box : this->Window->findChildren<QCheckBox*>())
       if (box->toolTip().startsWith("Show or hide this slice plane"))
         box->setChecked(false);

@@ -9,6 +9,13 @@
 // BM_ViewRender_VTK/N      the baseline: VTK's own render of the axial view with the same props
 //                          and nothing else (no event, no drag, no cut)
 // BM_AllViewsRender_VTK/N  the baseline for all four views
+// BM_ViewDrop/N            the release of a drag (the drop: Sticky Edges, smoothing, the guard,
+//                          the commit) to every view rendered, through the event loop as a user
+//                          gets it; counters: dragged_view_ms (release to the dragged view's
+//                          finished render), release_handler_ms (the release event's handler
+//                          alone), blocked_ms (the longest time an event waited on the GUI
+//                          thread, the release handler included, probed by a 1 ms timer; mean
+//                          and worst)
 // "Finished" means glFinish (vtkRenderWindow::WaitForCompletion) after the render.
 
 #include "MeshSegIcosphere.h"
@@ -22,16 +29,19 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QRadioButton>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <benchmark/benchmark.h>
 #include <vtkRenderWindow.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -136,6 +146,83 @@ void BM_ViewDragAllViews(benchmark::State& state)
   session.release();
 }
 
+void BM_ViewDrop(benchmark::State& state)
+{
+  Session session(state.range(0));
+  const std::vector<qMeshStudioView*> views = session.views();
+  auto renders = [&](qMeshStudioView* view) {
+    if (auto* slice = dynamic_cast<qMeshStudioSliceViewWidget*>(view))
+      return slice->renderCount();
+    return static_cast<qMeshStudioThreeDViewWidget*>(view)->renderCount();
+  };
+  double draggedSum = 0, handlerSum = 0, blockedWorst = 0, blockedSum = 0;
+  int drops = 0;
+  for (auto _ : state)
+  {
+    // The drag itself is not timed: a press and moves of 4 to 20 pixels, then the event loop idle.
+    session.press();
+    for (int dx = 4; dx <= 20; dx += 4)
+      session.move(dx);
+    QTest::qWait(250);
+    std::vector<int> before;
+    for (qMeshStudioView* view : views)
+      before.push_back(renders(view));
+
+    QElapsedTimer clock;
+    clock.start();
+    const QPoint at = session.centre + QPoint(20, 0);
+    QMouseEvent release(QEvent::MouseButtonRelease, at, session.axial->renderWidget()->mapToGlobal(at), Qt::RightButton,
+                        Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(session.axial->renderWidget(), &release);
+    const double handler = clock.nsecsElapsed() * 1e-6;
+    double blocked = handler; // the release handler ran on the GUI thread
+    session.renderWindow(session.axial)->WaitForCompletion();
+    const double dragged = clock.nsecsElapsed() * 1e-6;
+    // Then the event loop as it runs for the user. A probe timer of 1 ms stands for the user's
+    // input: the longest interval between two of its calls is the longest time an event waited.
+    double last = clock.nsecsElapsed() * 1e-6, allRendered = -1;
+    QTimer probe;
+    probe.setTimerType(Qt::PreciseTimer);
+    probe.setInterval(1);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+      const double now = clock.nsecsElapsed() * 1e-6;
+      blocked = std::max(blocked, now - last);
+      last = now;
+    });
+    probe.start();
+    while (clock.elapsed() < 3000)
+    {
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents);
+      const double now = clock.nsecsElapsed() * 1e-6;
+      bool all = true;
+      for (size_t v = 0; v < views.size(); ++v)
+        all = all && renders(views[v]) > before[v];
+      if (all && allRendered < 0)
+        allRendered = now;
+      if (allRendered >= 0 && now - allRendered > 300)
+        break; // nothing follows 300 ms after the last view (the coalesced renders are 100 ms)
+    }
+    probe.stop();
+    for (qMeshStudioView* view : views)
+      session.renderWindow(view)->WaitForCompletion();
+    state.SetIterationTime((allRendered < 0 ? last : allRendered) * 1e-3);
+    draggedSum += dragged;
+    handlerSum += handler;
+    blockedSum += blocked;
+    blockedWorst = std::max(blockedWorst, blocked);
+    ++drops;
+    // Back to the start mesh (not timed), and the centre clicked again.
+    QTest::keyClick(session.axial->renderWidget(), Qt::Key_Z, Qt::ControlModifier);
+    QTest::qWait(250);
+    QTest::mouseClick(session.axial->renderWidget(), Qt::LeftButton, Qt::NoModifier, session.centre);
+    QApplication::processEvents();
+  }
+  state.counters["dragged_view_ms"] = draggedSum / std::max(1, drops);
+  state.counters["blocked_ms"] = blockedSum / std::max(1, drops);
+  state.counters["release_handler_ms"] = handlerSum / std::max(1, drops);
+  state.counters["blocked_worst_ms"] = blockedWorst;
+}
+
 void BM_ViewRender_VTK(benchmark::State& state)
 {
   Session session(state.range(0));
@@ -164,6 +251,7 @@ BENCHMARK(BM_ViewDrag)->Arg(20480)->Arg(81920)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ViewRender_VTK)->Arg(20480)->Arg(81920)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ViewDragAllViews)->Arg(20480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AllViewsRender_VTK)->Arg(20480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ViewDrop)->Arg(20480)->UseManualTime()->Iterations(8)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv)
 {
