@@ -157,6 +157,7 @@ qMeshStudioMainWindow::qMeshStudioMainWindow(QWidget* parent)
   this->buildNavigation();
 
   this->MessageLabel = new QLabel(this);
+  this->MessageLabel->setObjectName("StatusMessage");
   this->Progress = new QProgressBar(this);
   this->Progress->setRange(0, 1000);
   this->Progress->setMaximumWidth(220);

@@ -93,7 +93,7 @@ qMeshStudioSliceViewWidget::qMeshStudioSliceViewWidget(int axis, QWidget* parent
   crosshairMapper->SetInputData(empty);
   this->Crosshair->SetMapper(crosshairMapper);
   this->Crosshair->GetProperty()->SetColor(CrosshairColour[0], CrosshairColour[1], CrosshairColour[2]);
-  this->Crosshair->GetProperty()->SetLineWidth(1.0f);
+  this->Crosshair->GetProperty()->SetLineWidth(2.0f);
   this->Crosshair->GetProperty()->LightingOff();
   this->Crosshair->PickableOff();
   this->Crosshair->VisibilityOff();

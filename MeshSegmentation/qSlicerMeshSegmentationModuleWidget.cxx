@@ -115,6 +115,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   this->History = new qMeshSegHistoryWidget(bottom);
   bottomLayout->addWidget(this->History, 1);
   this->Status = new QLabel(bottom);
+  this->Status->setObjectName("MeshSegmentationStatus");
   this->Status->setWordWrap(true);
   bottomLayout->addWidget(this->Status);
   splitter->addWidget(scroll);
@@ -375,7 +376,8 @@ void qSlicerMeshSegmentationModuleWidget::buildToolBar()
   int key = 1;
   for (const auto& entry : entries)
   {
-    QAction* action = this->ModeBar->addAction(entry.text);
+    QAction* action = this->ModeBar->addAction(entry.name);
+    action->setIconText(entry.text); // the short name on the button, the full one in menus and Help
     action->setCheckable(true);
     action->setData(static_cast<int>(entry.mode));
     action->setShortcut(QKeySequence(QString::number(key++)));

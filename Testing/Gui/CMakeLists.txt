@@ -39,6 +39,30 @@ foreach(test_function
     ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}")
 endforeach()
 
+# From a bare start, on the real MRI crops of Testing/Data/real and the shared MRI.
+add_executable(MeshStudioBareStartTest MeshStudioBareStartTest.cxx)
+set_target_properties(MeshStudioBareStartTest PROPERTIES AUTOMOC ON)
+target_link_libraries(MeshStudioBareStartTest PRIVATE MeshStudioApp MeshSegWidgets MeshSegLogic Qt5::Test VTK::RenderingCore)
+target_compile_definitions(MeshStudioBareStartTest PRIVATE
+  MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real"
+  MESHSEG_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+add_dependencies(MeshStudioBareStartTest qSlicerMeshSegmentationModule)
+foreach(test_function
+    aVolumeFromABareStartGetsAFirstSegmentation
+    aVolumeOfAnotherSizeOpensAsItsOwn
+    badAndMismatchedFilesLeaveTheSceneAsItWas
+    anExceptionInAnEventHandlerIsShownAndTheWindowGoesOn
+    theNavigationShowsWhatTheUserPointsAtAndSets
+    theMeshBoxNamesShowsAndRemovesTheMesh
+    operationsSayWhatTheyDidOrWhyNothing
+    theHistoryAndTheAreasAreInSight)
+  add_test(NAME gui.bare.${test_function}
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioBareStartTest> ${test_function}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(gui.bare.${test_function} PROPERTIES LABELS gui TIMEOUT 300
+    ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}")
+endforeach()
+
 find_package(benchmark REQUIRED)
 add_executable(meshseg_gui_bench meshseg_gui_bench.cxx)
 set_target_properties(meshseg_gui_bench PROPERTIES AUTOMOC ON)

@@ -1,0 +1,476 @@
+// MeshStudio from a bare start, as a new user meets it (QTest under xvfb-run): no demo, a real MRI
+// crop opened first, the panel appears, a start sphere is placed with a click, dragged, undone and
+// saved; a second volume of another size opens as its own and the two are switched; corrupt and
+// mismatched files leave the scene as it was; an exception in an event handler is shown and the
+// window goes on; and the controls users of 3D Slicer and ITK-SNAP reach for (status line,
+// crosshair, window/level numbers, the mesh box, the toolbar, shortcuts) do what they say.
+//
+// The application is MeshStudio's own (qMeshStudioSafeApplication), so that the event loop's net
+// is what is tested.
+
+#include "MeshStudioGuiTestUtilities.h"
+#include "MeshSegMeshIO.h"
+#include "MeshSegMeshInvariants.h"
+#include "MeshSegSelfIntersection.h"
+#include "qMeshSegEditSettings.h"
+#include "qMeshSegHistoryWidget.h"
+#include "qMeshSegSliceCutEditor.h"
+#include "qMeshStudioMainWindow.h"
+#include "qMeshStudioSafeApplication.h"
+#include "qMeshStudioSliceViewWidget.h"
+#include "qMeshStudioThreeDViewWidget.h"
+#include "vtkMRMLMeshDisplayNode.h"
+#include "vtkMRMLMeshNode.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMeshSegScene.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+using namespace meshseg_gui_test;
+
+namespace {
+
+QString RealCrop(const char* name) { return QString(MESHSEG_REAL_DATA_DIR "/") + name; }
+QString SharedMri() { return QString(MESHSEG_SHARED_DATA_DIR "/inia19-t1-brain.nii.gz"); }
+
+/// Throws from its event filter: an error in an event handler, as a bug would raise it.
+class ThrowingFilter : public QObject
+{
+public:
+  using QObject::QObject;
+  bool eventFilter(QObject*, QEvent* event) override
+  {
+    if (event->type() == QEvent::MouseButtonPress)
+      throw std::runtime_error("a handler failed");
+    return false;
+  }
+};
+
+std::set<std::string> NodeIDs(vtkMeshSegScene* scene)
+{
+  std::set<std::string> ids;
+  for (vtkMRMLNode* node : scene->GetNodes())
+    ids.insert(node->GetID());
+  return ids;
+}
+
+} // namespace
+
+class MeshStudioBareStartTest : public QObject
+{
+  Q_OBJECT
+
+private:
+  std::unique_ptr<qMeshStudioMainWindow> Window;
+  QTemporaryDir Work;
+  int ExpectedCaught = 0;
+
+  qMeshStudioSafeApplication* app() const { return qobject_cast<qMeshStudioSafeApplication*>(QCoreApplication::instance()); }
+  QWidget* panel() const { return this->Window->modulePanel("MeshSegmentation"); }
+  qMeshSegEditSettings* settings() const { return this->panel()->findChild<qMeshSegEditSettings*>(); }
+  QListWidget* history() const { return this->panel()->findChild<qMeshSegHistoryWidget*>()->findChild<QListWidget*>(); }
+  QString panelStatus() const { return this->panel()->findChild<QLabel*>("MeshSegmentationStatus")->text(); }
+  std::vector<vtkMRMLNode*> meshes() const { return this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode"); }
+  vtkMRMLMeshNode* mesh() const { return vtkMRMLMeshNode::SafeDownCast(this->meshes().back()); }
+  qMeshStudioSliceViewWidget* axial() const { return this->Window->sliceViewWidget(0); }
+
+  /// The centre of the axial view's image, where a click is on the volume.
+  QPoint viewCentre() const { return this->axial()->renderWidget()->rect().center(); }
+
+  /// Place sphere, then a left click in the axial view: the sphere's centre in world mm.
+  std::array<double, 3> placeSphere(const QPoint& pixel)
+  {
+    QPushButton* place = FindButton<QPushButton>(this->panel(), "Place start sphere");
+    place->click();
+    double world[3] = { 0, 0, 0 };
+    this->axial()->displayToSlice(pixel, world);
+    QTest::mouseClick(this->axial()->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel);
+    return { world[0], world[1], world[2] };
+  }
+
+  /// A right drag in the axial view from one pixel to another (press, three moves, release).
+  void rightDrag(const QPoint& from, const QPoint& to)
+  {
+    QWidget* widget = this->axial()->renderWidget();
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, from);
+    for (int s = 1; s <= 3; ++s)
+      SendMove(widget, from + (to - from) * s / 3, Qt::RightButton);
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, to);
+  }
+
+  /// A dialog the next action opens (modal, so it is handled from a timer): \p handle it.
+  void whenDialogOpens(std::function<void(QWidget*)> handle)
+  {
+    QTimer::singleShot(100, this, [handle] {
+      QWidget* dialog = QApplication::activeModalWidget();
+      if (dialog)
+        handle(dialog);
+    });
+  }
+
+private slots:
+  void init()
+  {
+    QVERIFY(this->Work.isValid());
+    this->Window = std::make_unique<qMeshStudioMainWindow>();
+    this->Window->setHeadless(true);
+    this->Window->resize(1400, 950);
+    QCOMPARE(this->Window->loadPlugins(QDir(QCoreApplication::applicationDirPath()).filePath("plugins")), 1);
+    this->Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(this->Window.get()));
+    this->Window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(this->Window.get()));
+    QVERIFY(!this->panel()); // a bare start: no module panel yet
+  }
+
+  void cleanup()
+  {
+    this->Window.reset();
+    QCOMPARE(this->app()->caughtCount(), this->ExpectedCaught); // nothing reached the event loop's net unasked
+  }
+
+  void aVolumeFromABareStartGetsAFirstSegmentation()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    QVERIFY2(this->panel() && this->panel()->isVisible(), "opening a volume shows the Mesh Segmentation panel");
+    QApplication::processEvents();
+    this->Window->renderAllNow();
+
+    const auto centre = this->placeSphere(this->viewCentre());
+    QCOMPARE(this->meshes().size(), size_t(1));
+    QVERIFY2(!this->settings()->isPlacingSphere(), "the button disarms after one placement");
+    QVERIFY(!FindButton<QPushButton>(this->panel(), "Place start sphere")->isChecked());
+    meshseg::SurfaceMesh::Point sum(0, 0, 0);
+    for (const auto vh : this->mesh()->GetMesh().vertices())
+      sum += this->mesh()->GetMesh().point(vh);
+    sum /= static_cast<double>(this->mesh()->GetMesh().n_vertices());
+    QVERIFY((sum - meshseg::SurfaceMesh::Point(centre[0], centre[1], centre[2])).norm() < 1e-6);
+    // A second click is not a second sphere.
+    QTest::mouseClick(this->axial()->renderWidget(), Qt::LeftButton, Qt::NoModifier, this->viewCentre() + QPoint(20, 0));
+    QCOMPARE(this->meshes().size(), size_t(1));
+    // Escape disarms a placement that is not wanted.
+    FindButton<QPushButton>(this->panel(), "Place start sphere")->click();
+    QVERIFY(this->settings()->isPlacingSphere());
+    QTest::keyClick(this->axial()->renderWidget(), Qt::Key_Escape);
+    QVERIFY(!this->settings()->isPlacingSphere());
+
+    // Key 5: simple deformation; a click on the cut (the sphere's rightmost point on this slice,
+    // radius 10 mm) and a right drag outwards: one step, a valid mesh; ctrl+z: back exactly.
+    QTest::keyClick(this->Window.get(), Qt::Key_5);
+    QCOMPARE(this->settings()->mode(), qMeshSegEditSettings::Mode::SimpleDeformation);
+    const auto before = Points(this->mesh());
+    this->Window->renderAllNow();
+    double rim[3] = { centre[0] + 10.0, centre[1], centre[2] };
+    const QPoint onCut = this->axial()->worldToDisplay(rim).toPoint();
+    QTest::mouseClick(this->axial()->renderWidget(), Qt::LeftButton, Qt::NoModifier, onCut);
+    const QPoint outwards = this->axial()->worldToDisplay(std::array<double, 3>{ centre[0] + 13.0, centre[1], centre[2] }.data()).toPoint();
+    this->rightDrag(onCut, outwards);
+    QCOMPARE(this->history()->count(), 1);
+    QVERIFY(MaxDifference(Points(this->mesh()), before) > 0.5);
+    QCOMPARE(QString::fromStdString(meshseg::MeshInvariantViolation(this->mesh()->GetMesh(), true)), QString());
+    QCOMPARE(meshseg::CountSelfIntersections(this->mesh()->GetMesh()), size_t(0));
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0);
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+
+    const QString saved = QDir(this->Work.path()).filePath("first.obj");
+    QVERIFY(this->Window->saveMesh(saved));
+    const meshseg::SurfaceMesh read = meshseg::ReadSurfaceMesh(saved.toStdString());
+    QCOMPARE(read.n_faces(), size_t(20480));
+    QCOMPARE(QString::fromStdString(meshseg::MeshInvariantViolation(read, true)), QString());
+  }
+
+  void aVolumeOfAnotherSizeOpensAsItsOwn()
+  {
+    QVERIFY(QFile::exists(SharedMri()));
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_180_t1.nrrd") })); // 29 x 87 x 46
+    this->placeSphere(this->viewCentre());
+    QCOMPARE(this->meshes().size(), size_t(1));
+    // The whole MRI (168 x 206 x 128): every view's middle slice is beyond the first volume's.
+    QVERIFY(this->Window->openVolumes({ SharedMri() }));
+    vtkMRMLVolumeNode* big = this->Window->displayedVolume();
+    QCOMPARE(big->GetDimensions()[0], size_t(168));
+    QComboBox* selector = this->Window->volumeSelector();
+    QCOMPARE(selector->count(), 2);
+    for (int round = 0; round < 3; ++round)
+      for (int entry : { 0, 1 })
+      {
+        selector->setCurrentIndex(entry);
+        emit selector->activated(entry);
+        QApplication::processEvents();
+        vtkMRMLVolumeNode* shown = this->Window->displayedVolume();
+        QCOMPARE(QString::fromStdString(shown->GetID()), selector->itemData(entry).toString());
+        for (int v = 0; v < 3; ++v)
+        {
+          qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(v);
+          QVERIFY(view->sliceIndex() >= 0 && view->sliceIndex() < static_cast<int>(shown->GetDimensions()[view->axis()]));
+        }
+        this->Window->renderAllNow();
+      }
+    QCOMPARE(this->app()->caughtCount(), this->ExpectedCaught);
+    QCOMPARE(this->meshes().size(), size_t(1));
+  }
+
+  void badAndMismatchedFilesLeaveTheSceneAsItWas()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_98_t1.nrrd") }));
+    this->placeSphere(this->viewCentre());
+    const auto nodes = NodeIDs(this->Window->scene());
+    vtkMRMLVolumeNode* shown = this->Window->displayedVolume();
+    auto write = [this](const char* name, const QByteArray& bytes) {
+      const QString path = QDir(this->Work.path()).filePath(name);
+      QFile file(path);
+      file.open(QIODevice::WriteOnly);
+      file.write(bytes);
+      return path;
+    };
+    const QString garbage = write("garbage.nrrd", "this is not a volume\n");
+    const QString truncated = write("truncated.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 64 64 64\nencoding: raw\n\n1234");
+    const QString badMesh = write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+    const QString badScene = write("bad.mseg", "<MeshSegScene><Volume id='v' file='missing.nrrd'/>");
+    auto unchanged = [&](const char* what) {
+      QVERIFY2(NodeIDs(this->Window->scene()) == nodes, what);
+      QVERIFY2(this->Window->displayedVolume() == shown, what);
+      QVERIFY2(this->Window->findChild<QLabel*>("StatusMessage")->text().startsWith("Cannot open"), what);
+    };
+    QVERIFY(!this->Window->openVolumes({ garbage }));
+    unchanged("a file that is not a volume");
+    QVERIFY(!this->Window->openVolumes({ truncated }));
+    unchanged("a volume whose voxels are missing");
+    QVERIFY(!this->Window->openMesh(badMesh));
+    unchanged("a mesh with a face of a missing vertex");
+    QVERIFY(!this->Window->openScene(badScene));
+    unchanged("a broken scene file");
+    // Two volumes of different grids are no 4D data set.
+    QVERIFY(!this->Window->openVolumes({ RealCrop("inia19_98_t1.nrrd"), RealCrop("inia19_82_t1.nrrd") }));
+    unchanged("a 4D data set of mismatched volumes");
+    // And the window still works.
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLVolumeNode").size(), size_t(2));
+  }
+
+  void anExceptionInAnEventHandlerIsShownAndTheWindowGoesOn()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    QPushButton* place = FindButton<QPushButton>(this->panel(), "Place start sphere");
+    ThrowingFilter filter;
+    place->installEventFilter(&filter);
+    const int before = this->app()->caughtCount();
+    QTest::mouseClick(place, Qt::LeftButton);
+    QCOMPARE(this->app()->caughtCount(), before + 1);
+    QCOMPARE(this->app()->lastError(), QString("a handler failed"));
+    place->removeEventFilter(&filter);
+    this->ExpectedCaught = before + 1;
+    QTRY_VERIFY(this->Window->findChild<QLabel*>("StatusMessage")->text().contains("a handler failed"));
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_98_t1.nrrd") }));
+  }
+
+  void theNavigationShowsWhatTheUserPointsAtAndSets()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    vtkMRMLVolumeNode* volume = this->Window->displayedVolume();
+    this->Window->renderAllNow();
+    // The status line: position, voxel and value under the mouse.
+    QWidget* widget = this->axial()->renderWidget();
+    SendMove(widget, this->viewCentre(), Qt::NoButton);
+    const QString text = this->Window->cursorLabel()->text();
+    QVERIFY2(text.contains(" mm") && text.contains("voxel (") && text.contains("value"), qPrintable(text));
+    double world[3];
+    QVERIFY(this->axial()->displayToSlice(this->viewCentre(), world));
+    const auto index = volume->PhysicalToIndex({ world[0], world[1], world[2] });
+    QVERIFY2(text.contains(QString("voxel (%1, %2, %3)").arg(std::lround(index[0])).arg(std::lround(index[1])).arg(std::lround(index[2]))),
+             qPrintable(text));
+
+    // Ctrl + click: the other views go to that point, the crosshair is drawn in every view.
+    const QPoint off = this->viewCentre() + QPoint(35, -25);
+    QVERIFY(this->axial()->displayToSlice(off, world));
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::ControlModifier, off);
+    const auto at = volume->PhysicalToIndex({ world[0], world[1], world[2] });
+    for (int v = 1; v < 3; ++v)
+    {
+      qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(v);
+      QCOMPARE(view->sliceIndex(), static_cast<int>(std::lround(at[view->axis()])));
+      QVERIFY(view->isCrosshairVisible());
+    }
+    QVERIFY(this->axial()->isCrosshairVisible());
+    QTest::qWait(150); // the views' coalesced renders
+    QVERIFY(CountColour(Grab(this->Window->sliceViewWidget(1)), qMeshStudioSliceViewWidget::CrosshairColour, 40) > 20);
+
+    // Window and level in numbers: typed, they change the window; a middle drag changes them.
+    QDoubleSpinBox* windowBox = this->Window->windowBox();
+    QDoubleSpinBox* levelBox = this->Window->levelBox();
+    QVERIFY(windowBox->isEnabled() && levelBox->isEnabled());
+    const double autoWindow = windowBox->value();
+    windowBox->setValue(autoWindow / 2);
+    QCOMPARE(this->Window->windowPresets()->currentText(), QString("Custom"));
+    QTest::mousePress(widget, Qt::MiddleButton, Qt::NoModifier, this->viewCentre());
+    SendMove(widget, this->viewCentre() + QPoint(60, 30), Qt::MiddleButton);
+    QTest::mouseRelease(widget, Qt::MiddleButton, Qt::NoModifier, this->viewCentre() + QPoint(60, 30));
+    QVERIFY(windowBox->value() > autoWindow / 2);
+    this->Window->windowPresets()->setCurrentIndex(0);
+    emit this->Window->windowPresets()->activated(0);
+    QCOMPARE(windowBox->value(), autoWindow);
+    QVERIFY(this->Window->windowPresets()->currentText().startsWith("Auto"));
+
+    // The 3D view starts oblique, not straight along an axis.
+    double projection[3];
+    this->Window->threeDViewWidget()->renderer()->GetActiveCamera()->GetDirectionOfProjection(projection);
+    for (double component : projection)
+      QVERIFY2(std::abs(component) < 0.95, "the 3D view looks along an axis");
+    QVERIFY(projection[1] > 0.5); // from the front (anterior, LPS -y) towards the back
+
+    // Help > Shortcuts lists the host's and the module's.
+    const QString shortcuts = this->Window->shortcutsText();
+    for (const char* expected : { "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Shift+S", "Place sphere", "Simple deformation", "crosshair" })
+      QVERIFY2(shortcuts.contains(expected), expected);
+  }
+
+  void theMeshBoxNamesShowsAndRemovesTheMesh()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    this->placeSphere(this->viewCentre());
+    vtkMRMLMeshNode* node = this->mesh();
+    vtkMRMLMeshDisplayNode* display = node->GetDisplayNode();
+    this->Window->renderAllNow();
+    const QImage shown3D = Grab(this->Window->threeDViewWidget());
+
+    // Rename (the dialog answered from a timer).
+    this->whenDialogOpens([](QWidget* dialog) {
+      auto* input = qobject_cast<QInputDialog*>(dialog);
+      input->setTextValue("Left putamen");
+      input->accept();
+    });
+    FindButton<QPushButton>(this->panel(), "Rename...")->click();
+    QCOMPARE(QString::fromStdString(node->GetName()), QString("Left putamen"));
+    QComboBox* selector = nullptr;
+    for (QComboBox* box : this->panel()->findChildren<QComboBox*>())
+      if (box->toolTip().startsWith("The mesh being segmented"))
+        selector = box;
+    QCOMPARE(selector->currentText(), QString("Left putamen"));
+
+    // Shown in 3D and in the slices, its opacity: the boxes write the display node, the views follow.
+    QCheckBox* in3D = FindButton<QCheckBox>(this->panel(), "3D");
+    QCheckBox* inSlices = FindButton<QCheckBox>(this->panel(), "Slices");
+    QVERIFY(in3D->isChecked() && inSlices->isChecked());
+    const double* pink = qMeshSegSliceCutEditor::CurrentCutColour; // the default mesh colour
+    QVERIFY(CountColour(Grab(this->axial()), pink, 40) > 20);
+    inSlices->setChecked(false);
+    QVERIFY(!display->GetVisibility2D());
+    this->axial()->renderNow();
+    QCOMPARE(CountColour(Grab(this->axial()), pink, 40), 0);
+    in3D->setChecked(false);
+    QVERIFY(!display->GetVisibility3D());
+    this->Window->threeDViewWidget()->renderNow();
+    const QImage hidden3D = Grab(this->Window->threeDViewWidget());
+    QVERIFY(hidden3D != shown3D);
+    QVERIFY(CountColour(shown3D, pink, 90) > CountColour(hidden3D, pink, 90));
+    QSlider* opacity = nullptr;
+    for (QSlider* slider : this->panel()->findChildren<QSlider*>())
+      if (slider->toolTip().startsWith("The mesh's opacity"))
+        opacity = slider;
+    QVERIFY(opacity);
+    opacity->setValue(40);
+    QCOMPARE(display->GetOpacity(), 0.4);
+
+    // Delete (the question answered Yes): the mesh leaves the scene, the panel has none.
+    this->whenDialogOpens([](QWidget* dialog) {
+      auto* box = qobject_cast<QMessageBox*>(dialog);
+      box->button(QMessageBox::Yes)->click();
+    });
+    FindButton<QPushButton>(this->panel(), "Delete")->click();
+    QTRY_COMPARE(this->meshes().size(), size_t(0));
+    QTRY_COMPARE(selector->count(), 0);
+  }
+
+  void operationsSayWhatTheyDidOrWhyNothing()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    const auto centre = this->placeSphere(this->viewCentre());
+    // Subdivide with nothing marked on a smooth sphere: nothing to do, and it says why.
+    FindButton<QPushButton>(this->panel(), "Subdivide")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 10000);
+    QTRY_VERIFY(this->panelStatus().contains("nothing to do"));
+    QCOMPARE(this->history()->count(), 0);
+    // Decimate: one well-formed label ("Decimate (threshold ...): N -> M triangles", once).
+    FindButton<QPushButton>(this->panel(), "Decimate")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 10000);
+    QTRY_COMPARE(this->history()->count(), 1);
+    const QString label = this->history()->item(0)->text();
+    QCOMPARE(label.count("triangles"), 1);
+    QCOMPARE(this->panelStatus(), label);
+
+    // Rotate in the axial view: about the view's normal (this crop's direction flips i and j, k
+    // stays: the normal is (0, 0, 1)), by the angle the mouse turned about the centre.
+    QTest::keyClick(this->Window.get(), Qt::Key_3);
+    QCOMPARE(this->settings()->mode(), qMeshSegEditSettings::Mode::Rotate);
+    const QPoint middle = this->axial()->worldToDisplay(centre.data()).toPoint();
+    this->rightDrag(middle + QPoint(60, 0), middle + QPoint(0, 60));
+    QCOMPARE(this->history()->count(), 2);
+    const QString rotation = this->history()->item(1)->text();
+    QVERIFY2(rotation.contains("about (0, 0, 1)") || rotation.contains("about (0, 0, -1)"), qPrintable(rotation));
+    const double angle = rotation.section(' ', 1, 1).toDouble();
+    QVERIFY2(std::abs(angle - 90.0) < 3.0, qPrintable(rotation)); // 90 degrees, give or take a pixel
+  }
+
+  void theHistoryAndTheAreasAreInSight()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    this->Window->resize(1280, 900); // MeshStudio's default size
+    QApplication::processEvents();
+    auto* historyWidget = this->panel()->findChild<qMeshSegHistoryWidget*>();
+    QVERIFY(historyWidget->isVisible());
+    QVERIFY2(historyWidget->visibleRegion().boundingRect().height() >= 120, "the history is seen without scrolling");
+    const QRect inWindow(historyWidget->mapTo(this->Window.get(), QPoint(0, 0)), historyWidget->size());
+    QVERIFY(this->Window->rect().contains(inWindow));
+    QScrollArea* scroll = this->panel()->findChild<QScrollArea*>();
+    QCOMPARE(scroll->horizontalScrollBarPolicy(), Qt::ScrollBarAlwaysOff);
+    QVERIFY2(scroll->widget()->minimumSizeHint().width() <= scroll->viewport()->width(), "the areas fit the panel's width");
+    // The toolbar's undo and redo follow the history.
+    QAction* undo = nullptr;
+    for (QAction* action : this->panel()->findChildren<QAction*>())
+      if (action->text() == "Undo")
+        undo = action;
+    QVERIFY(undo && !undo->isEnabled());
+    this->placeSphere(this->viewCentre());
+    QTest::keyClick(this->Window.get(), Qt::Key_2); // translate
+    const QPoint c = this->viewCentre();
+    this->rightDrag(c, c + QPoint(20, 0));
+    QCOMPARE(this->history()->count(), 1);
+    QVERIFY(undo->isEnabled());
+  }
+};
+
+int main(int argc, char* argv[])
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  qMeshStudioSafeApplication app(argc, argv);
+  app.setAttribute(Qt::AA_Use96Dpi, true);
+  MeshStudioBareStartTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "MeshStudioBareStartTest.moc"
