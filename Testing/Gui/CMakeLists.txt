@@ -63,6 +63,12 @@ foreach(test_function
     ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}")
 endforeach()
 
+# The one test with real X events (xdotool through the X server, not QTest's synthetic events).
+add_test(NAME gui.xdotool_smoke
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_smoke.py
+          $<TARGET_FILE:MeshStudio>)
+set_tests_properties(gui.xdotool_smoke PROPERTIES LABELS gui TIMEOUT 300)
+
 find_package(benchmark REQUIRED)
 add_executable(meshseg_gui_bench meshseg_gui_bench.cxx)
 set_target_properties(meshseg_gui_bench PROPERTIES AUTOMOC ON)
