@@ -4,9 +4,12 @@
 QTest's synthetic events never pass through the X server; this test does. It starts MeshStudio on
 the demo data, takes a screenshot of the X screen (xwd), finds the pink cut of the axial view in its
 pixels, presses key 5 (simple deformation), clicks on the cut's rightmost point and right-drags it
-outwards with xdotool; the cut on the next screenshot must have followed the mouse.
+outwards with xdotool; the cut on the next screenshot must have followed the mouse. Then ctrl+shift+s
+(File > Save Mesh), the path typed into the file dialog, ctrl+q. The saved mesh is checked by code of
+this script's own, not the project's: it moved, and it is closed, manifold, consistently oriented and
+finite; `meshseg info` reports no self-intersection.
 
-usage: xdotool_smoke.py MESHSTUDIO
+usage: xdotool_smoke.py MESHSTUDIO MESHSEG
 """
 import os
 import subprocess
@@ -57,16 +60,48 @@ def axial_cut(image):
     return int(xs[right]), int(ys[right]), box
 
 
+def read_obj(path):
+    vertices, faces = [], []
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if parts and parts[0] == "v":
+                vertices.append([float(p) for p in parts[1:4]])
+            elif parts and parts[0] == "f":
+                faces.append([int(p.split("/")[0]) - 1 for p in parts[1:4]])
+    return np.array(vertices), np.array(faces)
+
+
+def check_closed_manifold(vertices, faces):
+    if not np.isfinite(vertices).all():
+        raise SystemExit("the saved mesh has non-finite coordinates")
+    directed = {}
+    for a, b, c in faces:
+        for e in ((a, b), (b, c), (c, a)):
+            directed[e] = directed.get(e, 0) + 1
+    if any(n != 1 for n in directed.values()):
+        raise SystemExit("a directed edge is used twice: not manifold or not consistently oriented")
+    if any((b, a) not in directed for a, b in directed):
+        raise SystemExit("an edge has one face only: the mesh is open")
+
+
+def focus(name):
+    """X's input focus onto the window of that name (no window manager gives it to new windows)."""
+    window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", name],
+                            check=True, capture_output=True, text=True, timeout=60).stdout.split()[0]
+    xdotool("windowfocus", "--sync", window)
+    return window
+
+
 def main():
-    meshstudio = sys.argv[1]
+    meshstudio, meshseg = sys.argv[1:3]
     demo = tempfile.mkdtemp(prefix="meshseg-xdotool-")
+    saved = os.path.join(demo, "dragged.obj")
     env = dict(os.environ, XDG_RUNTIME_DIR=tempfile.mkdtemp(prefix="xdg-"))
     studio = subprocess.Popen([meshstudio, "--demo", "--demo-data", demo, "--size", "1400x900"], env=env)
     try:
-        window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "MeshStudio"],
-                                check=True, capture_output=True, text=True, timeout=120).stdout.split()[0]
+        window = focus("MeshStudio")
         xdotool("windowmove", window, 0, 0)
-        xdotool("windowfocus", "--sync", window)  # no window manager: the keyboard goes where X's focus is
         # Wait until the demo data is written and opened and the views show the cut.
         deadline = time.time() + 90
         while True:
@@ -100,10 +135,38 @@ def main():
             raise SystemExit(f"the drag did not move the cut: {x} -> {x_after}")
         if studio.poll() is not None:
             raise SystemExit(f"MeshStudio ended during the drag ({studio.returncode})")
+        xdotool("key", "ctrl+shift+s")  # File > Save Mesh
+        focus("Save Mesh")
+        xdotool("type", "--delay", "20", saved)
+        xdotool("key", "Return")
+        deadline = time.time() + 30
+        while not os.path.exists(saved) and time.time() < deadline:
+            time.sleep(0.2)
+        time.sleep(1.0)
+        focus("MeshStudio")
+        xdotool("key", "ctrl+q")
+        studio.wait(timeout=30)
+        if studio.returncode != 0:
+            raise SystemExit(f"MeshStudio ended with {studio.returncode}")
     finally:
         if studio.poll() is None:
             studio.terminate()
             studio.wait(timeout=30)
+    if not os.path.exists(saved):
+        raise SystemExit("the mesh was not saved through File > Save Mesh")
+    vertices, faces = read_obj(saved)
+    start, start_faces = read_obj(os.path.join(demo, "mr_brain_start_sphere.obj"))
+    if len(vertices) != len(start) or not np.array_equal(faces, start_faces):
+        raise SystemExit("the saved mesh does not have the start sphere's topology")
+    moved = float(np.linalg.norm(vertices - start, axis=1).max())
+    print(f"saved {len(vertices)} vertices, {len(faces)} faces; the largest move is {moved:.2f} mm")
+    if moved < 0.5:
+        raise SystemExit("the saved mesh did not move")
+    check_closed_manifold(vertices, faces)
+    info = subprocess.run([meshseg, "info", saved], check=True, capture_output=True, text=True).stdout
+    print(info)
+    if "self-intersections: 0" not in info:
+        raise SystemExit("meshseg info reports self-intersections")
     print("1 passed, 0 failed")
 
 

@@ -85,9 +85,9 @@ def test_scene_data_paths_must_stay_inside_the_scene_folder(scene_folder, data_p
 @pytest.mark.parametrize("old, new, message", [
     ('opacity="1"', 'opacity="abc"', "opacity must be 1 finite number"),
     ('opacity="1"', 'opacity="inf"', "opacity must be 1 finite number"),
-    ('color="1 0.8 0.1"', 'color="nan inf -5"', "color must be 3 finite numbers"),
-    ('color="1 0.8 0.1"', 'color="1 0.8"', "color must be 3 finite numbers"),
-    ('color="1 0.8 0.1"', 'color="1 0.8 7"', "colour components must be in"),
+    ('color="1 0.3 0.75"', 'color="nan inf -5"', "color must be 3 finite numbers"),
+    ('color="1 0.3 0.75"', 'color="1 0.8"', "color must be 3 finite numbers"),
+    ('color="1 0.3 0.75"', 'color="1 0.8 7"', "colour components must be in"),
     ('visibility3D="1"', 'visibility3D="0.5"', "must be an integer"),
     ('displayNodeID="MeshDisplay1"', 'displayNodeID="Volume1"', "not a mesh display node"),
 ])
