@@ -22,6 +22,8 @@
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
+
+#include <vtkPolyData.h>
 #include "vtkMeshSegScene.h"
 
 #include <QAction>
@@ -30,11 +32,13 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileDialog>
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QScrollArea>
 #include <QSlider>
 #include <QSurfaceFormat>
@@ -401,9 +405,37 @@ private slots:
       auto* box = qobject_cast<QMessageBox*>(dialog);
       box->button(QMessageBox::Yes)->click();
     });
+    const QString file = QDir(this->Work.path()).filePath("putamen.obj");
+    QVERIFY(this->Window->saveMesh(file));
     FindButton<QPushButton>(this->panel(), "Delete")->click();
     QTRY_COMPARE(this->meshes().size(), size_t(0));
     QTRY_COMPARE(selector->count(), 0);
+
+    // Load... (the file dialog answered from a timer): the mesh is the edited one, the slices on it.
+    for (int v = 0; v < 3; ++v)
+      this->Window->sliceViewWidget(v)->setSliceIndex(0);
+    this->whenDialogOpens([file](QWidget* dialog) {
+      auto* files = qobject_cast<QFileDialog*>(dialog);
+      files->selectFile(file);
+      QMetaObject::invokeMethod(files, "accept"); // a slot (protected as a method)
+    });
+    FindButton<QPushButton>(this->panel(), "Load...")->click();
+    QTRY_COMPARE(this->meshes().size(), size_t(1));
+    QTRY_COMPARE(selector->currentText(), QString("putamen"));
+    QVERIFY(in3D->isEnabled());
+    vtkMRMLVolumeNode* volume = this->Window->displayedVolume();
+    double bounds[6];
+    this->mesh()->GetPolyData()->GetBounds(bounds);
+    const auto middle = volume->PhysicalToIndex({ 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) });
+    for (int v = 0; v < 3; ++v)
+    {
+      qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(v);
+      QCOMPARE(view->sliceIndex(), static_cast<int>(std::lround(middle[view->axis()])));
+    }
+    // And it is edited: Translate and a right drag make one step on it.
+    FindButton<QRadioButton>(this->panel(), "Translate")->click();
+    this->rightDrag(this->viewCentre(), this->viewCentre() + QPoint(15, 0));
+    QCOMPARE(this->history()->count(), 1);
   }
 
   void operationsSayWhatTheyDidOrWhyNothing()
