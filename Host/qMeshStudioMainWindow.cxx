@@ -229,7 +229,7 @@ void qMeshStudioMainWindow::buildMenus()
     const QStringList files = QFileDialog::getOpenFileNames(
       this, "Open Volume (several files: a 4D data set, in the order selected)", QString(), VolumeFilter);
     if (!files.isEmpty())
-      this->openVolumes(files);
+      this->openVolumesInBackground(files);
   }, QKeySequence::Open);
   file->addAction("Open &DICOM...", this, [this] {
     const QString folder = QFileDialog::getExistingDirectory(this, "Open DICOM series folder");
@@ -519,6 +519,18 @@ void qMeshStudioMainWindow::showMessage(const QString& message, bool error)
     QMessageBox::warning(this, "MeshStudio", message);
 }
 
+bool qMeshStudioMainWindow::askSequenceKind(const QStringList& files, std::string& kind)
+{
+  kind = "time";
+  if (files.size() < 2 || this->Headless)
+    return true;
+  bool ok = false;
+  const QString chosen = QInputDialog::getItem(this, "Open Volume", QString("The %1 volumes are a 4D data set of").arg(files.size()),
+                                               { "time", "modality" }, 0, false, &ok);
+  kind = chosen.toStdString();
+  return ok;
+}
+
 bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
 {
   if (files.isEmpty())
@@ -527,35 +539,63 @@ bool qMeshStudioMainWindow::openVolumes(const QStringList& files)
     return this->openScene(files[0]);
   if (files.size() == 1 && IsMeshFile(files[0]))
     return this->openMesh(files[0]);
+  std::string kind;
+  if (!this->askSequenceKind(files, kind))
+    return false;
+  try
+  {
+    std::vector<std::string> paths;
+    for (const QString& f : files)
+      paths.push_back(f.toStdString());
+    return this->addVolumes(files, meshseg::ReadVolumeFiles(paths, kind));
+  }
+  catch (const std::exception& e)
+  {
+    this->showMessage(QString("Cannot open %1: %2").arg(files.join(", "), e.what()), true);
+    return false;
+  }
+}
+
+void qMeshStudioMainWindow::openVolumesInBackground(const QStringList& files)
+{
+  if (files.size() == 1 && (IsSceneFile(files[0]) || IsMeshFile(files[0])))
+  {
+    this->openVolumes(files);
+    return;
+  }
+  std::string kind;
+  if (files.isEmpty() || !this->askSequenceKind(files, kind))
+    return;
+  std::vector<std::string> paths;
+  for (const QString& f : files)
+    paths.push_back(f.toStdString());
+  auto loaded = std::make_shared<meshseg::LoadedVolumeSet>();
+  const bool started = this->runTask(
+    "Reading " + QFileInfo(files[0]).fileName() + (files.size() > 1 ? QString(" and %1 more").arg(files.size() - 1) : QString()),
+    [loaded, paths, kind](const std::atomic<bool>& cancelled, const std::function<void(double)>& progress) {
+      progress(0.1);
+      *loaded = meshseg::ReadVolumeFiles(paths, kind); // no scene is touched on this thread
+      if (cancelled)
+        throw std::runtime_error("Cancelled");
+      progress(1.0);
+    },
+    [this, loaded, files](const QString& error) {
+      if (!error.isEmpty())
+        this->showMessage(QString("Cannot open %1: %2").arg(files.join(", "), error), error != "Cancelled");
+      else
+        this->addVolumes(files, *loaded);
+    });
+  if (!started)
+    this->showMessage("Another task is running; open the volume when it has finished", true);
+}
+
+bool qMeshStudioMainWindow::addVolumes(const QStringList& files, const meshseg::LoadedVolumeSet& loaded)
+{
   const std::set<std::string> before = this->nodeIDs();
   const std::string displayed = this->DisplayedID;
   try
   {
-    vtkMRMLNode* added = nullptr;
-    if (files.size() == 1)
-    {
-      const std::string path = files[0].toStdString();
-      // A 4D file becomes a sequence of its volumes, a 3D file a volume (the header tells which).
-      const bool series = meshseg::CountVolumesInFile(path) > 1;
-      added = series ? static_cast<vtkMRMLNode*>(meshseg::AddVolumeSequenceFromFile(this->Scene, path, "time"))
-                     : static_cast<vtkMRMLNode*>(meshseg::AddVolumeFromFile(this->Scene, path));
-    }
-    else
-    {
-      QString kind = "time";
-      if (!this->Headless)
-      {
-        bool ok = false;
-        kind = QInputDialog::getItem(this, "Open Volume", QString("The %1 volumes are a 4D data set of").arg(files.size()),
-                                     { "time", "modality" }, 0, false, &ok);
-        if (!ok)
-          return false;
-      }
-      std::vector<std::string> paths;
-      for (const QString& f : files)
-        paths.push_back(f.toStdString());
-      added = meshseg::AddVolumeSequenceFromFiles(this->Scene, paths, kind.toStdString());
-    }
+    vtkMRMLNode* added = meshseg::AddVolumeSet(this->Scene, loaded);
     // Each view takes its slice range from the volume it shows; another size or geometry is a
     // volume of its own, shown on its own grid.
     this->setDisplayedVolume(added);
@@ -788,7 +828,7 @@ void qMeshStudioMainWindow::updateRecentMenu()
       if (QFileInfo(file).isDir())
         this->openDicom(file);
       else
-        this->openVolumes({ file });
+        this->openVolumesInBackground({ file });
     });
   this->RecentMenu->setEnabled(!recent.isEmpty());
 }

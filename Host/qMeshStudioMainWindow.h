@@ -41,6 +41,7 @@ class vtkObject;
 class vtkMRMLNode;
 class vtkMRMLVolumeNode;
 class vtkMRMLVolumeSequenceNode;
+namespace meshseg { struct LoadedVolumeSet; }
 
 class qMeshStudioMainWindow : public QMainWindow
 {
@@ -66,6 +67,9 @@ public:
   /// or a scene. Throws nothing: errors go to the status bar (and a dialog unless headless);
   /// returns false on an error, leaving the scene as it was.
   bool openVolumes(const QStringList& files);
+  /// File > Open Volume and Recent Files: the same, with the files read off the GUI thread
+  /// (progress, Cancel) and added when read; errors as openVolumes.
+  void openVolumesInBackground(const QStringList& files);
   /// What the command line names: volumes (several: one 4D data set, in this order) or a scene,
   /// then meshes, each opened as its own File menu entry would.
   bool openFiles(const QStringList& files);
@@ -133,6 +137,10 @@ private:
   void updateVolumeList();
   void updateItemSlider();
   void updateWindowLevelBoxes();
+  /// Several files: time points or modalities (asked unless headless); false when cancelled.
+  bool askSequenceKind(const QStringList& files, std::string& kind);
+  /// Add volumes read by meshseg::ReadVolumeFiles and show them; a failure rolls back.
+  bool addVolumes(const QStringList& files, const meshseg::LoadedVolumeSet& loaded);
   /// Every node added since \p before goes again and the display is \p displayed again: a failed
   /// open leaves the scene as it was.
   void rollBack(const std::set<std::string>& before, const std::string& displayed);

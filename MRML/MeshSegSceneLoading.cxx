@@ -44,24 +44,79 @@ vtkSmartPointer<vtkMRMLVolumeNode> MakeVolumeNode(const LoadedVolume& loaded, co
   return volume;
 }
 
-/// Build the sequence off-scene (this checks the geometry), then add volumes and sequence.
-vtkMRMLVolumeSequenceNode* AddSequence(vtkMeshSegScene* scene, const std::vector<vtkSmartPointer<vtkMRMLVolumeNode>>& volumes,
-                                       const std::vector<std::string>& indexValues, const std::string& kind,
-                                       const std::string& name)
+/// The sequence of the volumes, built off-scene (this checks their geometry).
+LoadedVolumeSet MakeSequence(std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes,
+                             const std::vector<std::string>& indexValues, const std::string& kind, const std::string& name)
 {
-  auto sequence = vtkSmartPointer<vtkMRMLVolumeSequenceNode>::New();
-  sequence->SetName(name);
-  sequence->SetKind(vtkMRMLVolumeSequenceNode::KindFromName(kind));
+  LoadedVolumeSet set;
+  set.sequence = vtkSmartPointer<vtkMRMLVolumeSequenceNode>::New();
+  set.sequence->SetName(name);
+  set.sequence->SetKind(vtkMRMLVolumeSequenceNode::KindFromName(kind));
   for (size_t i = 0; i < volumes.size(); ++i)
-    sequence->AddItem(volumes[i], indexValues[i]);
-  vtkMeshSegSceneBatch batch(scene);
-  for (const auto& volume : volumes)
-    scene->AddNode(volume);
-  scene->AddNode(sequence);
-  return sequence;
+    set.sequence->AddItem(volumes[i], indexValues[i]);
+  set.volumes = std::move(volumes);
+  return set;
+}
+
+LoadedVolumeSet ReadSequenceFiles(const std::vector<std::string>& paths, const std::string& kind, const std::string& name)
+{
+  vtkMRMLVolumeSequenceNode::KindFromName(kind);
+  if (paths.empty())
+    throw std::invalid_argument("A volume sequence needs at least one file");
+  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  std::vector<std::string> indexValues;
+  for (size_t i = 0; i < paths.size(); ++i)
+  {
+    volumes.push_back(MakeVolumeNode(ReadVolume(paths[i]), DefaultName(paths[i], "")));
+    indexValues.push_back(kind == "time" ? std::to_string(i) : volumes.back()->GetName());
+  }
+  return MakeSequence(std::move(volumes), indexValues, kind, name.empty() ? DefaultName(paths.front(), "") + "_sequence" : name);
+}
+
+LoadedVolumeSet ReadSequenceFile(const std::string& path, const std::string& kind, const std::string& name)
+{
+  vtkMRMLVolumeSequenceNode::KindFromName(kind);
+  const std::vector<LoadedVolume> loaded = ReadVolumeSeries(path);
+  const std::string base = DefaultName(path, name);
+  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  std::vector<std::string> indexValues;
+  for (size_t i = 0; i < loaded.size(); ++i)
+  {
+    volumes.push_back(MakeVolumeNode(loaded[i], base + "_" + std::to_string(i)));
+    indexValues.push_back(std::to_string(i));
+  }
+  return MakeSequence(std::move(volumes), indexValues, kind, base);
 }
 
 } // namespace
+
+LoadedVolumeSet ReadVolumeFiles(const std::vector<std::string>& paths, const std::string& kind)
+{
+  if (paths.size() > 1)
+    return ReadSequenceFiles(paths, kind, "");
+  if (paths.empty())
+    throw std::invalid_argument("No volume file given");
+  // A 4D file becomes a sequence of its volumes, a 3D file a volume (the header tells which).
+  if (CountVolumesInFile(paths[0]) > 1)
+    return ReadSequenceFile(paths[0], kind, "");
+  LoadedVolumeSet set;
+  set.volumes.push_back(MakeVolumeNode(ReadVolume(paths[0]), DefaultName(paths[0], "")));
+  return set;
+}
+
+vtkMRMLNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set)
+{
+  RequireScene(scene);
+  if (set.volumes.empty() || (!set.sequence && set.volumes.size() != 1))
+    throw std::invalid_argument("AddVolumeSet: one volume, or the volumes of a sequence");
+  vtkMeshSegSceneBatch batch(scene);
+  for (const auto& volume : set.volumes)
+    scene->AddNode(volume);
+  if (!set.sequence)
+    return set.volumes.front();
+  scene->AddNode(set.sequence);
+  return set.sequence;
+}
 
 vtkMRMLVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path, const std::string& name)
 {
@@ -75,34 +130,14 @@ vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFiles(vtkMeshSegScene* scene, co
                                                       const std::string& kind, const std::string& name)
 {
   RequireScene(scene);
-  vtkMRMLVolumeSequenceNode::KindFromName(kind);
-  if (paths.empty())
-    throw std::invalid_argument("A volume sequence needs at least one file");
-  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
-  std::vector<std::string> indexValues;
-  for (size_t i = 0; i < paths.size(); ++i)
-  {
-    volumes.push_back(MakeVolumeNode(ReadVolume(paths[i]), DefaultName(paths[i], "")));
-    indexValues.push_back(kind == "time" ? std::to_string(i) : volumes.back()->GetName());
-  }
-  return AddSequence(scene, volumes, indexValues, kind, name.empty() ? DefaultName(paths.front(), "") + "_sequence" : name);
+  return vtkMRMLVolumeSequenceNode::SafeDownCast(AddVolumeSet(scene, ReadSequenceFiles(paths, kind, name)));
 }
 
 vtkMRMLVolumeSequenceNode* AddVolumeSequenceFromFile(vtkMeshSegScene* scene, const std::string& path,
                                                      const std::string& kind, const std::string& name)
 {
   RequireScene(scene);
-  vtkMRMLVolumeSequenceNode::KindFromName(kind);
-  const std::vector<LoadedVolume> loaded = ReadVolumeSeries(path);
-  const std::string base = DefaultName(path, name);
-  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
-  std::vector<std::string> indexValues;
-  for (size_t i = 0; i < loaded.size(); ++i)
-  {
-    volumes.push_back(MakeVolumeNode(loaded[i], base + "_" + std::to_string(i)));
-    indexValues.push_back(std::to_string(i));
-  }
-  return AddSequence(scene, volumes, indexValues, kind, base);
+  return vtkMRMLVolumeSequenceNode::SafeDownCast(AddVolumeSet(scene, ReadSequenceFile(path, kind, name)));
 }
 
 vtkMRMLMeshNode* AddMesh(vtkMeshSegScene* scene, const SurfaceMesh& mesh, const std::string& name)

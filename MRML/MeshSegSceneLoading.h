@@ -6,6 +6,10 @@
 #include "MeshSegMRMLExport.h"
 #include "MeshSegMeshBuilder.h"
 #include "MeshSegSurfaceMesh.h"
+#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+
+#include <vtkSmartPointer.h>
 
 #include <array>
 #include <string>
@@ -13,10 +17,25 @@
 
 class vtkMeshSegScene;
 class vtkMRMLMeshNode;
-class vtkMRMLVolumeNode;
-class vtkMRMLVolumeSequenceNode;
+class vtkMRMLNode;
 
 namespace meshseg {
+
+/// Volumes read and checked but in no scene yet: one 3D volume, or the volumes of a 4D data set
+/// and the sequence that holds them. Reading touches no scene, so it may run on a task's thread.
+struct LoadedVolumeSet
+{
+  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  vtkSmartPointer<vtkMRMLVolumeSequenceNode> sequence; ///< nullptr for one 3D volume
+};
+
+/// What MeshStudio's File > Open Volume reads: one file (a 3D volume; a 4D file is a time series
+/// of its volumes) or several 3D files, one 4D data set of \p kind ("time" or "modality") in
+/// their order. Throws (meshseg::DataError, std::invalid_argument) before anything is built.
+MESHSEGMRML_EXPORT LoadedVolumeSet ReadVolumeFiles(const std::vector<std::string>& paths, const std::string& kind = "time");
+
+/// Adds what ReadVolumeFiles read, in one scene batch; returns the sequence, or the volume.
+MESHSEGMRML_EXPORT vtkMRMLNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set);
 
 /// A 3D volume file or a DICOM series folder.
 MESHSEGMRML_EXPORT vtkMRMLVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path,

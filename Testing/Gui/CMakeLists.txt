@@ -49,6 +49,7 @@ target_compile_definitions(MeshStudioBareStartTest PRIVATE
 add_dependencies(MeshStudioBareStartTest qSlicerMeshSegmentationModule)
 foreach(test_function
     aVolumeFromABareStartGetsAFirstSegmentation
+    fileOpenVolumeReadsOffTheGuiThread
     aVolumeOfAnotherSizeOpensAsItsOwn
     badAndMismatchedFilesLeaveTheSceneAsItWas
     anExceptionInAnEventHandlerIsShownAndTheWindowGoesOn

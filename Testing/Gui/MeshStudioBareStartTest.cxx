@@ -208,6 +208,29 @@ private slots:
     QCOMPARE(QString::fromStdString(meshseg::MeshInvariantViolation(read, true)), QString());
   }
 
+  void fileOpenVolumeReadsOffTheGuiThread()
+  {
+    // File > Open Volume: the window goes on while the file is read; then the volume is shown.
+    this->Window->openVolumesInBackground({ SharedMri() });
+    QVERIFY(this->Window->isTaskRunning());
+    QVERIFY(this->Window->scene()->GetNodesByClass("vtkMRMLVolumeNode").empty()); // added when read
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 20000);
+    QVERIFY(this->Window->displayedVolume());
+    QCOMPARE(this->Window->displayedVolume()->GetDimensions()[1], size_t(206));
+    QVERIFY(this->panel() && this->panel()->isVisible());
+    // A file that fails there: a message, and the scene as it was.
+    const auto nodes = NodeIDs(this->Window->scene());
+    const QString garbage = QDir(this->Work.path()).filePath("garbage.nii.gz");
+    QFile file(garbage);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("not a NIfTI file");
+    file.close();
+    this->Window->openVolumesInBackground({ garbage });
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 20000);
+    QVERIFY(NodeIDs(this->Window->scene()) == nodes);
+    QVERIFY(this->Window->findChild<QLabel*>("StatusMessage")->text().startsWith("Cannot open"));
+  }
+
   void aVolumeOfAnotherSizeOpensAsItsOwn()
   {
     QVERIFY(QFile::exists(SharedMri()));
