@@ -25,6 +25,7 @@ foreach(test_function
     thePanelAndTheViewsFollowAChangeMadeOutside
     edgeOverlayShowsTheDetectedEdges
     aStartSphereIsPlacedWhereTheUserClicks
+    aStartSphereOnAFourDDataSetIsTheDisplayedItemsMesh
     aClickInTheHistoryGoesBackToThatStep
     aFourDDataSetSwitchesVolumesWithTheArrowKeys
     severalVolumeFilesAreOneFourDDataSetInTheirOrder

@@ -440,6 +440,31 @@ private slots:
     QTRY_COMPARE_WITH_TIMEOUT(CountColour(Grab(view), cyan, 30), 0, 2000);
   }
 
+  void aStartSphereOnAFourDDataSetIsTheDisplayedItemsMesh()
+  {
+    // On the 4D cine: the sphere becomes the displayed item's mesh, and the next click (meant as a
+    // deformation centre) places no second sphere.
+    QVERIFY(this->Window->openVolumes({ QDir(this->Demo.path()).filePath("lv_cine.nrrd") }));
+    vtkMRMLVolumeSequenceNode* sequence = this->Window->displayedSequence();
+    QVERIFY(sequence);
+    QApplication::processEvents();
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    this->Window->renderAllNow();
+    FindButton<QPushButton>(this->Panel, "Place start sphere")->click();
+    const QPoint pixel = view->renderWidget()->rect().center();
+    QTest::mouseClick(view->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel);
+    QApplication::processEvents();
+    vtkMRMLMeshNode* sphere = this->mesh();
+    QCOMPARE(QString::fromStdString(sphere->GetName()), QString("Sphere"));
+    QCOMPARE(sequence->GetMesh(sequence->GetCurrentItem()), sphere);
+    QVERIFY(!this->settings()->isPlacingSphere());
+    const size_t meshes = this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode").size();
+    this->chooseMode("Simple deformation");
+    QTest::mouseClick(view->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel + QPoint(30, 0));
+    QApplication::processEvents();
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode").size(), meshes);
+  }
+
   void aStartSphereIsPlacedWhereTheUserClicks()
   {
     qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
