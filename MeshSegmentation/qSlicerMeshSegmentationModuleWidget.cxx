@@ -139,9 +139,10 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
     this->SliceEditors.push_back(editor);
     connect(view, &qMeshStudioSliceView::sliceIndexChanged, editor, [editor] { editor->refresh(); });
     connect(editor, &qMeshSegSliceCutEditor::guardScaledBack, this, [this](double scaledTo) {
-      this->showStatus(QString("The drop was scaled back to %1 % of the drag: all of it would have made the surface "
+      this->showStatus(QString("%1: scaled back to %2 % of the drag, because all of it would have made the surface "
                                "cross itself. The orange mark is where the mesh stopped, the line leads to where you "
                                "dropped.")
+                         .arg(this->statusText())
                          .arg(100.0 * scaledTo, 0, 'f', 0),
                        false);
     });

@@ -467,6 +467,7 @@ bool qMeshSegSliceCutEditor::pressDeformation(const QPoint& pixel, bool right)
 void qMeshSegSliceCutEditor::finishDrag()
 {
   QString label;
+  double scaledBack = 1.0;
   try
   {
     if (this->Dragging)
@@ -485,7 +486,7 @@ void qMeshSegSliceCutEditor::finishDrag()
         const Vec3Array stopped{ c[0] + result.scaledTo * (d[0] - c[0]), c[1] + result.scaledTo * (d[1] - c[1]),
                                  c[2] + result.scaledTo * (d[2] - c[2]) };
         this->showGuardMark(stopped, d);
-        emit this->guardScaledBack(result.scaledTo);
+        scaledBack = result.scaledTo;
       }
     }
     else if (this->Transforming)
@@ -502,6 +503,8 @@ void qMeshSegSliceCutEditor::finishDrag()
   this->setArea({});
   this->refresh();
   emit this->operationFinished(label);
+  if (scaledBack < 1.0)
+    emit this->guardScaledBack(scaledBack); // after the step's label: the panel adds why
 }
 
 void qMeshSegSliceCutEditor::cancelAll()

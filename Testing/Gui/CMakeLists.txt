@@ -57,6 +57,7 @@ foreach(test_function
     theNavigationShowsWhatTheUserPointsAtAndSets
     theMeshBoxNamesShowsAndRemovesTheMesh
     operationsSayWhatTheyDidOrWhyNothing
+    aScaledBackDropIsExplainedInTheView
     theHistoryAndTheAreasAreInSight)
   add_test(NAME gui.bare.${test_function}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioBareStartTest> ${test_function}

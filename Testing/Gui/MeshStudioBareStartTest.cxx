@@ -491,6 +491,37 @@ private slots:
     QVERIFY2(std::abs(angle - 90.0) < 3.0, qPrintable(rotation)); // 90 degrees, give or take a pixel
   }
 
+  void aScaledBackDropIsExplainedInTheView()
+  {
+    QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
+    const auto centre = this->placeSphere(this->viewCentre()); // radius 10 mm
+    // Normals, no Sticky Edges or smoothing: a drag of the rim 15 mm inwards and sideways would
+    // fold the surface through itself; the guard keeps a part of it.
+    QTest::keyClick(this->Window.get(), Qt::Key_6);
+    QCOMPARE(this->settings()->mode(), qMeshSegEditSettings::Mode::NormalsDeformation);
+    FindButton<QCheckBox>(this->panel(), "Sticky Edges")->setChecked(false);
+    FindButton<QCheckBox>(this->panel(), "Smooth sharp vertices after a drop")->setChecked(false);
+    this->Window->renderAllNow();
+    const std::array<double, 3> rim{ centre[0] + 10.0, centre[1], centre[2] };
+    const std::array<double, 3> drop{ rim[0] - 7.5, rim[1] + 13.0, rim[2] };
+    const QPoint press = this->axial()->worldToDisplay(rim.data()).toPoint();
+    const QPoint release = this->axial()->worldToDisplay(drop.data()).toPoint();
+    QTest::mouseClick(this->axial()->renderWidget(), Qt::LeftButton, Qt::NoModifier, press);
+    this->rightDrag(press, release);
+    QCOMPARE(this->history()->count(), 1);
+    QVERIFY2(this->panelStatus().contains("scaled back to"), qPrintable(this->panelStatus()));
+    QCOMPARE(meshseg::CountSelfIntersections(this->mesh()->GetMesh()), size_t(0));
+    auto* editor = this->panel()->findChildren<qMeshSegSliceCutEditor*>().at(0);
+    QVERIFY(editor->isGuardMarkShown());
+    this->axial()->renderNow();
+    QVERIFY(CountColour(Grab(this->axial()), qMeshSegSliceCutEditor::GuardColour, 40) > 10);
+    // The next press takes the mark away.
+    QTest::mouseClick(this->axial()->renderWidget(), Qt::LeftButton, Qt::NoModifier, press);
+    QTest::mousePress(this->axial()->renderWidget(), Qt::RightButton, Qt::NoModifier, press);
+    QVERIFY(!editor->isGuardMarkShown());
+    QTest::keyClick(this->axial()->renderWidget(), Qt::Key_Escape);
+  }
+
   void theHistoryAndTheAreasAreInSight()
   {
     QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
