@@ -68,7 +68,7 @@ endforeach()
 
 # The one test with real X events (xdotool through the X server, not QTest's synthetic events).
 add_test(NAME gui.xdotool_smoke
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_smoke.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_smoke.py
           $<TARGET_FILE:MeshStudio> $<TARGET_FILE:meshseg>)
 set_tests_properties(gui.xdotool_smoke PROPERTIES LABELS gui TIMEOUT 300)
 

@@ -126,14 +126,21 @@ private:
     QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, to);
   }
 
-  /// A dialog the next action opens (modal, so it is handled from a timer): \p handle it.
+  /// A dialog the next action opens (modal, so it is handled from a timer that looks for it every
+  /// 50 ms, however long it takes to appear on a loaded machine): \p handle it.
   void whenDialogOpens(std::function<void(QWidget*)> handle)
   {
-    QTimer::singleShot(100, this, [handle] {
-      QWidget* dialog = QApplication::activeModalWidget();
-      if (dialog)
+    auto* poll = new QTimer(this);
+    poll->setInterval(50);
+    connect(poll, &QTimer::timeout, this, [poll, handle] {
+      if (QWidget* dialog = QApplication::activeModalWidget())
+      {
+        poll->stop();
+        poll->deleteLater();
         handle(dialog);
+      }
     });
+    poll->start();
   }
 
 private slots:

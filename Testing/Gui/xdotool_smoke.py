@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""MeshStudio driven with real X events, as a person uses it (run under xvfb-run, no window manager).
+"""MeshStudio driven with real X events, as a person uses it (on an Xvfb of its own, no window manager).
 
 QTest's synthetic events never pass through the X server; this test does. It starts MeshStudio on
 the demo data, takes a screenshot of the X screen (xwd), finds the pink cut of the axial view in its
@@ -93,8 +93,33 @@ def focus(name):
     return window
 
 
+def start_x_server():
+    """An Xvfb of this test's own (no window manager): -displayfd hands back a free display number,
+    so that tests run in parallel never share a server."""
+    read, write = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1600x1000x24", "-nolisten", "tcp"],
+                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write)
+    with os.fdopen(read) as pipe:
+        number = pipe.readline().strip()
+    if not number:
+        server.kill()
+        raise SystemExit("Xvfb did not start")
+    os.environ["DISPLAY"] = ":" + number
+    return server
+
+
 def main():
     meshstudio, meshseg = sys.argv[1:3]
+    server = start_x_server()
+    try:
+        run(meshstudio, meshseg)
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def run(meshstudio, meshseg):
     demo = tempfile.mkdtemp(prefix="meshseg-xdotool-")
     saved = os.path.join(demo, "dragged.obj")
     env = dict(os.environ, XDG_RUNTIME_DIR=tempfile.mkdtemp(prefix="xdg-"))
