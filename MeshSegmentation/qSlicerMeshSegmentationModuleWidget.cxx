@@ -404,7 +404,8 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   this->MeshSelector = new QComboBox(box);
   this->MeshSelector->setToolTip("The mesh being segmented, one of the scene's meshes (for a 4D data set, the "
                                  "displayed volume's own mesh)");
-  auto* rename = new QPushButton("Rename...", box);
+  this->RenameButton = new QPushButton("Rename...", box);
+  QPushButton* rename = this->RenameButton;
   rename->setToolTip("Rename the chosen mesh");
   this->DeleteButton = new QPushButton("Delete", box);
   this->DeleteButton->setToolTip("Remove the chosen mesh from the scene (its history goes with it)");
@@ -585,7 +586,8 @@ void qSlicerMeshSegmentationModuleWidget::setMeshColour(const QColor& colour)
 void qSlicerMeshSegmentationModuleWidget::updateDisplayControls()
 {
   vtkMRMLMeshDisplayNode* display = this->chosenDisplay();
-  for (QWidget* control : std::initializer_list<QWidget*>{ this->Visible3D, this->Visible2D, this->ColourButton, this->Opacity, this->DeleteButton })
+  for (QWidget* control : std::initializer_list<QWidget*>{ this->Visible3D, this->Visible2D, this->ColourButton, this->Opacity,
+                                                         this->RenameButton, this->DeleteButton })
     control->setEnabled(display != nullptr);
   if (!display)
     return;

@@ -126,6 +126,7 @@ private:
   QComboBox* MeshSelector = nullptr;
   QDoubleSpinBox* SphereRadius = nullptr;
   QPushButton* PlaceSphere = nullptr;
+  QPushButton* RenameButton = nullptr;
   QPushButton* DeleteButton = nullptr;
   QPushButton* ColourButton = nullptr;
   QCheckBox* Visible3D = nullptr;
