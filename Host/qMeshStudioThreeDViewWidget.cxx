@@ -211,7 +211,7 @@ void qMeshStudioThreeDViewWidget::resetCamera()
   {
     for (int i = 0; i < 3; ++i)
     {
-      const double middle = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]), half = 0.7 * (bounds[2 * i + 1] - bounds[2 * i]);
+      const double middle = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]), half = bounds[2 * i + 1] - bounds[2 * i];
       bounds[2 * i] = middle - half;
       bounds[2 * i + 1] = middle + half;
     }
