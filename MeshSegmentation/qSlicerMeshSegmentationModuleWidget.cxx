@@ -411,7 +411,8 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   this->DeleteButton->setToolTip("Remove the chosen mesh from the scene (its history goes with it)");
   auto* load = new QPushButton("Load...", box);
   load->setToolTip("Load a mesh (OBJ, STL, PLY, OFF, VTK, VTP; millimetres, LPS) and edit it");
-  auto* save = new QPushButton("Save...", box);
+  this->SaveButton = new QPushButton("Save...", box);
+  QPushButton* save = this->SaveButton;
   save->setToolTip("Save the mesh being segmented");
   this->Visible3D = new QCheckBox("3D", box);
   this->Visible3D->setToolTip("Show the mesh in the 3D view");
@@ -587,7 +588,7 @@ void qSlicerMeshSegmentationModuleWidget::updateDisplayControls()
 {
   vtkMRMLMeshDisplayNode* display = this->chosenDisplay();
   for (QWidget* control : std::initializer_list<QWidget*>{ this->Visible3D, this->Visible2D, this->ColourButton, this->Opacity,
-                                                         this->RenameButton, this->DeleteButton })
+                                                         this->RenameButton, this->DeleteButton, this->SaveButton })
     control->setEnabled(display != nullptr);
   if (!display)
     return;
@@ -660,6 +661,9 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
     try
     {
       this->Logic->SetActiveVolume(volume);
+      this->showStatus("No mesh yet: press Place start sphere (p) and click on the structure in a slice view, "
+                       "or Load... a mesh",
+                       false);
     }
     catch (const std::exception& e)
     {
@@ -713,9 +717,9 @@ void qSlicerMeshSegmentationModuleWidget::refreshAll(qMeshStudioView* first)
         this->SliceEditors[static_cast<size_t>(v)]->refresh();
     first->renderNow();
     this->updateHistory(); // the new step is listed at once
-    const unsigned long turn = ++this->RenderTurn;
+    const unsigned long turn = ++this->RefreshTurn; // a newer refresh makes this one's rest moot
     QTimer::singleShot(0, this, [this, turn, view = QPointer<qMeshStudioView>(first)] {
-      if (turn == this->RenderTurn)
+      if (turn == this->RefreshTurn)
         this->refreshRest(view);
     });
     return;
@@ -739,24 +743,28 @@ void qSlicerMeshSegmentationModuleWidget::refreshRest(qMeshStudioView* rendered)
 
 void qSlicerMeshSegmentationModuleWidget::renderInTurn(qMeshStudioView* rendered)
 {
-  // One view per event: the first now, each of the others from the event loop after the one
-  // before, so that the mouse and keys are served between two renders (a software-rendered view
-  // takes 20 to 50 ms; all four at once blocked the window for 100 to 400 ms after every drop).
-  std::vector<QPointer<qMeshStudioView>> views;
+  // One view per event: each from the event loop after the one before, so that the mouse and keys
+  // are served between two renders (a software-rendered view takes 20 to 50 ms; all four at once
+  // blocked the window for 100 to 400 ms after every drop). A newer refresh replaces the views
+  // still waiting.
+  this->ViewsToRender.clear();
   for (int v = 0; v < this->App->sliceViewCount(); ++v)
     if (this->App->sliceView(v) != rendered)
-      views.emplace_back(this->App->sliceView(v));
-  views.emplace_back(this->App->threeDView());
-  const unsigned long turn = ++this->RenderTurn; // a newer refresh takes over the views still waiting
-  auto next = std::make_shared<std::function<void(size_t)>>();
-  *next = [this, views, turn, next](size_t i) {
-    if (turn != this->RenderTurn || i >= views.size())
-      return;
-    if (views[i])
-      views[i]->renderNow();
-    QTimer::singleShot(0, this, [next, i] { (*next)(i + 1); });
-  };
-  (*next)(0);
+      this->ViewsToRender.emplace_back(this->App->sliceView(v));
+  this->ViewsToRender.emplace_back(this->App->threeDView());
+  this->renderNextView();
+}
+
+void qSlicerMeshSegmentationModuleWidget::renderNextView()
+{
+  if (this->ViewsToRender.empty())
+    return;
+  const QPointer<qMeshStudioView> view = this->ViewsToRender.front();
+  this->ViewsToRender.erase(this->ViewsToRender.begin());
+  if (view)
+    view->renderNow();
+  if (!this->ViewsToRender.empty())
+    QTimer::singleShot(0, this, &qSlicerMeshSegmentationModuleWidget::renderNextView);
 }
 
 void qSlicerMeshSegmentationModuleWidget::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)

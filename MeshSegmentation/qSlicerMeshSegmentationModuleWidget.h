@@ -11,6 +11,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <QPointer>
 #include <QString>
 #include <QWidget>
 
@@ -59,10 +60,6 @@ public:
   qMeshSegSliceCutEditor* sliceEditor(int view) const { return this->SliceEditors.at(static_cast<size_t>(view)); }
   qMeshSegThreeDEditor* threeDEditor() const { return this->ThreeDEditor; }
   QComboBox* meshSelector() const { return this->MeshSelector; }
-  QToolBar* toolBar() const { return this->ToolBar; }
-  QCheckBox* visible3DBox() const { return this->Visible3D; }
-  QCheckBox* visible2DBox() const { return this->Visible2D; }
-  QSlider* opacitySlider() const { return this->Opacity; }
   /// The last message the panel showed (tests read it).
   QString statusText() const;
 
@@ -103,6 +100,7 @@ private:
   /// The editors now, then every view but \p rendered in turn.
   void refreshRest(qMeshStudioView* rendered);
   void renderInTurn(qMeshStudioView* rendered);
+  void renderNextView();
   void onSceneEvent(unsigned long event, void* node);
   /// Undo (forward false) or redo one step; the marks go when the topology changed.
   void restoreStep(bool forward);
@@ -127,6 +125,7 @@ private:
   QDoubleSpinBox* SphereRadius = nullptr;
   QPushButton* PlaceSphere = nullptr;
   QPushButton* RenameButton = nullptr;
+  QPushButton* SaveButton = nullptr;
   QPushButton* DeleteButton = nullptr;
   QPushButton* ColourButton = nullptr;
   QCheckBox* Visible3D = nullptr;
@@ -140,5 +139,6 @@ private:
   QAction* RedoAction = nullptr;
   QTimer* FollowTimer = nullptr;
   bool Syncing = false;
-  unsigned long RenderTurn = 0;
+  unsigned long RefreshTurn = 0;
+  std::vector<QPointer<qMeshStudioView>> ViewsToRender;
 };

@@ -168,6 +168,8 @@ private slots:
   {
     QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
     QVERIFY2(this->panel() && this->panel()->isVisible(), "opening a volume shows the Mesh Segmentation panel");
+    QVERIFY2(this->panelStatus().contains("Place start sphere"), qPrintable(this->panelStatus())); // what to do first
+    QVERIFY(!FindButton<QPushButton>(this->panel(), "Save...")->isEnabled());
     QApplication::processEvents();
     this->Window->renderAllNow();
 
