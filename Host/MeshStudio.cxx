@@ -16,14 +16,14 @@
 #include <QDir>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <cstdio>
 
 int main(int argc, char* argv[])
 {
   meshseg::SilenceToolkitLogging();
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   qMeshStudioSafeApplication app(argc, argv); // an exception in an event handler is shown, not fatal
   QCoreApplication::setOrganizationName("MeshSegmentation");
   QCoreApplication::setApplicationName("MeshStudio");

@@ -37,6 +37,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QPointer>
 #include <QProcess>
 #include <QProgressBar>
@@ -50,6 +51,7 @@
 #include <QTextBrowser>
 #include <QThread>
 #include <QVBoxLayout>
+#include <QVTKOpenGLStereoWidget.h>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <itkImage.h>
@@ -205,6 +207,13 @@ qMeshStudioMainWindow::qMeshStudioMainWindow(QWidget* parent)
 
 qMeshStudioMainWindow::~qMeshStudioMainWindow()
 {
+  // A task's thread uses the scene and the modules' logic: it stops (its next stage throws) and
+  // ends before they go.
+  if (this->TaskRunning)
+  {
+    this->cancelTask();
+    this->Task.waitForFinished();
+  }
   this->Scene->RemoveObserver(this->SceneObserver);
   // Panels (and the modules' observers) go before the scene and the views they use.
   delete this->ModuleTabs;
@@ -1016,16 +1025,28 @@ void qMeshStudioMainWindow::updateWindowLevelBoxes()
   this->WindowPresets->setCurrentIndex(std::min(shown, this->WindowPresets->count() - 1));
 }
 
+namespace {
+/// The nodes the host's views and lists show; the others (an edge map, say) are the modules'.
+bool ShownByTheHost(vtkMRMLNode* node)
+{
+  return vtkMRMLVolumeNode::SafeDownCast(node) || vtkMRMLVolumeSequenceNode::SafeDownCast(node) ||
+    vtkMRMLMeshNode::SafeDownCast(node) || vtkMRMLMeshDisplayNode::SafeDownCast(node);
+}
+} // namespace
+
 void qMeshStudioMainWindow::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* self = static_cast<qMeshStudioMainWindow*>(clientData);
+  auto* node = static_cast<vtkMRMLNode*>(callData);
+  if (node && !ShownByTheHost(node))
+    return; // no view of the host changes (refreshing them all cost 60 to 80 ms after every edge update)
   if (QThread::currentThread() != self->thread())
   {
     // An event from a task's thread: the views follow on the GUI thread once the task is done.
     self->SceneDirtyDuringTask = true;
     return;
   }
-  self->onSceneEvent(event, static_cast<vtkMRMLNode*>(callData));
+  self->onSceneEvent(event, node);
 }
 
 void qMeshStudioMainWindow::onSceneEvent(unsigned long event, vtkMRMLNode* node)
@@ -1123,7 +1144,17 @@ bool qMeshStudioMainWindow::saveScreenshot(const QString& file)
   QApplication::processEvents();
   this->renderAllNow();
   QApplication::processEvents();
-  const QPixmap pixmap = this->grab();
+  QPixmap pixmap = this->grab();
+  {
+    // The views are native windows, which a widget grab leaves empty: each paints its own frame.
+    QPainter painter(&pixmap);
+    std::vector<QVTKOpenGLStereoWidget*> views{ this->ThreeDView->renderWidget() };
+    for (qMeshStudioSliceViewWidget* view : this->SliceViews)
+      views.push_back(view->renderWidget());
+    for (QVTKOpenGLStereoWidget* view : views)
+      if (view->isVisible())
+        painter.drawImage(QRect(view->mapTo(this, QPoint(0, 0)), view->size()), view->grabFramebuffer());
+  }
   if (pixmap.isNull() || !pixmap.save(file, "PNG"))
   {
     this->showMessage("Cannot write the screenshot " + file, true);
@@ -1169,7 +1200,7 @@ bool qMeshStudioMainWindow::runTask(const QString& title,
     if (this->SceneDirtyDuringTask)
       this->refreshFromScene();
   });
-  watcher->setFuture(QtConcurrent::run([work = std::move(work), cancelled, progress]() -> QString {
+  this->Task = QtConcurrent::run([work = std::move(work), cancelled, progress]() -> QString {
     try
     {
       work(*cancelled, progress);
@@ -1179,7 +1210,8 @@ bool qMeshStudioMainWindow::runTask(const QString& title,
     {
       return *cancelled ? QString("Cancelled") : QString::fromUtf8(e.what());
     }
-  }));
+  });
+  watcher->setFuture(this->Task);
   return true;
 }
 

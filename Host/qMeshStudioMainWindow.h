@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <QFuture>
 #include <QMainWindow>
 #include <QStringList>
 
@@ -190,4 +191,5 @@ private:
   bool TaskRunning = false;
   std::atomic<bool> SceneDirtyDuringTask{ false }; // also set from a task's thread
   std::shared_ptr<std::atomic<bool>> TaskCancelled;
+  QFuture<QString> Task; ///< the running task's result, waited for before the window goes
 };

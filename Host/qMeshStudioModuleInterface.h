@@ -20,14 +20,14 @@ class QIcon;
 class QPoint;
 class QPointF;
 class QWidget;
-class QVTKOpenGLNativeWidget;
+class QVTKOpenGLStereoWidget;
 class vtkMeshSegScene;
 class vtkMRMLVolumeNode;
 class vtkMRMLVolumeSequenceNode;
 class vtkRenderer;
 
-#define MESHSTUDIO_MODULE_INTERFACE_VERSION 1
-#define MESHSTUDIO_MODULE_IID "org.meshsegmentation.MeshStudio.Module/1"
+#define MESHSTUDIO_MODULE_INTERFACE_VERSION 2
+#define MESHSTUDIO_MODULE_IID "org.meshsegmentation.MeshStudio.Module/2"
 
 /// A render view of the host (a slice view or the 3D view).
 class MESHSTUDIOMODULEINTERFACE_EXPORT qMeshStudioView : public QObject
@@ -35,8 +35,10 @@ class MESHSTUDIOMODULEINTERFACE_EXPORT qMeshStudioView : public QObject
   Q_OBJECT
 public:
   using QObject::QObject;
-  /// The widget that receives the mouse and keyboard; modules install event filters on it.
-  virtual QVTKOpenGLNativeWidget* renderWidget() const = 0;
+  /// The widget that receives the mouse and keyboard; modules install event filters on it. It
+  /// renders into a native window of its own (no composition of the main window after each render
+  /// in software OpenGL), whose events it receives.
+  virtual QVTKOpenGLStereoWidget* renderWidget() const = 0;
   /// The renderer into which modules add their props.
   virtual vtkRenderer* renderer() const = 0;
   /// Render now (the view being interacted with).

@@ -2,14 +2,14 @@
 
 #include <QPoint>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 
 qMeshStudioRenderSurface::qMeshStudioRenderSurface(QWidget* widgetParent, QObject* parent)
   : QObject(parent)
 {
-  this->Widget = new QVTKOpenGLNativeWidget(widgetParent);
+  this->Widget = new QVTKOpenGLStereoWidget(widgetParent);
   this->Widget->setMinimumSize(160, 120);
   this->Widget->setFocusPolicy(Qt::StrongFocus);
   this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();

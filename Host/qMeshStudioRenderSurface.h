@@ -13,7 +13,7 @@
 
 class QPoint;
 class QTimer;
-class QVTKOpenGLNativeWidget;
+class QVTKOpenGLStereoWidget;
 class QWidget;
 class vtkGenericOpenGLRenderWindow;
 
@@ -24,7 +24,7 @@ public:
   qMeshStudioRenderSurface(QWidget* widgetParent, QObject* parent);
   ~qMeshStudioRenderSurface() override;
 
-  QVTKOpenGLNativeWidget* widget() const { return this->Widget; }
+  QVTKOpenGLStereoWidget* widget() const { return this->Widget; }
   vtkRenderer* renderer() const { return this->Renderer; }
   /// Runs before every render, e.g. to bring lazily updated data up to date.
   void setBeforeRender(std::function<void()> beforeRender) { this->BeforeRender = std::move(beforeRender); }
@@ -36,7 +36,7 @@ public:
   void displayRay(const QPoint& pixel, double nearPoint[3], double farPoint[3]) const;
 
 private:
-  QVTKOpenGLNativeWidget* Widget;
+  QVTKOpenGLStereoWidget* Widget;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
   QTimer* Timer;

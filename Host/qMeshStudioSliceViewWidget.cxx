@@ -8,7 +8,7 @@
 #include <QSlider>
 #include <QVBoxLayout>
 #include <QHBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <QWheelEvent>
 
 #include <vtkActor.h>

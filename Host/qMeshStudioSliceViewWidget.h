@@ -39,7 +39,7 @@ public:
   /// "Axial", "Coronal" or "Sagittal" after the LPS axis closest to the view's normal.
   QString title() const;
 
-  QVTKOpenGLNativeWidget* renderWidget() const override { return this->Surface->widget(); }
+  QVTKOpenGLStereoWidget* renderWidget() const override { return this->Surface->widget(); }
   vtkRenderer* renderer() const override { return this->Surface->renderer(); }
   void renderNow() override { this->Surface->renderNow(); }
   void scheduleRender() override { this->Surface->scheduleRender(); }

@@ -7,7 +7,7 @@
 #include "vtkMeshSegScene.h"
 
 #include <QKeyEvent>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>

@@ -44,7 +44,7 @@ public:
   void meshesModified();
   void resetCamera();
 
-  QVTKOpenGLNativeWidget* renderWidget() const override { return this->Surface->widget(); }
+  QVTKOpenGLStereoWidget* renderWidget() const override { return this->Surface->widget(); }
   vtkRenderer* renderer() const override { return this->Surface->renderer(); }
   void renderNow() override { this->Surface->renderNow(); }
   void scheduleRender() override { this->Surface->scheduleRender(); }

@@ -1125,11 +1125,18 @@ vtkSlicerMeshSegmentationLogic::EdgeResult vtkSlicerMeshSegmentationLogic::Detec
   return result;
 }
 
-bool vtkSlicerMeshSegmentationLogic::RecomputeEdgesIfNeeded()
+bool vtkSlicerMeshSegmentationLogic::EdgesNeedUpdate() const
 {
-  vtkMRMLEdgeMapNode* map = this->GetEdgeMap();
-  vtkMRMLMeshNode* mesh = this->GetActiveMesh();
-  if (!map || !mesh || !meshseg::EdgesNeedRecompute(map->GetMeshExtent(), map->GetMeshCentre(), mesh->GetMesh()))
+  const vtkMRMLMeshNode* mesh = this->GetActiveMesh();
+  if (!mesh || !this->GetActiveVolume())
+    return false;
+  const vtkMRMLEdgeMapNode* map = this->GetEdgeMap();
+  return !map || meshseg::EdgesNeedRecompute(map->GetMeshExtent(), map->GetMeshCentre(), mesh->GetMesh());
+}
+
+bool vtkSlicerMeshSegmentationLogic::UpdateEdges()
+{
+  if (!this->EdgesNeedUpdate())
     return false;
   try
   {
@@ -1140,6 +1147,11 @@ bool vtkSlicerMeshSegmentationLogic::RecomputeEdgesIfNeeded()
     return false; // the mesh left the volume: keep the edges it had; Sticky Edges finds none there
   }
   return true;
+}
+
+bool vtkSlicerMeshSegmentationLogic::RecomputeEdgesIfNeeded()
+{
+  return this->UpdatesEdgesItself && this->GetEdgeMap() && this->UpdateEdges();
 }
 
 void vtkSlicerMeshSegmentationLogic::StartRecording()

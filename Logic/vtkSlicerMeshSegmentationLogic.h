@@ -218,6 +218,16 @@ public:
   /// the recompute criteria of sec. 4.15.1); DetectEdges keeps its settings here too.
   void SetEdgeDetectionSettings(const meshseg::EdgeDetectionSettings& settings);
   const meshseg::EdgeDetectionSettings& GetEdgeDetectionSettings() const { return this->EdgeSettings; }
+  /// Would the next Sticky Edges drop need an edge detection first: no edge map for the active
+  /// volume yet, or the mesh outgrew the box its edges were found in (sec. 4.15.1)?
+  bool EdgesNeedUpdate() const;
+  /// Detect the edges with the kept settings when EdgesNeedUpdate; returns whether it did. A mesh
+  /// outside the volume has none to find (false); other errors throw as DetectEdges does.
+  bool UpdateEdges();
+  /// Do the drops and the operations bring the edges up to date themselves (the default: scripts
+  /// and batch runs), or does the caller run UpdateEdges, e.g. a GUI on a worker thread so that no
+  /// drop waits for an edge detection?
+  void SetUpdatesEdgesItself(bool itself) { this->UpdatesEdgesItself = itself; }
 
   /// Apply a recorded operation to the active mesh (batch replay, and the simulation of a user's
   /// step on another volume, sec. 4.14): a deformation is the same drag from press to release in
@@ -316,12 +326,14 @@ private:
   void RememberVersion(vtkMRMLMeshNode* mesh);
   /// A mesh removed from the scene takes its history with it (a node added later may get its ID).
   void OnNodeRemoved(vtkObject* scene, unsigned long event, void* node);
-  /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in.
+  /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in (an
+  /// operation's last stage, unless the caller updates the edges).
   bool RecomputeEdgesIfNeeded();
 
   vtkSmartPointer<vtkMeshSegScene> Scene;
   unsigned long RemovalObserver = 0;
   std::string ActiveMeshID, ActiveVolumeID, ActiveSequenceID;
+  bool UpdatesEdgesItself = true;
   int ActiveItem = -1;
   std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis
   std::unique_ptr<DragState> Drag;

@@ -42,7 +42,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkPolyData.h>
@@ -75,6 +75,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
 {
   this->Logic = vtkSmartPointer<vtkSlicerMeshSegmentationLogic>::New();
   this->Logic->SetScene(app->scene());
+  this->Logic->SetUpdatesEdgesItself(false); // updateEdgesInBackground: no drop waits for the edges
   this->Settings = new qMeshSegEditSettings(this);
 
   // The toolbar (undo, redo, the modes) on top; the areas of figure 5.6 scroll; the history and
@@ -178,6 +179,10 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
     this->refreshAll();
   });
   connect(this->ThreeDEditor, &qMeshSegThreeDEditor::message, this, &qSlicerMeshSegmentationModuleWidget::showStatus);
+
+  // Sticky Edges turned on finds its edges now, not at the next drop.
+  connect(this->Settings, &qMeshSegEditSettings::deformationOptionsChanged, this,
+          &qSlicerMeshSegmentationModuleWidget::updateEdgesInBackground);
 
   // The panel's requests.
   connect(this->Optimisation, &qMeshSegOptimisationWidget::smoothRequested, this,
@@ -292,10 +297,11 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   connect(this->History, &qMeshSegHistoryWidget::undoRequested, this, &qSlicerMeshSegmentationModuleWidget::undo);
   connect(this->History, &qMeshSegHistoryWidget::redoRequested, this, &qSlicerMeshSegmentationModuleWidget::redo);
   connect(this->History, &qMeshSegHistoryWidget::goToRequested, this, [this](int done) {
-    while (static_cast<int>(this->Logic->GetHistoryLabels().size()) > done && this->Logic->CanUndo())
-      this->undo();
-    while (static_cast<int>(this->Logic->GetHistoryLabels().size()) < done && this->Logic->CanRedo())
-      this->redo();
+    // Step by step; a step that cannot be restored (or a running task) ends the walk there.
+    while (static_cast<int>(this->Logic->GetHistoryLabels().size()) > done && this->restoreStep(false))
+      ;
+    while (static_cast<int>(this->Logic->GetHistoryLabels().size()) < done && this->restoreStep(true))
+      ;
   });
   connect(this->Settings, &qMeshSegEditSettings::modeChanged, this, [this](qMeshSegEditSettings::Mode mode) {
     // Sec. 5.4.3: a deformation method edits in the slice views.
@@ -739,6 +745,30 @@ void qSlicerMeshSegmentationModuleWidget::refreshRest(qMeshStudioView* rendered)
                                      .arg(map->GetNumberOfClasses())
                                      .arg(QString::fromStdString(map->GetDescription())));
   this->renderInTurn(rendered);
+  // From the event loop: a walk through the history finishes before a task would stop it.
+  QTimer::singleShot(0, this, &qSlicerMeshSegmentationModuleWidget::updateEdgesInBackground);
+}
+
+void qSlicerMeshSegmentationModuleWidget::updateEdgesInBackground()
+{
+  if (!this->Settings->stickyEdges() || this->App->isTaskRunning() || !this->Logic->EdgesNeedUpdate())
+    return;
+  const vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  const QString attempt = QString("%1 %2 %3 %4")
+                            .arg(QString::fromStdString(mesh->GetID()))
+                            .arg(QString::fromStdString(this->Logic->GetActiveVolume()->GetID()))
+                            .arg(mesh->GetTopologyVersion())
+                            .arg(mesh->GetPointsVersion());
+  if (attempt == this->EdgeUpdateAttempt)
+    return; // a Cancel, or a mesh outside the volume, is not retried until the mesh changes
+  this->EdgeUpdateAttempt = attempt;
+  const QString status = this->statusText();
+  this->runOperation("Edge detection for Sticky Edges", [this, status] {
+    if (!this->Logic->UpdateEdges())
+      return status;
+    const QString found = QString("edges found around the mesh: %1 edge voxels").arg(this->Logic->GetEdgeMap()->GetEdges().size());
+    return status.isEmpty() ? found : status + " (" + found + ")";
+  });
 }
 
 void qSlicerMeshSegmentationModuleWidget::renderInTurn(qMeshStudioView* rendered)
@@ -887,17 +917,24 @@ void qSlicerMeshSegmentationModuleWidget::redo()
   this->restoreStep(true);
 }
 
-void qSlicerMeshSegmentationModuleWidget::restoreStep(bool forward)
+bool qSlicerMeshSegmentationModuleWidget::restoreStep(bool forward)
 {
-  if (this->App->isTaskRunning() || !(forward ? this->Logic->CanRedo() : this->Logic->CanUndo()))
-    return;
+  if (!(forward ? this->Logic->CanRedo() : this->Logic->CanUndo()))
+    return false;
+  if (this->App->isTaskRunning())
+  {
+    this->showStatus(QString(forward ? "Redo" : "Undo") + " waits for the running task (see the progress bar)", false);
+    return false;
+  }
   vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
   const unsigned long topology = mesh ? mesh->GetTopologyVersion() : 0;
+  bool restored = false;
   try
   {
     const std::string label = forward ? this->Logic->GetRedoLabels().front() : this->Logic->GetHistoryLabels().back();
     forward ? this->Logic->Redo() : this->Logic->Undo();
     this->showStatus(QString(forward ? "Redone: %1" : "Undone: %1").arg(QString::fromStdString(label)), false);
+    restored = true;
   }
   catch (const std::exception& e)
   {
@@ -907,6 +944,7 @@ void qSlicerMeshSegmentationModuleWidget::restoreStep(bool forward)
     this->Settings->clearMarks(); // the marked triangles' numbers no longer apply
   this->Settings->clearCentre();
   this->refreshAll();
+  return restored;
 }
 
 bool qSlicerMeshSegmentationModuleWidget::loadMesh(const QString& file)

@@ -102,12 +102,16 @@ private:
   void renderInTurn(qMeshStudioView* rendered);
   void renderNextView();
   void onSceneEvent(unsigned long event, void* node);
-  /// Undo (forward false) or redo one step; the marks go when the topology changed.
-  void restoreStep(bool forward);
+  /// Undo (forward false) or redo one step; the marks go when the topology changed. False when
+  /// there was none, a task runs, or the step could not be restored (the message says why).
+  bool restoreStep(bool forward);
   /// Run a logic operation: off the GUI thread with progress and Cancel, which leaves the mesh as
   /// it was. \p operation returns the message to show.
   void runOperation(const QString& title, std::function<QString()> operation);
   void setEditingEnabled(bool enabled);
+  /// Sticky Edges' edge detection (the first drop's, and the recompute of sec. 4.15.1) as a task
+  /// of its own, with progress, instead of inside a drop; once per mesh state.
+  void updateEdgesInBackground();
   void showStatus(const QString& text, bool error);
   static void SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData);
 
@@ -140,5 +144,6 @@ private:
   QTimer* FollowTimer = nullptr;
   bool Syncing = false;
   unsigned long RefreshTurn = 0;
+  QString EdgeUpdateAttempt; ///< the mesh state whose edges were last updated (or tried)
   std::vector<QPointer<qMeshStudioView>> ViewsToRender;
 };

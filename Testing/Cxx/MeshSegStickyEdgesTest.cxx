@@ -194,3 +194,55 @@ TEST(vtkSlicerMeshSegmentationLogic, EdgesOfAMeshOutsideTheVolumeAreRefused)
   f.logic->Undo();
   EXPECT_THROW(f.logic->DetectEdges(bad), std::invalid_argument);
 }
+
+TEST(vtkSlicerMeshSegmentationLogic, TheCallerCanBringTheEdgesUpToDate)
+{
+  // Two logics on the same phantom: one updates the edges inside its operations (the default),
+  // the other leaves that to its caller (MeshStudio, on a worker thread); the edges they end with
+  // are the same.
+  struct Setup
+  {
+    vtkNew<vtkMeshSegScene> scene;
+    vtkNew<vtkSlicerMeshSegmentationLogic> logic;
+    vtkMRMLMeshNode* mesh = nullptr;
+    Setup()
+    {
+      auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+      volume->SetImage(MakeBallsVolume({ TrueSphere }, 5.0));
+      scene->AddNode(volume);
+      mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, 4);
+      logic->SetScene(scene);
+      logic->SetActive(mesh, volume);
+    }
+  } itself, caller;
+  caller.logic->SetUpdatesEdgesItself(false);
+  for (Setup* s : { &itself, &caller })
+  {
+    EXPECT_TRUE(s->logic->EdgesNeedUpdate()); // no edge map yet
+    EXPECT_TRUE(s->logic->UpdateEdges());
+    EXPECT_FALSE(s->logic->EdgesNeedUpdate());
+    EXPECT_FALSE(s->logic->UpdateEdges()); // nothing to do
+  }
+  const auto boxBefore = caller.logic->GetEdgeMap()->GetBox();
+
+  // A translation past the recompute criteria (sec. 4.15.1): the first logic finds the edges
+  // again at once, the second leaves them and says they need it.
+  for (Setup* s : { &itself, &caller })
+    s->logic->Translate(Vec3(0.0, 4.0, 0.0));
+  EXPECT_FALSE(itself.logic->EdgesNeedUpdate());
+  EXPECT_NE(itself.logic->GetEdgeMap()->GetBox(), boxBefore);
+  EXPECT_TRUE(caller.logic->EdgesNeedUpdate());
+  EXPECT_EQ(caller.logic->GetEdgeMap()->GetBox(), boxBefore);
+  EXPECT_TRUE(caller.logic->UpdateEdges());
+  const vtkMRMLEdgeMapNode* a = itself.logic->GetEdgeMap();
+  const vtkMRMLEdgeMapNode* b = caller.logic->GetEdgeMap();
+  EXPECT_EQ(a->GetBox(), b->GetBox());
+  ASSERT_EQ(a->GetEdges().size(), b->GetEdges().size());
+  for (size_t e = 0; e < a->GetEdges().size(); ++e)
+    ASSERT_EQ(std::memcmp(&a->GetEdges()[e], &b->GetEdges()[e], sizeof(vtkMRMLEdgeMapNode::EdgeVoxel)), 0);
+
+  // A mesh outside the volume has no edges to find: nothing done, no error.
+  caller.logic->Translate(Vec3(500.0, 0.0, 0.0));
+  EXPECT_TRUE(caller.logic->EdgesNeedUpdate());
+  EXPECT_FALSE(caller.logic->UpdateEdges());
+}

@@ -21,6 +21,7 @@ foreach(test_function
     shiftWheelAndTheKernelSliderAgree
     clicksInTheThreeDViewMarkTriangles
     cancelDuringEdgeDetectionLeavesTheSceneUnchanged
+    stickyEdgesFindsItsEdgesOffTheGuiThread
     otherViewsFollowCoalescedWhileTheDraggedViewRendersEveryMove
     thePanelAndTheViewsFollowAChangeMadeOutside
     edgeOverlayShowsTheDetectedEdges

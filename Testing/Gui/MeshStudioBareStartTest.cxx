@@ -35,6 +35,7 @@
 #include <QFileDialog>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
@@ -113,6 +114,7 @@ private:
     double world[3] = { 0, 0, 0 };
     this->axial()->displayToSlice(pixel, world);
     QTest::mouseClick(this->axial()->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel);
+    WaitUntilIdle(this->Window.get()); // the edges around the new sphere, for Sticky Edges
     return { world[0], world[1], world[2] };
   }
 
@@ -124,6 +126,7 @@ private:
     for (int s = 1; s <= 3; ++s)
       SendMove(widget, from + (to - from) * s / 3, Qt::RightButton);
     QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, to);
+    WaitUntilIdle(this->Window.get()); // the edges again when the mesh outgrew their box
   }
 
   /// A dialog the next action opens (modal, so it is handled from a timer that looks for it every
@@ -448,7 +451,8 @@ private slots:
       this->Window->sliceViewWidget(v)->setSliceIndex(0);
     this->whenDialogOpens([file](QWidget* dialog) {
       auto* files = qobject_cast<QFileDialog*>(dialog);
-      files->selectFile(file);
+      // Typed as a person does: selectFile depends on the folder's listing, read in a thread.
+      files->findChild<QLineEdit*>("fileNameEdit")->setText(file);
       QMetaObject::invokeMethod(files, "accept"); // a slot (protected as a method)
     });
     FindButton<QPushButton>(this->panel(), "Load...")->click();
@@ -561,7 +565,7 @@ private slots:
 
 int main(int argc, char* argv[])
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   qMeshStudioSafeApplication app(argc, argv);
   app.setAttribute(Qt::AA_Use96Dpi, true);
   MeshStudioBareStartTest test;

@@ -17,6 +17,7 @@
 #include "qMeshStudioPluginManager.h"
 #include "qMeshStudioSliceViewWidget.h"
 #include "qMeshStudioThreeDViewWidget.h"
+#include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLVolumeNode.h"
@@ -42,7 +43,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -151,7 +152,7 @@ private slots:
     QVERIFY(this->Window->activateModule("MeshSegmentation"));
     this->Panel = this->Window->modulePanel("MeshSegmentation");
     QVERIFY(this->Panel);
-    QApplication::processEvents();
+    QVERIFY(WaitUntilIdle(this->Window.get())); // Sticky Edges finds the edges around the start mesh
     this->Window->renderAllNow();
   }
 
@@ -184,7 +185,7 @@ private slots:
     QCOMPARE(this->Window->loadPlugins(folder), 0);
     const QStringList refusals = this->Window->pluginManager()->refusals();
     QCOMPARE(refusals.size(), 1);
-    QVERIFY2(refusals[0].contains("Module/0") && refusals[0].contains("Module/1"), qPrintable(refusals[0]));
+    QVERIFY2(refusals[0].contains("Module/0") && refusals[0].contains("Module/2"), qPrintable(refusals[0]));
     QCOMPARE(this->Window->pluginManager()->modules().size(), size_t(1));
   }
 
@@ -341,24 +342,61 @@ private slots:
 
   void cancelDuringEdgeDetectionLeavesTheSceneUnchanged()
   {
+    // Sticky Edges found the edges around the start mesh when it became active.
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").size(), size_t(1));
+    auto* map = vtkMRMLEdgeMapNode::SafeDownCast(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode")[0]);
+    const size_t edges = map->GetEdges().size();
+    const std::string description = map->GetDescription();
+    QVERIFY(edges > 0);
     const size_t nodes = this->Window->scene()->GetNumberOfNodes();
     const auto before = Points(this->mesh());
     QPushButton* detect = FindButton<QPushButton>(this->Panel, "Detect");
     QVERIFY(detect);
+    QDoubleSpinBox* sigma = nullptr;
+    for (QDoubleSpinBox* box : this->Panel->findChildren<QDoubleSpinBox*>())
+      if (box->toolTip().startsWith("Standard deviation of the Gaussian"))
+        sigma = box;
+    QVERIFY(sigma);
+    sigma->setValue(sigma->value() + 0.5); // other edges than those found
     detect->click();
     QVERIFY(this->Window->isTaskRunning());
     QVERIFY(this->Window->cancelButton()->isVisible());
     QVERIFY(!detect->isEnabled()); // editing waits for the task
     this->Window->cancelButton()->click();
-    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    QVERIFY(WaitUntilIdle(this->Window.get(), 60000));
     QCOMPARE(this->Window->scene()->GetNumberOfNodes(), nodes);
-    QVERIFY(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").empty());
+    QCOMPARE(map->GetEdges().size(), edges);
+    QCOMPARE(map->GetDescription(), description);
     QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0);
     QVERIFY(detect->isEnabled());
 
-    // Without the Cancel the same button finds the edges.
+    // Without the Cancel the same button finds the other edges.
     detect->click();
-    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    QVERIFY(WaitUntilIdle(this->Window.get(), 60000));
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").size(), size_t(1));
+    QVERIFY2(map->GetDescription() != description, map->GetDescription().c_str());
+  }
+
+  void stickyEdgesFindsItsEdgesOffTheGuiThread()
+  {
+    // Found when the start mesh became active (init waited for it), not at the first drop.
+    const auto maps = this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode");
+    QCOMPARE(maps.size(), size_t(1));
+    auto* map = vtkMRMLEdgeMapNode::SafeDownCast(maps[0]);
+    const auto box = map->GetBox();
+    // A translation past the recompute criteria (sec. 4.15.1): the release does not find the
+    // edges again itself; a task does, with the progress bar, and then they follow the mesh.
+    this->chooseMode("Translate");
+    QWidget* widget = this->Window->sliceViewWidget(0)->renderWidget();
+    const QPoint a(widget->width() / 2, widget->height() / 2), b = a + QPoint(60, 0);
+    QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, a);
+    SendMove(widget, b, Qt::RightButton);
+    QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, b);
+    QCOMPARE(this->historyList()->count(), 1);
+    QVERIFY(map->GetBox() == box);
+    QTRY_VERIFY_WITH_TIMEOUT(this->Window->isTaskRunning() || map->GetBox() != box, 2000);
+    QVERIFY(WaitUntilIdle(this->Window.get()));
+    QVERIFY(map->GetBox() != box);
     QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode").size(), size_t(1));
   }
 
@@ -429,11 +467,9 @@ private slots:
     qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
     QCheckBox* show = FindButton<QCheckBox>(this->Panel, "Show edges");
     QVERIFY(show);
-    show->setChecked(true);
     view->renderNow();
-    QCOMPARE(CountColour(Grab(view), cyan, 30), 0); // nothing detected yet
-    FindButton<QPushButton>(this->Panel, "Detect")->click();
-    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 60000);
+    QCOMPARE(CountColour(Grab(view), cyan, 30), 0); // the overlay is off
+    show->setChecked(true); // the edges Sticky Edges found around the start mesh
     QTRY_VERIFY_WITH_TIMEOUT(CountColour(Grab(view), cyan, 30) > 20, 2000);
     Grab(view).save(QDir(this->Output).filePath("slice-view-edges.png"));
     show->setChecked(false);
@@ -447,13 +483,13 @@ private slots:
     QVERIFY(this->Window->openVolumes({ QDir(this->Demo.path()).filePath("lv_cine.nrrd") }));
     vtkMRMLVolumeSequenceNode* sequence = this->Window->displayedSequence();
     QVERIFY(sequence);
-    QApplication::processEvents();
+    QVERIFY(WaitUntilIdle(this->Window.get()));
     qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
     this->Window->renderAllNow();
     FindButton<QPushButton>(this->Panel, "Place start sphere")->click();
     const QPoint pixel = view->renderWidget()->rect().center();
     QTest::mouseClick(view->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel);
-    QApplication::processEvents();
+    QVERIFY(WaitUntilIdle(this->Window.get()));
     vtkMRMLMeshNode* sphere = this->mesh();
     QCOMPARE(QString::fromStdString(sphere->GetName()), QString("Sphere"));
     QCOMPARE(sequence->GetMesh(sequence->GetCurrentItem()), sphere);
@@ -502,6 +538,7 @@ private slots:
       QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, a);
       SendMove(widget, a + QPoint(5 * drag, 0), Qt::RightButton);
       QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, a + QPoint(5 * drag, 0));
+      QVERIFY(WaitUntilIdle(this->Window.get())); // the edges follow the moved mesh
       states.push_back(Points(this->mesh()));
     }
     QListWidget* list = this->historyList();
@@ -548,6 +585,7 @@ private slots:
     QCOMPARE(sequence->GetNumberOfItems(), 2);
     QCOMPARE(QString::fromStdString(sequence->GetVolume(0)->GetName()), QString("mr_brain_labels"));
     QCOMPARE(QString::fromStdString(sequence->GetVolume(1)->GetName()), QString("mr_brain"));
+    QVERIFY(WaitUntilIdle(this->Window.get()));
     // A file that is not a volume: an error, and the scene as it was.
     const size_t nodes = this->Window->scene()->GetNumberOfNodes();
     QVERIFY(!this->Window->openVolumes({ brain, QDir(this->Demo.path()).filePath("MANIFEST.txt") }));
@@ -615,6 +653,7 @@ private slots:
     QApplication::processEvents();
     selector->setCurrentIndex(selector->findText("lv_cine_start_sphere"));
     emit selector->activated(selector->currentIndex());
+    QVERIFY(WaitUntilIdle(this->Window.get()));
     vtkMRMLMeshNode* cineSphere = sequence->GetMesh(0);
     QCOMPARE(QString::fromStdString(cineSphere->GetName()), QString("lv_cine_start_sphere"));
 
@@ -629,6 +668,7 @@ private slots:
       dialog->accept();
     });
     setMesh->click();
+    QVERIFY(WaitUntilIdle(this->Window.get()));
     for (int i = 1; i < items; ++i)
       QCOMPARE(MaxDifference(Points(sequence->GetMesh(i)), Points(cineSphere)), 0.0);
     QVERIFY(this->historyList()->item(this->historyList()->count() - 1)->text().startsWith("Set the mesh of item 0"));
@@ -645,6 +685,7 @@ private slots:
     QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, a);
     SendMove(widget, b, Qt::RightButton);
     QTest::mouseRelease(widget, Qt::RightButton, Qt::NoModifier, b);
+    QVERIFY(WaitUntilIdle(this->Window.get())); // the edges follow the moved mesh
     const double shift = (Points(cineSphere)[0] - before[0][0])[0];
     QVERIFY(std::abs(shift) > 1.0);
     QPushButton* end = FindButton<QPushButton>(this->Panel, "Prop. End");
@@ -665,6 +706,7 @@ private slots:
     QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
     for (int i = 1; i < items; ++i)
       QCOMPARE(MaxDifference(Points(sequence->GetMesh(i)), before[static_cast<size_t>(i)]), 0.0);
+    QVERIFY(WaitUntilIdle(this->Window.get()));
 
     // Track Mesh: every other time point gets item 0's mesh carried along the image motion (the
     // cavity contracts, so the far items move by millimetres), in one undo step.
@@ -716,7 +758,7 @@ private slots:
 
 int main(int argc, char* argv[])
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication app(argc, argv);
   QStandardPaths::setTestModeEnabled(true); // recent files go to a test location
   QCoreApplication::setOrganizationName("MeshSegmentation");

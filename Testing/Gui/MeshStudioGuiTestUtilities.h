@@ -7,7 +7,8 @@
 #include <QApplication>
 #include <QImage>
 #include <QMouseEvent>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QTest>
+#include <QVTKOpenGLStereoWidget.h>
 #include <QWheelEvent>
 #include <QWidget>
 
@@ -21,6 +22,15 @@
 #include <vector>
 
 namespace meshseg_gui_test {
+
+/// Waits as a user waits for the progress bar to go: until no task (an operation, a file read,
+/// Sticky Edges' edge detection) runs. False when one still runs after \p milliseconds.
+template <typename Window>
+bool WaitUntilIdle(Window* window, int milliseconds = 30000)
+{
+  QTest::qWait(50); // a task is started from the event loop after the change that needs it
+  return QTest::qWaitFor([window] { return !window->isTaskRunning(); }, milliseconds);
+}
 
 inline std::vector<meshseg::SurfaceMesh::Point> Points(const vtkMRMLMeshNode* node)
 {

@@ -36,7 +36,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <benchmark/benchmark.h>
 #include <vtkRenderWindow.h>
@@ -84,6 +84,7 @@ struct Session
         button->click();
     QApplication::processEvents();
     axial = window->sliceViewWidget(0);
+    waitUntilIdle(); // Sticky Edges' edges around the sphere, found in the background
     window->renderAllNow();
     const double rightmost[3] = { 8, 36, 8 };
     centre = axial->worldToDisplay(rightmost).toPoint();
@@ -91,6 +92,12 @@ struct Session
     QApplication::processEvents();
   }
 
+  /// As a user waits for the progress bar to go.
+  void waitUntilIdle()
+  {
+    QTest::qWait(50);
+    QTest::qWaitFor([this] { return !window->isTaskRunning(); }, 30000);
+  }
   void press() { QTest::mousePress(axial->renderWidget(), Qt::RightButton, Qt::NoModifier, centre); }
   void move(int dx)
   {
@@ -212,6 +219,7 @@ void BM_ViewDrop(benchmark::State& state)
     blockedWorst = std::max(blockedWorst, blocked);
     ++drops;
     // Back to the start mesh (not timed), and the centre clicked again.
+    session.waitUntilIdle();
     QTest::keyClick(session.axial->renderWidget(), Qt::Key_Z, Qt::ControlModifier);
     QTest::qWait(250);
     QTest::mouseClick(session.axial->renderWidget(), Qt::LeftButton, Qt::NoModifier, session.centre);
@@ -255,7 +263,7 @@ BENCHMARK(BM_ViewDrop)->Arg(20480)->UseManualTime()->Iterations(8)->Unit(benchma
 
 int main(int argc, char** argv)
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication app(argc, argv);
   QTemporaryDir demo;
   DemoFolder = &demo;
