@@ -1,5 +1,5 @@
 #pragma once
-// Mesh to labelmap (for Dice and for tools that read labelmaps, SCRIPTING_API.md): the voxels of a
+// Mesh to labelmap (for Dice and for tools that read labelmaps, docs/scripting-api.md): the voxels of a
 // reference grid whose centres lie inside a closed mesh get 1, the others 0.
 // In:  a closed triangle mesh (mm, LPS) and the volume whose grid the labelmap takes.
 // Out: an image of that grid (values 0 and 1), to be written as unsigned char.

@@ -1,5 +1,5 @@
 #pragma once
-// One operation's change of a mesh (ARCHITECTURE.md, "one commit path"). While an operation
+// One operation's change of a mesh (docs/architecture.md, "one commit path"). While an operation
 // computes, the transaction keeps the before-state: the position of each vertex before it first
 // moves, or for a topology change the whole mesh before and the changed mesh. Verify() checks the
 // result; the logic's commit then turns the transaction into one undo step. Rollback() puts the

@@ -19,7 +19,7 @@
 
 namespace meshseg {
 
-struct UndoStep
+struct MESHSEGLOGIC_EXPORT UndoStep
 {
   OperationRecord record; ///< its label names the step
   std::string meshID;

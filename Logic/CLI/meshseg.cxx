@@ -1,4 +1,4 @@
-// The `meshseg` command (SCRIPTING_API.md): batch access to the module's logic.
+// The `meshseg` command (docs/scripting-api.md): batch access to the module's logic.
 // Each subcommand explains itself with --help; bad input exits with status 1 and one line on
 // stderr, a wrong command line with status 2.
 

@@ -1,4 +1,4 @@
-// The `meshseg` Python module (SCRIPTING_API.md): a thin layer over the scene nodes and the
+// The `meshseg` Python module (docs/scripting-api.md): a thin layer over the scene nodes and the
 // logic. Every call checks its arguments and raises a Python exception with a clear message;
 // a failed call leaves the scene unchanged.
 

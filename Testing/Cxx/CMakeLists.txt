@@ -31,6 +31,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegIcosphereTest.cxx
     MeshSegInterpolationTest.cxx
     MeshSegMeshInvariantsTest.cxx
+    MeshSegMeshTransactionTest.cxx
     MeshSegMotionTrackingTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegPropagationTest.cxx
@@ -42,6 +43,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegSmoothingTest.cxx
     MeshSegSqrt3SubdivisionTest.cxx
     MeshSegStickyEdgesTest.cxx
+    MeshSegUndoHistoryTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx
   LIBRARIES MeshSegLogic ${ITK_LIBRARIES})
 target_compile_definitions(MeshSegLogicTests PRIVATE MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real")

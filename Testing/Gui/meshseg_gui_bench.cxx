@@ -44,6 +44,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 namespace {
 
@@ -96,7 +97,8 @@ struct Session
   void waitUntilIdle()
   {
     QTest::qWait(50);
-    QTest::qWaitFor([this] { return !window->isTaskRunning(); }, 30000);
+    if (!QTest::qWaitFor([this] { return !window->isTaskRunning(); }, 30000))
+      throw std::runtime_error("a task of MeshStudio did not end within 30 s");
   }
   void press() { QTest::mousePress(axial->renderWidget(), Qt::RightButton, Qt::NoModifier, centre); }
   void move(int dx)
