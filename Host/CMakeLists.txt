@@ -21,10 +21,9 @@ set_target_properties(MeshStudioApp PROPERTIES AUTOMOC ON CXX_VISIBILITY_PRESET 
 target_include_directories(MeshStudioApp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(MeshStudioApp
   PUBLIC MeshStudioModuleInterface MeshSegMRML Qt5::Widgets VTK::GUISupportQt VTK::RenderingOpenGL2
-  PRIVATE Qt5::Concurrent ${ITK_LIBRARIES} VTK::InteractionStyle VTK::RenderingCore VTK::CommonColor)
+  PRIVATE MeshSegDemo Qt5::Concurrent ${ITK_LIBRARIES} VTK::InteractionStyle VTK::RenderingCore VTK::CommonColor)
 vtk_module_autoinit(TARGETS MeshStudioApp MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 add_executable(MeshStudio MeshStudio.cxx)
 set_target_properties(MeshStudio PROPERTIES AUTOMOC ON)
 target_link_libraries(MeshStudio PRIVATE MeshStudioApp)
-add_dependencies(MeshStudio meshseg) # --demo writes the demo data with the meshseg command

@@ -3,7 +3,7 @@
 //
 //   MeshStudio [FILE...] [--plugin-path DIR]... [--module NAME] [--demo [DIR]] [--screenshot PNG]
 //
-// --demo opens the built-in demo data (written by `meshseg demo-data` when DIR has none; default
+// --demo opens the built-in demo data (written in process when DIR has none; default
 // <bin>/../demo-data) with its start mesh, and activates the MeshSegmentation module;
 // --screenshot renders the window, saves it as a PNG and exits (headless use, e.g. under xvfb-run).
 

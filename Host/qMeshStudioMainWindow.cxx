@@ -1,5 +1,6 @@
 #include "qMeshStudioMainWindow.h"
 
+#include "MeshSegDemoData.h"
 #include "MeshSegErrors.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegSceneLoading.h"
@@ -24,6 +25,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QEventLoop>
 #include <QDoubleSpinBox>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -39,7 +41,6 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPointer>
-#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -799,20 +800,44 @@ void qMeshStudioMainWindow::openDicom(const QString& folder)
 
 bool qMeshStudioMainWindow::openDemo(const QString& folder)
 {
-  QDir dir(folder);
-  if (!QFileInfo::exists(dir.filePath("MANIFEST.txt")))
+  if (!meshseg::HasDemoData(folder.toStdString()))
   {
-    const QString writer = QDir(QCoreApplication::applicationDirPath()).filePath("meshseg");
-    QProcess process;
-    process.start(writer, { "demo-data", folder });
-    if (!process.waitForFinished(120000) || process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0)
+    // Written in process, off the GUI thread with progress; the window waits in its event loop.
+    auto error = std::make_shared<QString>();
+    auto done = std::make_shared<bool>(false);
+    QEventLoop wait;
+    const std::string path = folder.toStdString();
+    const bool started = this->runTask(
+      "Writing the demo data",
+      [path](const std::atomic<bool>& cancelled, const std::function<void(double)>& progress) {
+        meshseg::WriteDemoData(path, [&](double fraction) {
+          if (cancelled)
+            throw std::runtime_error("Cancelled");
+          progress(fraction);
+        });
+      },
+      [error, done, &wait](const QString& failed) {
+        *error = failed;
+        *done = true;
+        wait.quit();
+      });
+    if (!started)
     {
-      this->showMessage(QString("Cannot write the demo data with %1: %2").arg(writer, QString::fromLocal8Bit(process.readAllStandardError())),
-                        true);
+      this->showMessage("Another task is running; open the demo data when it has finished", true);
+      return false;
+    }
+    if (!*done)
+      wait.exec();
+    if (!error->isEmpty())
+    {
+      this->showMessage(QString("Cannot write the demo data into %1: %2").arg(folder, *error), true);
       return false;
     }
   }
-  return this->openVolumes({ dir.filePath("mr_brain.nrrd") }) && this->openMesh(dir.filePath("mr_brain_start_sphere.obj"));
+  const meshseg::DemoDataStart start = meshseg::DemoDataStartFiles();
+  const QDir dir(folder);
+  return this->openVolumes({ dir.filePath(QString::fromStdString(start.volume)) }) &&
+    this->openMesh(dir.filePath(QString::fromStdString(start.mesh)));
 }
 
 void qMeshStudioMainWindow::addRecentFile(const QString& file)

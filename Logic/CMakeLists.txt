@@ -8,7 +8,6 @@ add_library(MeshSegLogic
   MeshSegDeformation.cxx
   MeshSegDeformationArea.cxx
   MeshSegDecimation.cxx
-  MeshSegDemoData.cxx
   MeshSegEdgeBox.cxx
   MeshSegEdgeClassification.cxx
   MeshSegEdgeDetection.cxx
@@ -20,7 +19,6 @@ add_library(MeshSegLogic
   MeshSegMotionTracking.cxx
   MeshSegNoiseEstimate.cxx
   MeshSegOperation.cxx
-  MeshSegPhantoms.cxx
   MeshSegPropagation.cxx
   MeshSegQualityMetrics.cxx
   MeshSegSelfIntersection.cxx
@@ -44,6 +42,7 @@ target_link_libraries(MeshSegLogic
   PUBLIC MeshSegMRML
   PRIVATE ${ITK_LIBRARIES} VTK::FiltersGeneral VTK::ImagingStencil VTK::CommonDataModel nlohmann_json::nlohmann_json)
 
+add_subdirectory(Demo)
 add_subdirectory(CLI)
 if(MESHSEG_BUILD_PYTHON)
   add_subdirectory(Python)

@@ -687,6 +687,9 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
         this->Logic->SetActive(mesh, volume);
       this->Settings->clearMarks();
       this->Settings->clearCentre();
+      this->showStatus(QString("Editing %1: choose a mode on the toolbar (keys 1 to 6)")
+                         .arg(QString::fromStdString(mesh->GetName())),
+                       false);
     }
     catch (const std::exception& e)
     {

@@ -45,5 +45,5 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegStickyEdgesTest.cxx
     MeshSegUndoHistoryTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx
-  LIBRARIES MeshSegLogic ${ITK_LIBRARIES})
+  LIBRARIES MeshSegLogic MeshSegDemo ${ITK_LIBRARIES})
 target_compile_definitions(MeshSegLogicTests PRIVATE MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real")

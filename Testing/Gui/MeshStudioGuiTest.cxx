@@ -379,6 +379,9 @@ private slots:
 
   void stickyEdgesFindsItsEdgesOffTheGuiThread()
   {
+    // The panel says which mesh is edited (the volume opened first had said there was none).
+    const QString status = this->Panel->findChild<QLabel*>("MeshSegmentationStatus")->text();
+    QVERIFY2(status.startsWith("Editing mr_brain_start_sphere") && !status.contains("No mesh yet"), qPrintable(status));
     // Found when the start mesh became active (init waited for it), not at the first drop.
     const auto maps = this->Window->scene()->GetNodesByClass("vtkMRMLEdgeMapNode");
     QCOMPARE(maps.size(), size_t(1));

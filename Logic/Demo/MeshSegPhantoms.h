@@ -16,7 +16,7 @@
 // voxels are the same on every platform.
 
 #include "MeshSegImageForward.h"
-#include "MeshSegLogicExport.h"
+#include "MeshSegDemoExport.h"
 #include "MeshSegSurfaceMesh.h"
 
 #include <string>
@@ -52,13 +52,15 @@ struct Phantom
   std::vector<PhantomFrame> frames;
 };
 
-MESHSEGLOGIC_EXPORT Phantom MakeBrainTumourPhantom();
+/// The brain phantom's name (its files in the demo data start with it).
+inline constexpr const char* BrainPhantomName = "mr_brain";
+MESHSEGDEMO_EXPORT Phantom MakeBrainTumourPhantom();
 /// \param timePoints number of time points in [1, 100]; one heart beat spans them all.
-MESHSEGLOGIC_EXPORT Phantom MakeBeatingVentriclePhantom(int timePoints = 25);
-MESHSEGLOGIC_EXPORT Phantom MakeMultiModalPhantom();
+MESHSEGDEMO_EXPORT Phantom MakeBeatingVentriclePhantom(int timePoints = 25);
+MESHSEGDEMO_EXPORT Phantom MakeMultiModalPhantom();
 
 /// The phantom's frames as volume nodes (named `<name>_<i>`, sharing the phantom's images) and one
 /// sequence node (time points or modalities) in the scene.
-MESHSEGLOGIC_EXPORT vtkMRMLVolumeSequenceNode* AddPhantomSequence(vtkMeshSegScene* scene, const Phantom& phantom);
+MESHSEGDEMO_EXPORT vtkMRMLVolumeSequenceNode* AddPhantomSequence(vtkMeshSegScene* scene, const Phantom& phantom);
 
 } // namespace meshseg

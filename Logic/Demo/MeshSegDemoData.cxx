@@ -20,6 +20,10 @@ namespace meshseg {
 
 namespace {
 
+const char* const ManifestName = "MANIFEST.txt";
+std::string VolumeFile(const std::string& phantom) { return phantom + ".nrrd"; }
+std::string StartSphereFile(const std::string& phantom) { return phantom + "_start_sphere.obj"; }
+
 std::array<double, 3> Centroid(const SurfaceMesh& mesh)
 {
   OpenMesh::Vec3d sum(0, 0, 0);
@@ -72,7 +76,7 @@ void WritePhantom(DemoWriter& out, const Phantom& phantom, const std::string& de
   }
   if (!sequence)
   {
-    out.Volume(images.front(), phantom.componentType, phantom.name + ".nrrd", description);
+    out.Volume(images.front(), phantom.componentType, VolumeFile(phantom.name), description);
     out.Volume(labelmaps.front(), "unsigned_char", phantom.name + "_labels.nrrd", "ground truth labelmap");
   }
   else
@@ -80,7 +84,7 @@ void WritePhantom(DemoWriter& out, const Phantom& phantom, const std::string& de
     std::string items;
     for (const PhantomFrame& frame : phantom.frames)
       items += (items.empty() ? "" : ", ") + frame.indexValue;
-    out.Series(images, phantom.componentType, phantom.name + ".nrrd",
+    out.Series(images, phantom.componentType, VolumeFile(phantom.name),
                description + " (4D, " + std::to_string(images.size()) + " volumes: " + items + ")");
     if (phantom.kind == "modality")
     {
@@ -108,13 +112,13 @@ void WritePhantom(DemoWriter& out, const Phantom& phantom, const std::string& de
 
   for (const PhantomStructure& structure : phantom.frames.front().structures)
     if (structure.name == phantom.target)
-      out.Mesh(MakeIcosphere(Centroid(structure.surface), 8.0, 5), phantom.name + "_start_sphere.obj",
+      out.Mesh(MakeIcosphere(Centroid(structure.surface), 8.0, 5), StartSphereFile(phantom.name),
                "start mesh: an icosphere of 20480 triangles, radius 8 mm, at the centre of " + structure.name);
 }
 
 } // namespace
 
-std::vector<std::string> WriteDemoData(const std::string& folder)
+std::vector<std::string> WriteDemoData(const std::string& folder, const std::function<void(double)>& progress)
 {
   std::error_code ec;
   fs::create_directories(folder, ec);
@@ -126,21 +130,38 @@ std::vector<std::string> WriteDemoData(const std::string& folder)
   WritePhantom(out, MakeBrainTumourPhantom(),
                "3D MR-like brain phantom, 128 x 128 x 48 voxels of 0.9 x 0.9 x 2 mm: two touching structures "
                "(labels 1, 2) and a tumour with a diffuse border (label 3)");
+  if (progress)
+    progress(0.3);
   WritePhantom(out, MakeBeatingVentriclePhantom(25),
                "3D+T cine MR-like left ventricle, 96 x 96 x 10 voxels of 1.5 x 1.5 x 11 mm, 25 time points 0.4 s "
                "apart: cavity (label 1) and myocardium (label 2)");
+  if (progress)
+    progress(0.8);
   WritePhantom(out, MakeMultiModalPhantom(),
                "3D+M phantom, 96 x 96 x 64 voxels of 1 x 1 x 1.5 mm, one anatomy as CT, MR-T2 and PET on one "
                "grid: organ (label 1) and a neighbour (label 2)");
-  const fs::path manifest = fs::path(folder) / "MANIFEST.txt";
+  const fs::path manifest = fs::path(folder) / ManifestName;
   WriteAtomically(manifest.string(), [&](const std::string& temporary) {
     std::ofstream file(temporary);
     file << out.Manifest.str();
     if (!file)
       throw FileError(FileError::Reason::Unwritable, "Cannot write '" + manifest.string() + "'");
   });
-  out.Files.push_back("MANIFEST.txt");
+  out.Files.push_back(ManifestName);
+  if (progress)
+    progress(1.0);
   return out.Files;
+}
+
+bool HasDemoData(const std::string& folder)
+{
+  std::error_code ec;
+  return fs::is_regular_file(fs::path(folder) / ManifestName, ec);
+}
+
+DemoDataStart DemoDataStartFiles()
+{
+  return { VolumeFile(BrainPhantomName), StartSphereFile(BrainPhantomName) };
 }
 
 } // namespace meshseg

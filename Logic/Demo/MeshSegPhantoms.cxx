@@ -165,7 +165,7 @@ Phantom MakeBrainTumourPhantom()
   const double tumourBorderWidth = 2.5; // mm, the tanh profile's scale: a diffuse border
 
   Phantom phantom;
-  phantom.name = "mr_brain";
+  phantom.name = BrainPhantomName;
   phantom.kind = "3d";
   phantom.componentType = "short";
   phantom.target = "tumour";
