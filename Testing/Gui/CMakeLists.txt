@@ -71,7 +71,8 @@ endforeach()
 add_test(NAME gui.xdotool_smoke
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_smoke.py
           $<TARGET_FILE:MeshStudio> $<TARGET_FILE:meshseg>)
-set_tests_properties(gui.xdotool_smoke PROPERTIES LABELS gui TIMEOUT 300)
+set_tests_properties(gui.xdotool_smoke PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}") # MeshStudio and meshseg inherit it
 
 find_package(benchmark REQUIRED)
 add_executable(meshseg_gui_bench meshseg_gui_bench.cxx)
