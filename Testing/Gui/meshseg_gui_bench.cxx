@@ -19,6 +19,7 @@
 // "Finished" means glFinish (vtkRenderWindow::WaitForCompletion) after the render.
 
 #include "MeshSegIcosphere.h"
+#include "MeshStudioGuiTestUtilities.h"
 #include "qMeshSegSliceCutEditor.h"
 #include "qMeshStudioMainWindow.h"
 #include "qMeshStudioSliceViewWidget.h"
@@ -96,8 +97,7 @@ struct Session
   /// As a user waits for the progress bar to go.
   void waitUntilIdle()
   {
-    QTest::qWait(50);
-    if (!QTest::qWaitFor([this] { return !window->isTaskRunning(); }, 30000))
+    if (!meshseg_gui_test::WaitUntilIdle(window.get()))
       throw std::runtime_error("a task of MeshStudio did not end within 30 s");
   }
   void press() { QTest::mousePress(axial->renderWidget(), Qt::RightButton, Qt::NoModifier, centre); }
