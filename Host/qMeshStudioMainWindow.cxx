@@ -13,7 +13,7 @@
 #include "qMeshStudioVolumeDisplay.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -94,7 +94,7 @@ public:
   {
   }
   vtkMeshSegScene* scene() const override { return this->Window->scene(); }
-  vtkMRMLVolumeNode* displayedVolume() const override { return this->Window->displayedVolume(); }
+  vtkMRMLMeshSegVolumeNode* displayedVolume() const override { return this->Window->displayedVolume(); }
   vtkMRMLVolumeSequenceNode* displayedSequence() const override { return this->Window->displayedSequence(); }
   int sliceViewCount() const override { return 3; }
   qMeshStudioSliceView* sliceView(int view) const override { return this->Window->SliceViews.at(view); }
@@ -605,7 +605,7 @@ bool qMeshStudioMainWindow::addVolumes(const QStringList& files, const meshseg::
   const std::string displayed = this->DisplayedID;
   try
   {
-    vtkMRMLNode* added = meshseg::AddVolumeSet(this->Scene, loaded);
+    vtkMRMLMeshSegNode* added = meshseg::AddVolumeSet(this->Scene, loaded);
     // Each view takes its slice range from the volume it shows; another size or geometry is a
     // volume of its own, shown on its own grid.
     this->setDisplayedVolume(added);
@@ -626,21 +626,21 @@ bool qMeshStudioMainWindow::addVolumes(const QStringList& files, const meshseg::
 std::set<std::string> qMeshStudioMainWindow::nodeIDs() const
 {
   std::set<std::string> ids;
-  for (vtkMRMLNode* node : this->Scene->GetNodes())
+  for (vtkMRMLMeshSegNode* node : this->Scene->GetNodes())
     ids.insert(node->GetID());
   return ids;
 }
 
 void qMeshStudioMainWindow::rollBack(const std::set<std::string>& before, const std::string& displayed)
 {
-  std::vector<vtkSmartPointer<vtkMRMLNode>> added;
-  for (vtkMRMLNode* node : this->Scene->GetNodes())
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegNode>> added;
+  for (vtkMRMLMeshSegNode* node : this->Scene->GetNodes())
     if (!before.count(node->GetID()))
       added.emplace_back(node);
   if (!added.empty())
   {
     vtkMeshSegSceneBatch batch(this->Scene);
-    for (vtkMRMLNode* node : added)
+    for (vtkMRMLMeshSegNode* node : added)
       this->Scene->RemoveNode(node);
   }
   this->DisplayedID = this->Scene->GetNodeByID(displayed) ? displayed : std::string();
@@ -696,7 +696,7 @@ bool qMeshStudioMainWindow::openScene(const QString& file)
     this->Scene->Import(file.toStdString());
     this->addRecentFile(file);
     const auto sequences = this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode");
-    const auto volumes = this->Scene->GetNodesByClass("vtkMRMLVolumeNode");
+    const auto volumes = this->Scene->GetNodesByClass("vtkMRMLMeshSegVolumeNode");
     this->setDisplayedVolume(!sequences.empty() ? sequences[0] : (!volumes.empty() ? volumes[0] : nullptr));
     this->showFirstModule();
     this->showMessage(QString("Opened scene %1 (%2 nodes)").arg(file).arg(this->Scene->GetNumberOfNodes()), false);
@@ -733,11 +733,11 @@ bool qMeshStudioMainWindow::saveMesh(const QString& file)
     this->showMessage("There is no mesh to save", true);
     return false;
   }
-  vtkMRMLNode* chosen = meshes.back();
+  vtkMRMLMeshSegNode* chosen = meshes.back();
   if (meshes.size() > 1 && !this->Headless)
   {
     QStringList names;
-    for (vtkMRMLNode* node : meshes)
+    for (vtkMRMLMeshSegNode* node : meshes)
       names << QString::fromStdString(node->GetName());
     bool ok = false;
     const QString name = QInputDialog::getItem(this, "Save Mesh", "Mesh", names, names.size() - 1, false, &ok);
@@ -781,7 +781,7 @@ void qMeshStudioMainWindow::openDicom(const QString& folder)
       }
       try
       {
-        auto node = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+        auto node = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
         node->SetName(QDir(folder).dirName().toStdString());
         node->SetImage(loaded->image);
         node->SetOriginalComponentType(loaded->componentType);
@@ -867,7 +867,7 @@ void qMeshStudioMainWindow::updateRecentMenu()
   this->RecentMenu->setEnabled(!recent.isEmpty());
 }
 
-qMeshStudioVolumeDisplay* qMeshStudioMainWindow::displayFor(vtkMRMLVolumeNode* volume)
+qMeshStudioVolumeDisplay* qMeshStudioMainWindow::displayFor(vtkMRMLMeshSegVolumeNode* volume)
 {
   std::unique_ptr<qMeshStudioVolumeDisplay>& display = this->Displays[volume->GetID()];
   if (!display)
@@ -880,15 +880,15 @@ vtkMRMLVolumeSequenceNode* qMeshStudioMainWindow::displayedSequence() const
   return vtkMRMLVolumeSequenceNode::SafeDownCast(this->Scene->GetNodeByID(this->DisplayedID));
 }
 
-vtkMRMLVolumeNode* qMeshStudioMainWindow::displayedVolume() const
+vtkMRMLMeshSegVolumeNode* qMeshStudioMainWindow::displayedVolume() const
 {
-  vtkMRMLNode* node = this->Scene->GetNodeByID(this->DisplayedID);
+  vtkMRMLMeshSegNode* node = this->Scene->GetNodeByID(this->DisplayedID);
   if (auto* sequence = vtkMRMLVolumeSequenceNode::SafeDownCast(node))
     return sequence->GetNumberOfItems() > 0 ? sequence->GetVolume(sequence->GetCurrentItem()) : nullptr;
-  return vtkMRMLVolumeNode::SafeDownCast(node);
+  return vtkMRMLMeshSegVolumeNode::SafeDownCast(node);
 }
 
-void qMeshStudioMainWindow::setDisplayedVolume(vtkMRMLNode* node)
+void qMeshStudioMainWindow::setDisplayedVolume(vtkMRMLMeshSegNode* node)
 {
   this->DisplayedID = node ? node->GetID() : std::string();
   this->updateVolumeList();
@@ -896,7 +896,7 @@ void qMeshStudioMainWindow::setDisplayedVolume(vtkMRMLNode* node)
   this->showVolume(this->displayedVolume());
 }
 
-void qMeshStudioMainWindow::showVolume(vtkMRMLVolumeNode* volume)
+void qMeshStudioMainWindow::showVolume(vtkMRMLMeshSegVolumeNode* volume)
 {
   qMeshStudioVolumeDisplay* display = volume ? this->displayFor(volume) : nullptr;
   for (qMeshStudioSliceViewWidget* view : this->SliceViews)
@@ -932,7 +932,7 @@ void qMeshStudioMainWindow::updateVolumeList()
   const QSignalBlocker blocker(this->VolumeSelector);
   this->VolumeSelector->clear();
   std::set<std::string> inSequences;
-  for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode"))
+  for (vtkMRMLMeshSegNode* node : this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode"))
   {
     auto* sequence = vtkMRMLVolumeSequenceNode::SafeDownCast(node);
     for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
@@ -944,7 +944,7 @@ void qMeshStudioMainWindow::updateVolumeList()
                                            ? "time points" : "modalities"),
                                   QString::fromStdString(sequence->GetID()));
   }
-  for (vtkMRMLNode* node : this->Scene->GetNodesByClass("vtkMRMLVolumeNode"))
+  for (vtkMRMLMeshSegNode* node : this->Scene->GetNodesByClass("vtkMRMLMeshSegVolumeNode"))
     if (!inSequences.count(node->GetID()))
       this->VolumeSelector->addItem(QString::fromStdString(node->GetName()), QString::fromStdString(node->GetID()));
   this->VolumeSelector->setCurrentIndex(this->VolumeSelector->findData(QString::fromStdString(this->DisplayedID)));
@@ -971,7 +971,7 @@ void qMeshStudioMainWindow::updateItemSlider()
 
 void qMeshStudioMainWindow::centreSlicesOn(const double world[3])
 {
-  vtkMRMLVolumeNode* volume = this->displayedVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->displayedVolume();
   if (!volume)
     return;
   const auto index = volume->PhysicalToIndex({ world[0], world[1], world[2] });
@@ -1003,7 +1003,7 @@ void qMeshStudioMainWindow::hideCrosshair()
 QString qMeshStudioMainWindow::cursorText(const double world[3]) const
 {
   const QString position = QString("(%1, %2, %3) mm").arg(world[0], 0, 'f', 1).arg(world[1], 0, 'f', 1).arg(world[2], 0, 'f', 1);
-  vtkMRMLVolumeNode* volume = this->displayedVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->displayedVolume();
   if (!volume)
     return position;
   const auto index = volume->PhysicalToIndex({ world[0], world[1], world[2] });
@@ -1024,7 +1024,7 @@ QString qMeshStudioMainWindow::cursorText(const double world[3]) const
 
 void qMeshStudioMainWindow::updateWindowLevelBoxes()
 {
-  vtkMRMLVolumeNode* volume = this->displayedVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->displayedVolume();
   for (QDoubleSpinBox* box : { this->WindowBox, this->LevelBox })
     box->setEnabled(volume != nullptr);
   if (!volume)
@@ -1052,9 +1052,9 @@ void qMeshStudioMainWindow::updateWindowLevelBoxes()
 
 namespace {
 /// The nodes the host's views and lists show; the others (an edge map, say) are the modules'.
-bool ShownByTheHost(vtkMRMLNode* node)
+bool ShownByTheHost(vtkMRMLMeshSegNode* node)
 {
-  return vtkMRMLVolumeNode::SafeDownCast(node) || vtkMRMLVolumeSequenceNode::SafeDownCast(node) ||
+  return vtkMRMLMeshSegVolumeNode::SafeDownCast(node) || vtkMRMLVolumeSequenceNode::SafeDownCast(node) ||
     vtkMRMLMeshNode::SafeDownCast(node) || vtkMRMLMeshDisplayNode::SafeDownCast(node);
 }
 } // namespace
@@ -1062,7 +1062,7 @@ bool ShownByTheHost(vtkMRMLNode* node)
 void qMeshStudioMainWindow::SceneCallback(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* self = static_cast<qMeshStudioMainWindow*>(clientData);
-  auto* node = static_cast<vtkMRMLNode*>(callData);
+  auto* node = static_cast<vtkMRMLMeshSegNode*>(callData);
   if (node && !ShownByTheHost(node))
     return; // no view of the host changes (refreshing them all cost 60 to 80 ms after every edge update)
   if (QThread::currentThread() != self->thread())
@@ -1074,7 +1074,7 @@ void qMeshStudioMainWindow::SceneCallback(vtkObject*, unsigned long event, void*
   self->onSceneEvent(event, node);
 }
 
-void qMeshStudioMainWindow::onSceneEvent(unsigned long event, vtkMRMLNode* node)
+void qMeshStudioMainWindow::onSceneEvent(unsigned long event, vtkMRMLMeshSegNode* node)
 {
   if (this->TaskRunning)
   {
@@ -1113,7 +1113,7 @@ void qMeshStudioMainWindow::onSceneEvent(unsigned long event, vtkMRMLNode* node)
       this->updateVolumeList();
     return;
   }
-  if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLVolumeNode::SafeDownCast(node))
+  if (event == vtkMeshSegScene::NodeModifiedEvent && vtkMRMLMeshSegVolumeNode::SafeDownCast(node))
   {
     // A volume's image may have been replaced: its display is rebuilt.
     this->Displays.erase(node->GetID());
@@ -1138,7 +1138,7 @@ void qMeshStudioMainWindow::refreshFromScene()
   if (this->DisplayedID.empty())
   {
     const auto sequences = this->Scene->GetNodesByClass("vtkMRMLVolumeSequenceNode");
-    const auto volumes = this->Scene->GetNodesByClass("vtkMRMLVolumeNode");
+    const auto volumes = this->Scene->GetNodesByClass("vtkMRMLMeshSegVolumeNode");
     if (!sequences.empty())
       this->DisplayedID = sequences[0]->GetID();
     else if (!volumes.empty())

@@ -39,8 +39,8 @@ class qMeshStudioVolumeDisplay;
 class vtkCallbackCommand;
 class vtkObject;
 
-class vtkMRMLNode;
-class vtkMRMLVolumeNode;
+class vtkMRMLMeshSegNode;
+class vtkMRMLMeshSegVolumeNode;
 class vtkMRMLVolumeSequenceNode;
 namespace meshseg { struct LoadedVolumeSet; }
 
@@ -86,8 +86,8 @@ public:
   bool openDemo(const QString& folder);
 
   /// Show a volume node or the current item of a sequence.
-  void setDisplayedVolume(vtkMRMLNode* volumeOrSequence);
-  vtkMRMLVolumeNode* displayedVolume() const;
+  void setDisplayedVolume(vtkMRMLMeshSegNode* volumeOrSequence);
+  vtkMRMLMeshSegVolumeNode* displayedVolume() const;
   vtkMRMLVolumeSequenceNode* displayedSequence() const;
   /// For a 4D data set: show item \p item (also the volume slider and the left/right arrows).
   void setCurrentItem(int item);
@@ -148,10 +148,10 @@ private:
   std::set<std::string> nodeIDs() const;
   /// A volume opened from a bare start shows the first loaded module's panel.
   void showFirstModule();
-  void onSceneEvent(unsigned long event, vtkMRMLNode* node);
+  void onSceneEvent(unsigned long event, vtkMRMLMeshSegNode* node);
   void refreshFromScene();
-  qMeshStudioVolumeDisplay* displayFor(vtkMRMLVolumeNode* volume);
-  void showVolume(vtkMRMLVolumeNode* volume);
+  qMeshStudioVolumeDisplay* displayFor(vtkMRMLMeshSegVolumeNode* volume);
+  void showVolume(vtkMRMLMeshSegVolumeNode* volume);
   bool runTask(const QString& title,
                std::function<void(const std::atomic<bool>&, const std::function<void(double)>&)> work,
                std::function<void(const QString&)> finished);

@@ -22,7 +22,7 @@ class QPointF;
 class QWidget;
 class QVTKOpenGLStereoWidget;
 class vtkMeshSegScene;
-class vtkMRMLVolumeNode;
+class vtkMRMLMeshSegVolumeNode;
 class vtkMRMLVolumeSequenceNode;
 class vtkRenderer;
 
@@ -74,7 +74,7 @@ public:
   using QObject::QObject;
   virtual vtkMeshSegScene* scene() const = 0;
   /// The volume on display: a 3D volume, or the current item of the displayed sequence.
-  virtual vtkMRMLVolumeNode* displayedVolume() const = 0;
+  virtual vtkMRMLMeshSegVolumeNode* displayedVolume() const = 0;
   /// The displayed sequence (nullptr for a 3D volume) and its current item.
   virtual vtkMRMLVolumeSequenceNode* displayedSequence() const = 0;
   virtual int sliceViewCount() const = 0;

@@ -1,7 +1,7 @@
 #include "qMeshStudioSliceViewWidget.h"
 
 #include "qMeshStudioVolumeDisplay.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 
 #include <QLabel>
 #include <QMouseEvent>
@@ -32,9 +32,9 @@
 
 namespace {
 
-using Vector3 = vtkMRMLVolumeNode::Vector3;
+using Vector3 = vtkMRMLMeshSegVolumeNode::Vector3;
 
-Vector3 Column(const vtkMRMLVolumeNode::Matrix3& m, int c) { return { m[0][c], m[1][c], m[2][c] }; }
+Vector3 Column(const vtkMRMLMeshSegVolumeNode::Matrix3& m, int c) { return { m[0][c], m[1][c], m[2][c] }; }
 double Dot(const Vector3& a, const Vector3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 int Dominant(const Vector3& v)
 {
@@ -201,7 +201,7 @@ void qMeshStudioSliceViewWidget::updateCrosshair()
   }
   // Two lines across the volume along its in-plane axes, through the point, on this slice,
   // nudged a tenth of a voxel towards the camera (as the module's overlays are).
-  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const vtkMRMLMeshSegVolumeNode* volume = this->Display->volume();
   const auto dims = volume->GetDimensions();
   Vector3 at = volume->PhysicalToIndex({ this->CrosshairPoint[0], this->CrosshairPoint[1], this->CrosshairPoint[2] });
   double towards[3];
@@ -236,7 +236,7 @@ void qMeshStudioSliceViewWidget::updatePositionLabel()
     this->PositionLabel->setText("no volume");
     return;
   }
-  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const vtkMRMLMeshSegVolumeNode* volume = this->Display->volume();
   Vector3 index{ 0, 0, 0 };
   index[this->Axis] = this->Index;
   const Vector3 p = volume->IndexToPhysical(index);
@@ -253,7 +253,7 @@ void qMeshStudioSliceViewWidget::placeCamera(bool keepZoom)
 {
   if (!this->Display)
     return;
-  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const vtkMRMLMeshSegVolumeNode* volume = this->Display->volume();
   const auto dims = volume->GetDimensions();
   const auto spacing = volume->GetSpacing();
   const auto direction = volume->GetDirection();
@@ -310,7 +310,7 @@ bool qMeshStudioSliceViewWidget::displayToSlice(const QPoint& pixel, double worl
     return false;
   double ends[2][3];
   this->Surface->displayRay(pixel, ends[0], ends[1]);
-  const vtkMRMLVolumeNode* volume = this->Display->volume();
+  const vtkMRMLMeshSegVolumeNode* volume = this->Display->volume();
   const Vector3 n = Column(volume->GetDirection(), this->Axis);
   Vector3 index{ 0, 0, 0 };
   index[this->Axis] = this->Index;

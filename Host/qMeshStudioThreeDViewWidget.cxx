@@ -3,7 +3,7 @@
 #include "qMeshStudioVolumeDisplay.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMeshSegScene.h"
 
 #include <QKeyEvent>
@@ -114,9 +114,9 @@ void qMeshStudioThreeDViewWidget::updateClipping()
   const bool clip = this->Display && this->ClipSide != 0;
   if (clip)
   {
-    const vtkMRMLVolumeNode* volume = this->Display->volume();
+    const vtkMRMLMeshSegVolumeNode* volume = this->Display->volume();
     const auto d = volume->GetDirection();
-    vtkMRMLVolumeNode::Vector3 index{ 0, 0, 0 };
+    vtkMRMLMeshSegVolumeNode::Vector3 index{ 0, 0, 0 };
     index[this->ClipAxis] = this->Mappers[this->ClipAxis]->GetSliceNumber();
     const auto origin = volume->IndexToPhysical(index);
     // vtkPlane keeps the side its normal points to.
@@ -138,7 +138,7 @@ void qMeshStudioThreeDViewWidget::updateMeshes(vtkMeshSegScene* scene)
   this->Scene = scene;
   std::set<std::string> present;
   const bool first = this->MeshActors.empty();
-  for (vtkMRMLNode* node : scene->GetNodesByClass("vtkMRMLMeshNode"))
+  for (vtkMRMLMeshSegNode* node : scene->GetNodesByClass("vtkMRMLMeshNode"))
   {
     auto* mesh = vtkMRMLMeshNode::SafeDownCast(node);
     present.insert(mesh->GetID());

@@ -1,6 +1,6 @@
 #include "qMeshStudioVolumeDisplay.h"
 
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 
 #include <itkImage.h>
 #include <vtkFloatArray.h>
@@ -14,10 +14,10 @@
 #include <cmath>
 #include <vector>
 
-qMeshStudioVolumeDisplay::qMeshStudioVolumeDisplay(vtkMRMLVolumeNode* volume)
+qMeshStudioVolumeDisplay::qMeshStudioVolumeDisplay(vtkMRMLMeshSegVolumeNode* volume)
   : Volume(volume)
 {
-  vtkMRMLVolumeNode::ImageType* itkImage = volume->GetImage();
+  vtkMRMLMeshSegVolumeNode::ImageType* itkImage = volume->GetImage();
   this->Voxels = itkImage;
   const auto dims = volume->GetDimensions();
   const auto spacing = volume->GetSpacing();

@@ -5,7 +5,7 @@
 // user chose for this volume (sec. 5.2, area 4: a window per volume of a 4D data set).
 
 #include "MeshSegImageForward.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 
 #include <vtkImageData.h>
 #include <vtkImageProperty.h>
@@ -20,10 +20,10 @@
 class qMeshStudioVolumeDisplay
 {
 public:
-  explicit qMeshStudioVolumeDisplay(vtkMRMLVolumeNode* volume);
+  explicit qMeshStudioVolumeDisplay(vtkMRMLMeshSegVolumeNode* volume);
   ~qMeshStudioVolumeDisplay();
 
-  vtkMRMLVolumeNode* volume() const { return this->Volume; }
+  vtkMRMLMeshSegVolumeNode* volume() const { return this->Volume; }
   vtkImageData* image() const { return this->Image; }
   /// Index space (scaled by the spacing) to world.
   vtkMatrix4x4* imageToWorld() const { return this->ImageToWorld; }
@@ -42,7 +42,7 @@ public:
   double maximum() const { return this->Range[1]; }
 
 private:
-  vtkSmartPointer<vtkMRMLVolumeNode> Volume; // kept alive with the voxel buffer the image shares
+  vtkSmartPointer<vtkMRMLMeshSegVolumeNode> Volume; // kept alive with the voxel buffer the image shares
   meshseg::FloatImage3Pointer Voxels;
   vtkSmartPointer<vtkImageData> Image;
   vtkSmartPointer<vtkMatrix4x4> ImageToWorld;

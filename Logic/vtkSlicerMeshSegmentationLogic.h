@@ -1,13 +1,13 @@
 #pragma once
 // The module's logic facade: applies the thesis' operations to the scene's nodes, records them
 // (sec. 4.15.2) and owns undo/redo. Every mutating call is one labelled undo step and goes
-// through one commit path (Run): check the arguments, compute with the before-state kept
-// (meshseg::MeshTransaction), verify the result (finite; closed and manifold where it was; no new
-// self-intersection: the guard scales a change back until there is none), then commit the mesh,
-// the undo step, the recording and one event together. An exception at any stage (thrown as
-// std::invalid_argument / std::out_of_range for bad arguments, std::logic_error for a wrong
-// state, std::runtime_error for a result that fails the checks) leaves the mesh, the history and
-// the recording as they were. A live drag is an operation in progress: it locks its mesh node,
+// through one commit path (meshseg::EditSession::Commit): check the arguments, compute with the
+// before-state kept (meshseg::MeshTransaction), verify the result (finite; closed and manifold
+// where it was; no new self-intersection: the guard scales a change back until there is none),
+// then commit the mesh, the undo step, the recording and one event together. An exception at any
+// stage (thrown as std::invalid_argument / std::out_of_range for bad arguments, std::logic_error
+// for a wrong state, std::runtime_error for a result that fails the checks) leaves the mesh, the
+// history and the recording as they were. A live drag is an operation in progress: it locks its mesh node,
 // so that other edits of it are refused until the drag ends or is cancelled.
 //
 // The active mesh is edited on the active volume: slice (axis, index) is the plane through the
@@ -17,32 +17,24 @@
 #include "MeshSegDeformation.h"
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegLogicExport.h"
-#include "MeshSegOperation.h"
-#include "MeshSegMeshTransaction.h"
 #include "MeshSegMotionTracking.h"
-#include "MeshSegSelfIntersection.h"
-#include "MeshSegSliceCut.h"
+#include "MeshSegOperation.h"
 #include "MeshSegSmoothing.h"
-#include "MeshSegSqrt3Subdivision.h"
 #include "MeshSegUndoHistory.h"
-#include "vtkMeshSegScene.h"
 
 #include <vtkObject.h>
-#include <vtkSmartPointer.h>
 
 #include <array>
-#include <atomic>
 #include <functional>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-
+class vtkMeshSegScene;
 class vtkMRMLEdgeMapNode;
 class vtkMRMLMeshNode;
-class vtkMRMLVolumeNode;
+class vtkMRMLMeshSegVolumeNode;
 class vtkMRMLVolumeSequenceNode;
 
 class MESHSEGLOGIC_EXPORT vtkSlicerMeshSegmentationLogic : public vtkObject
@@ -53,22 +45,22 @@ public:
   vtkTypeMacro(vtkSlicerMeshSegmentationLogic, vtkObject);
 
   void SetScene(vtkMeshSegScene* scene);
-  vtkMeshSegScene* GetScene() const { return this->Scene; }
+  vtkMeshSegScene* GetScene() const;
 
   /// Edit mesh on a volume. Both must be in the scene.
-  void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* volume);
+  void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* volume);
   /// Edit mesh on item \p item of a sequence: the mesh becomes that item's mesh, and the items
   /// that have none get a copy (sec. 4.15.1).
   void SetActive(vtkMRMLMeshNode* mesh, vtkMRMLVolumeSequenceNode* sequence, int item);
   /// A volume on display that has no mesh yet (a bare start): the volume becomes active, the
   /// mesh and the sequence none, so that a start mesh can be placed on it. Throws as SetActive.
-  void SetActiveVolume(vtkMRMLVolumeNode* volume);
+  void SetActiveVolume(vtkMRMLMeshSegVolumeNode* volume);
   vtkMRMLMeshNode* GetActiveMesh() const;
-  vtkMRMLVolumeNode* GetActiveVolume() const;
+  vtkMRMLMeshSegVolumeNode* GetActiveVolume() const;
   /// The sequence and item of the last SetActive(mesh, sequence, item); nullptr and -1 after
   /// SetActive(mesh, volume).
   vtkMRMLVolumeSequenceNode* GetActiveSequence() const;
-  int GetActiveItem() const { return this->ActiveItem; }
+  int GetActiveItem() const;
 
   /// 4D (sec. 4.14, 4.15): the mesh of an item of the active sequence (nullptr when it has none).
   /// Throws std::logic_error without an active sequence, std::out_of_range for a bad item.
@@ -140,7 +132,7 @@ public:
   int UpdateDrag(const Vec3& release);
   DeformResult EndDrag();
   void CancelDrag();
-  bool IsDragging() const { return this->Drag != nullptr; }
+  bool IsDragging() const;
   /// The current drag's deformation area (vertex indices), for highlighting it.
   const std::vector<int>& GetDragArea() const;
 
@@ -175,7 +167,7 @@ public:
   void UpdateTransform(const Vec3& current);
   std::string EndTransform();
   void CancelTransform();
-  bool IsTransforming() const { return this->LiveTransform != nullptr; }
+  bool IsTransforming() const;
 
   /// Mesh optimisation (sec. 4.9 to 4.12, 4.15.3, 5.4.5); each is one undo step on the active
   /// mesh and returns its label. Arguments are checked before anything changes.
@@ -217,7 +209,7 @@ public:
   /// The settings of the edge detections the logic starts by itself (the first Sticky Edges drop,
   /// the recompute criteria of sec. 4.15.1); DetectEdges keeps its settings here too.
   void SetEdgeDetectionSettings(const meshseg::EdgeDetectionSettings& settings);
-  const meshseg::EdgeDetectionSettings& GetEdgeDetectionSettings() const { return this->EdgeSettings; }
+  const meshseg::EdgeDetectionSettings& GetEdgeDetectionSettings() const;
   /// Would the next Sticky Edges drop need an edge detection first: no edge map for the active
   /// volume yet, or the mesh outgrew the box its edges were found in (sec. 4.15.1)?
   bool EdgesNeedUpdate() const;
@@ -227,7 +219,7 @@ public:
   /// Do the drops and the operations bring the edges up to date themselves (the default: scripts
   /// and batch runs), or does the caller run UpdateEdges, e.g. a GUI on a worker thread so that no
   /// drop waits for an edge detection?
-  void SetUpdatesEdgesItself(bool itself) { this->UpdatesEdgesItself = itself; }
+  void SetUpdatesEdgesItself(bool itself);
 
   /// Apply a recorded operation to the active mesh (batch replay, and the simulation of a user's
   /// step on another volume, sec. 4.14): a deformation is the same drag from press to release in
@@ -236,118 +228,40 @@ public:
 
   void Undo();
   void Redo();
-  bool CanUndo() const { return this->History.CanUndo(); }
-  bool CanRedo() const { return this->History.CanRedo(); }
-  std::vector<std::string> GetHistoryLabels() const { return this->History.Labels(); }
-  std::vector<std::string> GetRedoLabels() const { return this->History.RedoLabels(); }
-  meshseg::UndoHistory& GetUndoHistory() { return this->History; }
+  bool CanUndo() const;
+  bool CanRedo() const;
+  std::vector<std::string> GetHistoryLabels() const;
+  std::vector<std::string> GetRedoLabels() const;
+  meshseg::UndoHistory& GetUndoHistory();
 
   /// The self-intersection guard (on by default): after every operation the changed triangles
   /// are tested against the rest, and a position change is scaled back until none intersect.
-  void SetSelfIntersectionGuard(bool on) { this->GuardOn = on; }
-  bool GetSelfIntersectionGuard() const { return this->GuardOn; }
+  void SetSelfIntersectionGuard(bool on);
+  bool GetSelfIntersectionGuard() const;
 
-  /// Called with a stage's name ("deformation", "edge detection", "sticky edges", "smoothing",
-  /// "guard", "subdivision", ...) before it runs, for progress reports. An exception thrown from it
+  /// Called with a stage's name before it runs, for progress reports: the operation's name
+  /// (OperationName: "translate", "smooth", "subdivide", ...), "refinement", "edge detection",
+  /// "edge classification", "sticky edges", "smoothing", "guard", "verify", and "propagation" or
+  /// "tracking" every 20 ms while a 4D operation's tasks run. An exception thrown from it
   /// (a Cancel) aborts the operation, which then changes nothing.
-  void SetStageCallback(std::function<void(const std::string& stage)> callback) { this->StageCallback = std::move(callback); }
+  void SetStageCallback(std::function<void(const std::string& stage)> callback);
 
   /// Record the operations from now on (sec. 4.15.2, "Prop. Start").
   void StartRecording();
   /// Stop recording and return what was recorded ("Prop. End").
   std::vector<meshseg::OperationRecord> StopRecording();
-  bool IsRecording() const { return this->Recording; }
+  bool IsRecording() const;
 
 protected:
   vtkSlicerMeshSegmentationLogic();
   ~vtkSlicerMeshSegmentationLogic() override;
 
 private:
-  struct SlicePlane
-  {
-    Vec3 normal;
-    double offset;
-    double binWidth;
-    double pickSpacing; // smallest in-plane voxel spacing
-  };
-  struct CutterCache;
-  struct DragState;
-  struct TransformState;
-
-  vtkMRMLMeshNode* RequireActiveMesh() const;
-  /// The active mesh, for an operation: refused during a drag or while another owner locks it.
-  vtkMRMLMeshNode* RequireEditableMesh(const char* what) const;
-  SlicePlane PlaneOf(int axis, int index) const;
-  /// The cut point nearest to a press on slice (axis, index); throws when it is beyond the pick
-  /// tolerance max(k, 2 in-plane voxels).
-  meshseg::CutPoint PickCentre(int axis, int index, const SlicePlane& plane, const Vec3& onPlane, double kernelSize);
-  /// Whether the refined area, as it was at the press, intersects itself (then the drop is not refined).
-  bool RefinementShowsAFold(meshseg::SurfaceMesh& refined, const meshseg::DeformationFrame& frame,
-                            const meshseg::Vec3& vector);
-  /// The longest drag accepted: the active volume's diagonal plus the mesh's (anything farther is
-  /// outside every slice view, and a huge vector would only overflow the later stages).
-  double DragReach(const meshseg::SurfaceMesh& mesh) const;
-  meshseg::SliceCutter& CutterFor(int axis, const SlicePlane& plane);
-  /// Tell the mesh node and the in-sync cutters which vertices moved.
-  void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
-  /// UpdateDrag without telling the mesh node and the cutters (Deform: the drop's commit does).
-  int MoveDrag(const Vec3& release);
-  void Stage(const char* name) const;
-  /// Runs task(i, cancel) for every i below \p count on up to \p threads workers (0: the cores),
-  /// hearing \p stage on the calling thread every 20 ms. The first failure (or a Cancel thrown
-  /// by the stage callback) sets cancel for the other tasks and is rethrown once all have ended.
-  void RunItemTasks(size_t count, int threads, const char* stage,
-                    const std::function<void(size_t, const std::atomic<bool>&)>& task);
-  /// Throws before anything changes for a target item of a whole-mesh 4D operation that is out of
-  /// range, given twice, without a mesh of its own or with one in use; and, for an operation that
-  /// carries the \p source mesh (the active item's) to others, the active item itself.
-  void CheckTargetItems(const std::vector<int>& items, const vtkMRMLMeshNode* source, const char* what) const;
-  /// Commits a group step of whole-mesh parts: the meshes in one scene batch, then the history.
-  /// Returns the step's label.
-  std::string CommitMeshParts(meshseg::UndoStep step);
-  /// The one commit path: \p compute changes the mesh through the transaction (and fills in the
-  /// record's label); then the result is verified, guarded and committed, or everything rolled back.
-  OptimisationResult Run(meshseg::OperationRecord record,
-                         const std::function<void(meshseg::MeshTransaction&, meshseg::OperationRecord&)>& compute,
-                         bool guard = true);
-  /// Commit a verified transaction: node update and one event, undo step, recording.
-  void Commit(vtkMRMLMeshNode* mesh, meshseg::MeshTransaction& transaction, meshseg::OperationRecord record);
-  /// A guarded position change of the transaction's mesh since \p before (Sticky Edges, smoothing).
-  meshseg::IntersectionGuardResult GuardChange(meshseg::SurfaceMesh& mesh, const std::vector<int>& vertices,
-                                               const std::vector<Vec3>& before);
-  std::string TransformMesh(meshseg::OperationRecord record, const std::function<void(meshseg::SurfaceMesh&)>& apply);
-  void Restore(const meshseg::UndoStep& step, bool forward);
-  /// Throws std::logic_error when the step's mesh is gone, in use, or changed outside the logic.
-  void CheckRestorable(const meshseg::UndoStep& step) const;
-  /// Was the mesh changed since the logic last left it? Then its history no longer applies.
-  bool ChangedOutside(vtkMRMLMeshNode* mesh) const;
-  /// Throws std::logic_error when it was.
-  void CheckUnchangedOutside(vtkMRMLMeshNode* mesh) const;
-  void RememberVersion(vtkMRMLMeshNode* mesh);
-  /// A mesh removed from the scene takes its history with it (a node added later may get its ID).
-  void OnNodeRemoved(vtkObject* scene, unsigned long event, void* node);
-  /// Sec. 4.15.1: recompute the edges when the mesh outgrew the box they were found in (an
-  /// operation's last stage, unless the caller updates the edges).
-  bool RecomputeEdgesIfNeeded();
-
-  vtkSmartPointer<vtkMeshSegScene> Scene;
-  unsigned long RemovalObserver = 0;
-  std::string ActiveMeshID, ActiveVolumeID, ActiveSequenceID;
-  bool UpdatesEdgesItself = true;
-  int ActiveItem = -1;
-  std::vector<std::unique_ptr<CutterCache>> Cutters; // one per slice axis
-  std::unique_ptr<DragState> Drag;
-  std::unique_ptr<TransformState> LiveTransform;
-  meshseg::DeformationAreaFinder AreaFinder;
-  meshseg::MeshSmoother Smoother;
-  meshseg::SelfIntersectionFinder IntersectionFinder;
-  bool GuardOn = true;
-  std::function<void(const std::string&)> StageCallback;
-  std::map<std::string, std::pair<unsigned long, unsigned long>> KnownVersions; // mesh ID -> (topology, points)
-  meshseg::UndoHistory History;
-  bool Recording = false;
-  meshseg::EdgeDetectionSettings EdgeSettings;
-  std::vector<meshseg::OperationRecord> Recorded;
+  /// The working objects and state: the active nodes, the slice cutters, the drag and the
+  /// transformation in progress, the edit session (commit path, undo, recording, versions), the
+  /// algorithms' reusable finders (vtkSlicerMeshSegmentationLogicInternal.h).
+  struct vtkInternal;
+  std::unique_ptr<vtkInternal> Internal;
 
   vtkSlicerMeshSegmentationLogic(const vtkSlicerMeshSegmentationLogic&) = delete;
   void operator=(const vtkSlicerMeshSegmentationLogic&) = delete;

@@ -1,11 +1,12 @@
-# MRML: the scene and its nodes, XML scene files and file IO. No Logic, no Qt.
+# MRML: the scene and its nodes, XML scene files and file IO. No Logic, no Qt. Core/ holds the
+# data types the scene shares with the algorithms.
+add_subdirectory(Core)
+
 add_library(MeshSegMRML
   MeshSegDeclaredSpacing.cxx
   MeshSegFileUtilities.cxx
-  MeshSegMeshBuilder.cxx
   MeshSegMeshFormats.cxx
   MeshSegMeshIO.cxx
-  MeshSegPolyDataConversion.cxx
   MeshSegSceneLoading.cxx
   MeshSegText.cxx
   MeshSegVTKMessageCapture.cxx
@@ -13,8 +14,8 @@ add_library(MeshSegMRML
   vtkMRMLEdgeMapNode.cxx
   vtkMRMLMeshDisplayNode.cxx
   vtkMRMLMeshNode.cxx
-  vtkMRMLNode.cxx
-  vtkMRMLVolumeNode.cxx
+  vtkMRMLMeshSegNode.cxx
+  vtkMRMLMeshSegVolumeNode.cxx
   vtkMRMLVolumeSequenceNode.cxx
   vtkMeshSegScene.cxx
 )
@@ -22,6 +23,6 @@ generate_export_header(MeshSegMRML EXPORT_FILE_NAME MeshSegMRMLExport.h EXPORT_M
 target_include_directories(MeshSegMRML PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${ITK_INCLUDE_DIRS})
 target_link_libraries(MeshSegMRML
-  PUBLIC OpenMeshCore VTK::CommonCore VTK::CommonDataModel
+  PUBLIC MeshSegCore OpenMeshCore VTK::CommonCore VTK::CommonDataModel
   PRIVATE ${ITK_LIBRARIES} ZLIB::ZLIB VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser)
 vtk_module_autoinit(TARGETS MeshSegMRML MODULES VTK::CommonCore VTK::IOXML)

@@ -6,7 +6,7 @@
 #include "MeshSegVolumeIO.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -35,9 +35,9 @@ std::string DefaultName(const std::string& path, const std::string& name)
   return stem.substr(0, stem.size() - extension.size());
 }
 
-vtkSmartPointer<vtkMRMLVolumeNode> MakeVolumeNode(const LoadedVolume& loaded, const std::string& name)
+vtkSmartPointer<vtkMRMLMeshSegVolumeNode> MakeVolumeNode(const LoadedVolume& loaded, const std::string& name)
 {
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
   volume->SetName(name);
   volume->SetImage(loaded.image);
   volume->SetOriginalComponentType(loaded.componentType);
@@ -45,7 +45,7 @@ vtkSmartPointer<vtkMRMLVolumeNode> MakeVolumeNode(const LoadedVolume& loaded, co
 }
 
 /// The sequence of the volumes, built off-scene (this checks their geometry).
-LoadedVolumeSet MakeSequence(std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes,
+LoadedVolumeSet MakeSequence(std::vector<vtkSmartPointer<vtkMRMLMeshSegVolumeNode>> volumes,
                              const std::vector<std::string>& indexValues, const std::string& kind, const std::string& name)
 {
   LoadedVolumeSet set;
@@ -63,7 +63,7 @@ LoadedVolumeSet ReadSequenceFiles(const std::vector<std::string>& paths, const s
   vtkMRMLVolumeSequenceNode::KindFromName(kind);
   if (paths.empty())
     throw std::invalid_argument("A volume sequence needs at least one file");
-  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegVolumeNode>> volumes;
   std::vector<std::string> indexValues;
   for (size_t i = 0; i < paths.size(); ++i)
   {
@@ -78,7 +78,7 @@ LoadedVolumeSet ReadSequenceFile(const std::string& path, const std::string& kin
   vtkMRMLVolumeSequenceNode::KindFromName(kind);
   const std::vector<LoadedVolume> loaded = ReadVolumeSeries(path);
   const std::string base = DefaultName(path, name);
-  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegVolumeNode>> volumes;
   std::vector<std::string> indexValues;
   for (size_t i = 0; i < loaded.size(); ++i)
   {
@@ -104,7 +104,7 @@ LoadedVolumeSet ReadVolumeFiles(const std::vector<std::string>& paths, const std
   return set;
 }
 
-vtkMRMLNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set)
+vtkMRMLMeshSegNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set)
 {
   RequireScene(scene);
   if (set.volumes.empty() || (!set.sequence && set.volumes.size() != 1))
@@ -118,10 +118,10 @@ vtkMRMLNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set)
   return set.sequence;
 }
 
-vtkMRMLVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path, const std::string& name)
+vtkMRMLMeshSegVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path, const std::string& name)
 {
   RequireScene(scene);
-  vtkSmartPointer<vtkMRMLVolumeNode> volume = MakeVolumeNode(ReadVolume(path), DefaultName(path, name));
+  vtkSmartPointer<vtkMRMLMeshSegVolumeNode> volume = MakeVolumeNode(ReadVolume(path), DefaultName(path, name));
   scene->AddNode(volume);
   return volume;
 }
@@ -170,7 +170,7 @@ void AssignMeshToSequence(vtkMeshSegScene* scene, vtkMRMLVolumeSequenceNode* seq
   if (item < 0 || item >= sequence->GetNumberOfItems())
     throw std::out_of_range("AssignMeshToSequence: item " + std::to_string(item) + " is out of range");
   vtkMeshSegSceneBatch batch(scene);
-  vtkMRMLNodeModifyBlocker blocker(sequence);
+  vtkMRMLMeshSegNodeModifyBlocker blocker(sequence);
   sequence->SetMesh(item, mesh);
   for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
     if (!sequence->GetMesh(i))

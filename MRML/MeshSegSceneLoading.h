@@ -6,7 +6,7 @@
 #include "MeshSegMRMLExport.h"
 #include "MeshSegMeshBuilder.h"
 #include "MeshSegSurfaceMesh.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 
 #include <vtkSmartPointer.h>
@@ -17,7 +17,7 @@
 
 class vtkMeshSegScene;
 class vtkMRMLMeshNode;
-class vtkMRMLNode;
+class vtkMRMLMeshSegNode;
 
 namespace meshseg {
 
@@ -25,7 +25,7 @@ namespace meshseg {
 /// and the sequence that holds them. Reading touches no scene, so it may run on a task's thread.
 struct LoadedVolumeSet
 {
-  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegVolumeNode>> volumes;
   vtkSmartPointer<vtkMRMLVolumeSequenceNode> sequence; ///< nullptr for one 3D volume
 };
 
@@ -35,10 +35,10 @@ struct LoadedVolumeSet
 MESHSEGMRML_EXPORT LoadedVolumeSet ReadVolumeFiles(const std::vector<std::string>& paths, const std::string& kind = "time");
 
 /// Adds what ReadVolumeFiles read, in one scene batch; returns the sequence, or the volume.
-MESHSEGMRML_EXPORT vtkMRMLNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set);
+MESHSEGMRML_EXPORT vtkMRMLMeshSegNode* AddVolumeSet(vtkMeshSegScene* scene, const LoadedVolumeSet& set);
 
 /// A 3D volume file or a DICOM series folder.
-MESHSEGMRML_EXPORT vtkMRMLVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path,
+MESHSEGMRML_EXPORT vtkMRMLMeshSegVolumeNode* AddVolumeFromFile(vtkMeshSegScene* scene, const std::string& path,
                                                          const std::string& name = "");
 
 /// A 4D data set from 3D files in the given order (sec. 5.4.1: the selection order is the

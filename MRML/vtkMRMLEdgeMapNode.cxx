@@ -2,7 +2,7 @@
 
 #include "MeshSegErrors.h"
 #include "MeshSegFileUtilities.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMeshSegScene.h"
 
 #include <vtkObjectFactory.h>
@@ -48,42 +48,7 @@ void vtkMRMLEdgeMapNode::SetEdges(std::vector<EdgeVoxel> edges, const Geometry& 
   this->Modified();
 }
 
-const vtkMRMLEdgeMapNode::EdgeVoxel* vtkMRMLEdgeMapNode::Find(uint64_t voxel) const
-{
-  const auto it = std::lower_bound(this->Edges.begin(), this->Edges.end(), voxel,
-                                   [](const EdgeVoxel& e, uint64_t v) { return e.voxel < v; });
-  return it != this->Edges.end() && it->voxel == voxel ? &*it : nullptr;
-}
-
-std::array<int16_t, 2> vtkMRMLEdgeMapNode::EncodeDirection(const std::array<double, 3>& n)
-{
-  // Octahedral mapping of the unit sphere onto a square (Meyer et al. 2010).
-  const double l1 = std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]);
-  double u = n[0] / l1, v = n[1] / l1;
-  if (n[2] < 0.0)
-  {
-    const double pu = u, pv = v;
-    u = (1.0 - std::abs(pv)) * (pu >= 0.0 ? 1.0 : -1.0);
-    v = (1.0 - std::abs(pu)) * (pv >= 0.0 ? 1.0 : -1.0);
-  }
-  return { static_cast<int16_t>(std::lround(u * 32767.0)), static_cast<int16_t>(std::lround(v * 32767.0)) };
-}
-
-std::array<double, 3> vtkMRMLEdgeMapNode::DecodeDirection(const int16_t encoded[2])
-{
-  const double u = encoded[0] / 32767.0, v = encoded[1] / 32767.0;
-  double x = u, y = v;
-  const double z = 1.0 - std::abs(u) - std::abs(v);
-  if (z < 0.0)
-  {
-    x = (1.0 - std::abs(v)) * (u >= 0.0 ? 1.0 : -1.0);
-    y = (1.0 - std::abs(u)) * (v >= 0.0 ? 1.0 : -1.0);
-  }
-  const double length = std::sqrt(x * x + y * y + z * z);
-  return { x / length, y / length, z / length };
-}
-
-vtkMRMLEdgeMapNode::Geometry vtkMRMLEdgeMapNode::GeometryOf(const vtkMRMLVolumeNode* volume)
+vtkMRMLEdgeMapNode::Geometry vtkMRMLEdgeMapNode::GeometryOf(const vtkMRMLMeshSegVolumeNode* volume)
 {
   Geometry g;
   const auto dimensions = volume->GetDimensions();
@@ -227,7 +192,7 @@ void vtkMRMLEdgeMapNode::UpdateReferenceID(const std::string& oldID, const std::
 
 void vtkMRMLEdgeMapNode::ResolveReferences(vtkMeshSegScene* scene)
 {
-  auto* volume = vtkMRMLVolumeNode::SafeDownCast(scene->GetNodeByID(this->VolumeID));
+  auto* volume = vtkMRMLMeshSegVolumeNode::SafeDownCast(scene->GetNodeByID(this->VolumeID));
   if (!volume)
     throw meshseg::StaleDataError("Edge map '" + this->GetName() + "' refers to missing volume '" + this->VolumeID + "'");
   std::string why;

@@ -1,38 +1,32 @@
 #pragma once
-// The edges of one volume near a mesh (sec. 4.4, 4.5, 5.3): a sparse list of edge voxels, each
-// with its quantised gradient direction and its edge class, sorted by voxel for fast look-up.
-// 16 bytes per edge voxel (voxel index 8, direction 4, class 4).
+// The edges of one volume near a mesh (sec. 4.4, 4.5, 5.3): a sparse list of edge voxels
+// (MeshSegEdgeVoxels.h), each with its quantised gradient direction and its edge class, sorted by
+// voxel for fast look-up.
 //
 // The map remembers the geometry of the volume it was computed on, the index box it covers and
 // the mesh extent and centre at that time (for the recompute criteria of sec. 4.15.1). It is
 // saved beside the scene file (binary .edges, sec. 5.3: edges are stored so that loading again
 // saves the computation) and refused on load when the volume's geometry differs.
 
-#include "vtkMRMLNode.h"
+#include "MeshSegEdgeVoxels.h"
+#include "vtkMRMLMeshSegNode.h"
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-class vtkMRMLVolumeNode;
+class vtkMRMLMeshSegVolumeNode;
 
-class MESHSEGMRML_EXPORT vtkMRMLEdgeMapNode : public vtkMRMLNode
+class MESHSEGMRML_EXPORT vtkMRMLEdgeMapNode : public vtkMRMLMeshSegNode
 {
 public:
   static vtkMRMLEdgeMapNode* New();
-  vtkTypeMacro(vtkMRMLEdgeMapNode, vtkMRMLNode);
+  vtkTypeMacro(vtkMRMLEdgeMapNode, vtkMRMLMeshSegNode);
   const char* GetNodeTagName() const override { return "EdgeMap"; }
-  vtkMRMLNode* CreateNodeInstance() const override { return vtkMRMLEdgeMapNode::New(); }
+  vtkMRMLMeshSegNode* CreateNodeInstance() const override { return vtkMRMLEdgeMapNode::New(); }
 
-  struct EdgeVoxel
-  {
-    uint64_t voxel;        ///< linear index i + nx (j + ny k) in the volume
-    int16_t direction[2];  ///< unit gradient direction, octahedral encoding
-    uint32_t edgeClass;
-  };
-  static_assert(sizeof(EdgeVoxel) == 16, "16 bytes per edge voxel");
-
+  using EdgeVoxel = meshseg::EdgeVoxel;
   /// Geometry of the volume the map belongs to.
   struct Geometry
   {
@@ -50,11 +44,11 @@ public:
   uint32_t GetNumberOfClasses() const { return this->NumberOfClasses; }
 
   /// The edge at a voxel, or nullptr.
-  const EdgeVoxel* Find(uint64_t voxel) const;
-  static std::array<int16_t, 2> EncodeDirection(const std::array<double, 3>& unit);
-  static std::array<double, 3> DecodeDirection(const int16_t encoded[2]);
+  const EdgeVoxel* Find(uint64_t voxel) const { return meshseg::FindEdgeVoxel(this->Edges, voxel); }
+  static std::array<int16_t, 2> EncodeDirection(const std::array<double, 3>& unit) { return meshseg::EncodeEdgeDirection(unit); }
+  static std::array<double, 3> DecodeDirection(const int16_t encoded[2]) { return meshseg::DecodeEdgeDirection(encoded); }
 
-  static Geometry GeometryOf(const vtkMRMLVolumeNode* volume);
+  static Geometry GeometryOf(const vtkMRMLMeshSegVolumeNode* volume);
   /// Does the map belong to a volume of this geometry? The difference in \p why.
   bool Matches(const Geometry& geometry, std::string* why = nullptr) const;
 

@@ -86,7 +86,7 @@ void vtkMRMLMeshDisplayNode::ReadXML(const vtkXMLDataElement* constElement, cons
   ReadNumberAttribute(element, "sliceIntersectionThickness", thickness);
   try
   {
-    vtkMRMLNodeModifyBlocker blocker(this);
+    vtkMRMLMeshSegNodeModifyBlocker blocker(this);
     this->SetColor(color);
     this->SetOpacity(opacity);
     this->SetSliceIntersectionThickness(thickness);

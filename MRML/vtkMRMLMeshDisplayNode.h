@@ -2,17 +2,17 @@
 // Display properties of a mesh node: colour, opacity, 3D and 2D (slice intersection) visibility
 // and the line thickness of the slice intersection.
 
-#include "vtkMRMLNode.h"
+#include "vtkMRMLMeshSegNode.h"
 
 #include <array>
 
-class MESHSEGMRML_EXPORT vtkMRMLMeshDisplayNode : public vtkMRMLNode
+class MESHSEGMRML_EXPORT vtkMRMLMeshDisplayNode : public vtkMRMLMeshSegNode
 {
 public:
   static vtkMRMLMeshDisplayNode* New();
-  vtkTypeMacro(vtkMRMLMeshDisplayNode, vtkMRMLNode);
+  vtkTypeMacro(vtkMRMLMeshDisplayNode, vtkMRMLMeshSegNode);
   const char* GetNodeTagName() const override { return "MeshDisplay"; }
-  vtkMRMLNode* CreateNodeInstance() const override { return vtkMRMLMeshDisplayNode::New(); }
+  vtkMRMLMeshSegNode* CreateNodeInstance() const override { return vtkMRMLMeshDisplayNode::New(); }
 
   /// RGB, each in [0, 1]; throws std::invalid_argument otherwise.
   void SetColor(const std::array<double, 3>& rgb);

@@ -126,39 +126,8 @@ void vtkMRMLMeshNode::MeshChanged()
 
 void vtkMRMLMeshNode::UpdateNormals(const std::vector<int>& movedVertices)
 {
-  if (movedVertices.empty())
-    return;
-  meshseg::SurfaceMesh& mesh = this->Own();
-  // Each face and vertex is updated once: stamps mark what this call has seen already.
-  if (this->FaceStamp.size() != mesh.n_faces() || this->VertexStamp.size() != mesh.n_vertices())
-  {
-    this->FaceStamp.assign(mesh.n_faces(), 0);
-    this->VertexStamp.assign(mesh.n_vertices(), 0);
-    this->Stamp = 0;
-  }
-  if (++this->Stamp == 0)
-  {
-    std::fill(this->FaceStamp.begin(), this->FaceStamp.end(), 0);
-    std::fill(this->VertexStamp.begin(), this->VertexStamp.end(), 0);
-    this->Stamp = 1;
-  }
-  std::vector<meshseg::SurfaceMesh::VertexHandle> around;
-  for (int v : movedVertices)
-    for (const auto fh : mesh.vf_range(meshseg::SurfaceMesh::VertexHandle(v)))
-    {
-      if (this->FaceStamp[fh.idx()] == this->Stamp)
-        continue;
-      this->FaceStamp[fh.idx()] = this->Stamp;
-      mesh.set_normal(fh, mesh.calc_face_normal(fh));
-      for (const auto vh : mesh.fv_range(fh))
-        if (this->VertexStamp[vh.idx()] != this->Stamp)
-        {
-          this->VertexStamp[vh.idx()] = this->Stamp;
-          around.push_back(vh);
-        }
-    }
-  for (const auto vh : around)
-    mesh.set_normal(vh, mesh.calc_vertex_normal(vh));
+  if (!movedVertices.empty())
+    this->Normals.Update(this->Own(), movedVertices);
 }
 
 void vtkMRMLMeshNode::TopologyModified()
@@ -195,7 +164,7 @@ vtkMRMLMeshDisplayNode* vtkMRMLMeshNode::GetDisplayNode() const
 
 void vtkMRMLMeshNode::ResolveReferences(vtkMeshSegScene* scene)
 {
-  vtkMRMLNode* display = this->DisplayNodeID.empty() ? nullptr : scene->GetNodeByID(this->DisplayNodeID);
+  vtkMRMLMeshSegNode* display = this->DisplayNodeID.empty() ? nullptr : scene->GetNodeByID(this->DisplayNodeID);
   if (display && !vtkMRMLMeshDisplayNode::SafeDownCast(display))
     throw meshseg::DataError("Mesh '" + this->GetName() + "': its displayNodeID '" + this->DisplayNodeID +
                              "' is a " + display->GetNodeTagName() + ", not a mesh display node");

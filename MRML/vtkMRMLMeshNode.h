@@ -6,8 +6,9 @@
 // The mesh can be shared without a copy (undo steps, 4D tasks): the node copies a shared mesh
 // before it changes it, so a shared mesh never changes.
 
+#include "MeshSegLocalNormals.h"
 #include "MeshSegSurfaceMesh.h"
-#include "vtkMRMLNode.h"
+#include "vtkMRMLMeshSegNode.h"
 
 #include <vtkSmartPointer.h>
 
@@ -17,13 +18,13 @@
 class vtkMRMLMeshDisplayNode;
 class vtkPolyData;
 
-class MESHSEGMRML_EXPORT vtkMRMLMeshNode : public vtkMRMLNode
+class MESHSEGMRML_EXPORT vtkMRMLMeshNode : public vtkMRMLMeshSegNode
 {
 public:
   static vtkMRMLMeshNode* New();
-  vtkTypeMacro(vtkMRMLMeshNode, vtkMRMLNode);
+  vtkTypeMacro(vtkMRMLMeshNode, vtkMRMLMeshSegNode);
   const char* GetNodeTagName() const override { return "Mesh"; }
-  vtkMRMLNode* CreateNodeInstance() const override { return vtkMRMLMeshNode::New(); }
+  vtkMRMLMeshSegNode* CreateNodeInstance() const override { return vtkMRMLMeshNode::New(); }
 
   enum : unsigned long
   {
@@ -38,7 +39,7 @@ public:
   meshseg::SurfaceMesh& GetMutableMesh() { return this->Own(); }
   /// Replace the mesh (a topology change) by a copy of \p mesh (OpenMesh's meshes have no move:
   /// one assignment, reusing the node's buffers). Normals are recomputed. Throws std::logic_error
-  /// while the node is locked (vtkMRMLNode::Lock).
+  /// while the node is locked (vtkMRMLMeshSegNode::Lock).
   void SetMesh(const meshseg::SurfaceMesh& mesh);
   /// The same for a mesh whose normals are up to date (one another node held, or one whose
   /// normals the operation updated): they are copied, not recomputed, which is most of
@@ -91,7 +92,7 @@ protected:
   ~vtkMRMLMeshNode() override;
 
 private:
-  /// Throws std::logic_error while the node is locked (vtkMRMLNode::Lock).
+  /// Throws std::logic_error while the node is locked (vtkMRMLMeshSegNode::Lock).
   void RequireUnlocked() const;
   /// The points version and the events after any change (the normals already updated).
   void MeshChanged();
@@ -114,7 +115,6 @@ private:
   vtkSmartPointer<vtkPolyData> PolyData;
   unsigned long PolyDataTopologyVersion = 0;
   unsigned long PolyDataPointsVersion = 0;
-  // Scratch of PointsModified(movedVertices): which faces and vertices a call has updated.
-  std::vector<unsigned> FaceStamp, VertexStamp;
-  unsigned Stamp = 0;
+  // The normals after PointsModified(movedVertices) and UpdateNormals, around what moved.
+  meshseg::LocalNormalUpdater Normals;
 };

@@ -2,7 +2,7 @@
 
 #include "MeshSegErrors.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMeshSegScene.h"
 
 #include <vtkNew.h>
@@ -42,7 +42,7 @@ void vtkMRMLVolumeSequenceNode::CheckItem(int item, const char* what) const
                             std::to_string(this->GetNumberOfItems()) + " items)");
 }
 
-void vtkMRMLVolumeSequenceNode::AddItem(vtkMRMLVolumeNode* volume, const std::string& indexValue)
+void vtkMRMLVolumeSequenceNode::AddItem(vtkMRMLMeshSegVolumeNode* volume, const std::string& indexValue)
 {
   if (!volume || !volume->HasImage())
     throw std::invalid_argument("AddItem: the volume is null or has no image");
@@ -70,7 +70,7 @@ void vtkMRMLVolumeSequenceNode::RemoveItem(int item)
   this->Modified();
 }
 
-vtkMRMLVolumeNode* vtkMRMLVolumeSequenceNode::GetVolume(int item) const
+vtkMRMLMeshSegVolumeNode* vtkMRMLVolumeSequenceNode::GetVolume(int item) const
 {
   this->CheckItem(item, "GetVolume");
   return this->Items[item].volume;
@@ -137,7 +137,7 @@ void vtkMRMLVolumeSequenceNode::ResolveReferences(vtkMeshSegScene* scene)
   {
     if (!item.volume)
     {
-      item.volume = vtkMRMLVolumeNode::SafeDownCast(scene->GetNodeByID(item.volumeID));
+      item.volume = vtkMRMLMeshSegVolumeNode::SafeDownCast(scene->GetNodeByID(item.volumeID));
       if (!item.volume)
         throw meshseg::DataError("Sequence '" + this->GetName() + "' refers to missing volume '" + item.volumeID + "'");
     }

@@ -6,7 +6,7 @@
 // Items refer to volume and mesh nodes of the same scene by ID; the scene refuses to remove a
 // node that a sequence refers to.
 
-#include "vtkMRMLNode.h"
+#include "vtkMRMLMeshSegNode.h"
 
 #include <vtkSmartPointer.h>
 
@@ -14,15 +14,15 @@
 #include <vector>
 
 class vtkMRMLMeshNode;
-class vtkMRMLVolumeNode;
+class vtkMRMLMeshSegVolumeNode;
 
-class MESHSEGMRML_EXPORT vtkMRMLVolumeSequenceNode : public vtkMRMLNode
+class MESHSEGMRML_EXPORT vtkMRMLVolumeSequenceNode : public vtkMRMLMeshSegNode
 {
 public:
   static vtkMRMLVolumeSequenceNode* New();
-  vtkTypeMacro(vtkMRMLVolumeSequenceNode, vtkMRMLNode);
+  vtkTypeMacro(vtkMRMLVolumeSequenceNode, vtkMRMLMeshSegNode);
   const char* GetNodeTagName() const override { return "VolumeSequence"; }
-  vtkMRMLNode* CreateNodeInstance() const override { return vtkMRMLVolumeSequenceNode::New(); }
+  vtkMRMLMeshSegNode* CreateNodeInstance() const override { return vtkMRMLVolumeSequenceNode::New(); }
 
   enum class Kind { Time, Modality };
   static const char* KindName(Kind kind); ///< "time" or "modality"
@@ -40,11 +40,11 @@ public:
   /// Append a volume (it must be in a scene before the sequence is saved). Throws
   /// std::invalid_argument for a null volume or one without image, DataError when its geometry
   /// differs from the first item's. The sequence is unchanged when it throws.
-  void AddItem(vtkMRMLVolumeNode* volume, const std::string& indexValue);
+  void AddItem(vtkMRMLMeshSegVolumeNode* volume, const std::string& indexValue);
   /// Remove item i (its volume and mesh stay in the scene).
   void RemoveItem(int item);
   int GetNumberOfItems() const { return static_cast<int>(this->Items.size()); }
-  vtkMRMLVolumeNode* GetVolume(int item) const;
+  vtkMRMLMeshSegVolumeNode* GetVolume(int item) const;
   const std::string& GetIndexValue(int item) const;
 
   /// The mesh of item i (nullptr when the item has none yet).
@@ -67,7 +67,7 @@ protected:
 private:
   struct Item
   {
-    vtkSmartPointer<vtkMRMLVolumeNode> volume;
+    vtkSmartPointer<vtkMRMLMeshSegVolumeNode> volume;
     vtkSmartPointer<vtkMRMLMeshNode> mesh;
     std::string indexValue;
     std::string volumeID; // set when read from a file, until ResolveReferences

@@ -6,8 +6,8 @@
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 
 #include <vtkNew.h>
@@ -33,16 +33,16 @@ namespace {
 constexpr const char* SceneTag = "MeshSegScene";
 constexpr int SceneFileVersion = 1;
 
-std::map<std::string, vtkSmartPointer<vtkMRMLNode>>& NodeClassRegistry()
+std::map<std::string, vtkSmartPointer<vtkMRMLMeshSegNode>>& NodeClassRegistry()
 {
-  static std::map<std::string, vtkSmartPointer<vtkMRMLNode>> registry = [] {
-    std::map<std::string, vtkSmartPointer<vtkMRMLNode>> builtIn;
-    for (vtkSmartPointer<vtkMRMLNode> prototype :
-         { vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLMeshNode::New()),
-           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLMeshDisplayNode::New()),
-           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeNode::New()),
-           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLVolumeSequenceNode::New()),
-           vtkSmartPointer<vtkMRMLNode>::Take(vtkMRMLEdgeMapNode::New()) })
+  static std::map<std::string, vtkSmartPointer<vtkMRMLMeshSegNode>> registry = [] {
+    std::map<std::string, vtkSmartPointer<vtkMRMLMeshSegNode>> builtIn;
+    for (vtkSmartPointer<vtkMRMLMeshSegNode> prototype :
+         { vtkSmartPointer<vtkMRMLMeshSegNode>::Take(vtkMRMLMeshNode::New()),
+           vtkSmartPointer<vtkMRMLMeshSegNode>::Take(vtkMRMLMeshDisplayNode::New()),
+           vtkSmartPointer<vtkMRMLMeshSegNode>::Take(vtkMRMLMeshSegVolumeNode::New()),
+           vtkSmartPointer<vtkMRMLMeshSegNode>::Take(vtkMRMLVolumeSequenceNode::New()),
+           vtkSmartPointer<vtkMRMLMeshSegNode>::Take(vtkMRMLEdgeMapNode::New()) })
       builtIn[prototype->GetNodeTagName()] = prototype;
     return builtIn;
   }();
@@ -185,7 +185,7 @@ void vtkMeshSegScene::PrintSelf(ostream& os, vtkIndent indent)
        << node->GetName() << "'\n";
 }
 
-void vtkMeshSegScene::RegisterNodeClass(vtkMRMLNode* prototype)
+void vtkMeshSegScene::RegisterNodeClass(vtkMRMLMeshSegNode* prototype)
 {
   if (!prototype)
     throw std::invalid_argument("RegisterNodeClass: null prototype");
@@ -203,7 +203,7 @@ std::string vtkMeshSegScene::GenerateUniqueID(const std::string& tag)
   return id;
 }
 
-vtkMRMLNode* vtkMeshSegScene::AddNode(vtkMRMLNode* node)
+vtkMRMLMeshSegNode* vtkMeshSegScene::AddNode(vtkMRMLMeshSegNode* node)
 {
   if (!node)
     throw std::invalid_argument("AddNode: the node is null");
@@ -233,7 +233,7 @@ std::vector<std::string> vtkMeshSegScene::GetReferencingNodeIDs(const std::strin
   return referencing;
 }
 
-void vtkMeshSegScene::RemoveNode(vtkMRMLNode* node)
+void vtkMeshSegScene::RemoveNode(vtkMRMLMeshSegNode* node)
 {
   if (!node || node->Scene != this)
     throw std::invalid_argument("RemoveNode: the node is not in this scene");
@@ -244,7 +244,7 @@ void vtkMeshSegScene::RemoveNode(vtkMRMLNode* node)
   if (!referencing.empty())
     throw std::invalid_argument("RemoveNode: node '" + node->GetID() + "' is referenced by '" +
                                 referencing.front() + "'; remove that node first");
-  vtkSmartPointer<vtkMRMLNode> keepAlive = node; // until the removed event has been handled
+  vtkSmartPointer<vtkMRMLMeshSegNode> keepAlive = node; // until the removed event has been handled
   node->RemoveObserver(this->ObserverTags[node]);
   this->ObserverTags.erase(node);
   this->NodesByID.erase(node->GetID());
@@ -276,33 +276,33 @@ void vtkMeshSegScene::Clear()
   }
 }
 
-vtkMRMLNode* vtkMeshSegScene::GetNodeByID(const std::string& id) const
+vtkMRMLMeshSegNode* vtkMeshSegScene::GetNodeByID(const std::string& id) const
 {
   const auto it = this->NodesByID.find(id);
   return it == this->NodesByID.end() ? nullptr : it->second;
 }
 
-std::vector<vtkMRMLNode*> vtkMeshSegScene::GetNodesByName(const std::string& name) const
+std::vector<vtkMRMLMeshSegNode*> vtkMeshSegScene::GetNodesByName(const std::string& name) const
 {
-  std::vector<vtkMRMLNode*> found;
+  std::vector<vtkMRMLMeshSegNode*> found;
   for (const auto& node : this->Nodes)
     if (node->GetName() == name)
       found.push_back(node);
   return found;
 }
 
-std::vector<vtkMRMLNode*> vtkMeshSegScene::GetNodesByClass(const std::string& className) const
+std::vector<vtkMRMLMeshSegNode*> vtkMeshSegScene::GetNodesByClass(const std::string& className) const
 {
-  std::vector<vtkMRMLNode*> found;
+  std::vector<vtkMRMLMeshSegNode*> found;
   for (const auto& node : this->Nodes)
     if (node->IsA(className.c_str()))
       found.push_back(node);
   return found;
 }
 
-std::vector<vtkMRMLNode*> vtkMeshSegScene::GetNodes() const
+std::vector<vtkMRMLMeshSegNode*> vtkMeshSegScene::GetNodes() const
 {
-  std::vector<vtkMRMLNode*> nodes;
+  std::vector<vtkMRMLMeshSegNode*> nodes;
   for (const auto& node : this->Nodes)
     nodes.push_back(node);
   return nodes;
@@ -403,8 +403,8 @@ void vtkMeshSegScene::Import(const std::string& sceneFile)
 
   // 1. Create and read every node (with its data) without touching this scene.
   const MeshSegSceneFileContext context = ContextFor(sceneFile);
-  std::vector<vtkSmartPointer<vtkMRMLNode>> created;
-  std::map<std::string, vtkMRMLNode*> createdByID;
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegNode>> created;
+  std::map<std::string, vtkMRMLMeshSegNode*> createdByID;
   for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
   {
     vtkXMLDataElement* element = root->GetNestedElement(i);
@@ -415,7 +415,7 @@ void vtkMeshSegScene::Import(const std::string& sceneFile)
     if (!id || !*id || createdByID.count(id))
       throw meshseg::DataError("'" + sceneFile + "': a " + std::string(element->GetName()) +
                                " element has a missing or duplicate id");
-    auto node = vtkSmartPointer<vtkMRMLNode>::Take(prototype->second->CreateNodeInstance());
+    auto node = vtkSmartPointer<vtkMRMLMeshSegNode>::Take(prototype->second->CreateNodeInstance());
     node->ReadXML(element, context);
     node->ID = id;
     createdByID[id] = node;

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-class vtkMRMLNode;
+class vtkMRMLMeshSegNode;
 
 class MESHSEGMRML_EXPORT vtkMeshSegScene : public vtkObject
 {
@@ -39,18 +39,18 @@ public:
   /// Add a node and take a reference to it. It gets a unique ID (its own if it has one that is
   /// free, otherwise "<Tag><n>"). Throws std::invalid_argument for a null node or one already in a
   /// scene. Returns the node.
-  vtkMRMLNode* AddNode(vtkMRMLNode* node);
+  vtkMRMLMeshSegNode* AddNode(vtkMRMLMeshSegNode* node);
   /// Remove a node. Throws std::invalid_argument when it is not in this scene or when another
   /// node refers to it (the scene is unchanged then).
-  void RemoveNode(vtkMRMLNode* node);
+  void RemoveNode(vtkMRMLMeshSegNode* node);
   /// Remove every node.
   void Clear();
 
-  vtkMRMLNode* GetNodeByID(const std::string& id) const;
-  std::vector<vtkMRMLNode*> GetNodesByName(const std::string& name) const;
+  vtkMRMLMeshSegNode* GetNodeByID(const std::string& id) const;
+  std::vector<vtkMRMLMeshSegNode*> GetNodesByName(const std::string& name) const;
   /// Nodes that are of the class or derive from it (vtkObject::IsA), in the order added.
-  std::vector<vtkMRMLNode*> GetNodesByClass(const std::string& className) const;
-  std::vector<vtkMRMLNode*> GetNodes() const;
+  std::vector<vtkMRMLMeshSegNode*> GetNodesByClass(const std::string& className) const;
+  std::vector<vtkMRMLMeshSegNode*> GetNodes() const;
   size_t GetNumberOfNodes() const { return this->Nodes.size(); }
   /// IDs of the nodes that refer to the given node.
   std::vector<std::string> GetReferencingNodeIDs(const std::string& id) const;
@@ -71,7 +71,7 @@ public:
   const std::vector<std::string>& GetImportWarnings() const { return this->ImportWarnings; }
 
   /// Make a node class known to Import, by its XML tag. The built-in classes are registered.
-  static void RegisterNodeClass(vtkMRMLNode* prototype);
+  static void RegisterNodeClass(vtkMRMLMeshSegNode* prototype);
 
 protected:
   vtkMeshSegScene() = default;
@@ -81,9 +81,9 @@ private:
   std::string GenerateUniqueID(const std::string& tag);
   void OnNodeModified(vtkObject* caller, unsigned long, void*);
 
-  std::vector<vtkSmartPointer<vtkMRMLNode>> Nodes;
-  std::map<std::string, vtkMRMLNode*> NodesByID;
-  std::map<vtkMRMLNode*, unsigned long> ObserverTags;
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegNode>> Nodes;
+  std::map<std::string, vtkMRMLMeshSegNode*> NodesByID;
+  std::map<vtkMRMLMeshSegNode*, unsigned long> ObserverTags;
   std::map<std::string, int> NextIDNumber;
   int BatchDepth = 0;
   std::vector<std::string> ImportWarnings;

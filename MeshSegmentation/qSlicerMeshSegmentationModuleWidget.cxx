@@ -2,6 +2,7 @@
 
 #include "MeshSegIcosphere.h"
 #include "MeshSegMeshIO.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegSceneLoading.h"
 #include "qMeshSegEdgeDetectionWidget.h"
 #include "qMeshSegEditSettings.h"
@@ -15,7 +16,7 @@
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -514,7 +515,7 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
 
 void qSlicerMeshSegmentationModuleWidget::makeActive(vtkMRMLMeshNode* mesh)
 {
-  vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->App->displayedVolume();
   vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
   if (!mesh || !volume)
     return;
@@ -608,7 +609,7 @@ void qSlicerMeshSegmentationModuleWidget::updateDisplayControls()
 
 void qSlicerMeshSegmentationModuleWidget::showPoint(const std::array<double, 3>& world)
 {
-  vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->App->displayedVolume();
   if (!volume)
     return;
   const auto index = volume->PhysicalToIndex(world);
@@ -639,7 +640,7 @@ void qSlicerMeshSegmentationModuleWidget::updateMeshList()
 {
   const QSignalBlocker blocker(this->MeshSelector);
   this->MeshSelector->clear();
-  for (vtkMRMLNode* node : this->App->scene()->GetNodesByClass("vtkMRMLMeshNode"))
+  for (vtkMRMLMeshSegNode* node : this->App->scene()->GetNodesByClass("vtkMRMLMeshNode"))
     this->MeshSelector->addItem(QString::fromStdString(node->GetName()), QString::fromStdString(node->GetID()));
   if (vtkMRMLMeshNode* active = this->Logic->GetActiveMesh())
     this->MeshSelector->setCurrentIndex(this->MeshSelector->findData(QString::fromStdString(active->GetID())));
@@ -650,7 +651,7 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
 {
   if (this->Syncing || this->App->isTaskRunning() || this->Logic->IsDragging() || this->Logic->IsTransforming())
     return;
-  vtkMRMLVolumeNode* volume = this->App->displayedVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->App->displayedVolume();
   vtkMRMLVolumeSequenceNode* sequence = this->App->displayedSequence();
   vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
   if (sequence && sequence->GetMesh(sequence->GetCurrentItem()))
@@ -812,7 +813,7 @@ void qSlicerMeshSegmentationModuleWidget::onSceneEvent(unsigned long event, void
 {
   if (this->App->isTaskRunning())
     return;
-  auto* mrmlNode = static_cast<vtkMRMLNode*>(node);
+  auto* mrmlNode = static_cast<vtkMRMLMeshSegNode*>(node);
   if (event == vtkMeshSegScene::NodeModifiedEvent)
   {
     // A change made elsewhere (or the logic's own commit): the panel and views follow, coalesced.

@@ -4,7 +4,7 @@
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
 #include <QKeyEvent>
@@ -147,7 +147,7 @@ void qMeshSegSliceCutEditor::refresh()
 {
   this->FollowTimer->stop();
   vtkMRMLMeshNode* meshNode = this->Logic->GetActiveMesh();
-  vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->Logic->GetActiveVolume();
   const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
   const vtkMRMLMeshDisplayNode* display = meshNode ? meshNode->GetDisplayNode() : nullptr;
   // The view may already show another volume than the logic edits on (its slice range then need
@@ -176,7 +176,7 @@ void qMeshSegSliceCutEditor::refresh()
   this->updateEdgeOverlay();
 }
 
-void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLVolumeNode* volume, int axis, int index)
+void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLMeshSegVolumeNode* volume, int axis, int index)
 {
   const int slices = static_cast<int>(volume->GetDimensions()[axis]);
   // The cut in the mesh's colour and opacity (default the thesis' pink, figure 5.9).
@@ -189,7 +189,7 @@ void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLVolumeNo
   }
   const auto d = volume->GetDirection();
   const Vec3 n(d[0][axis], d[1][axis], d[2][axis]);
-  vtkMRMLVolumeNode::Vector3 at{ 0, 0, 0 };
+  vtkMRMLMeshSegVolumeNode::Vector3 at{ 0, 0, 0 };
   at[axis] = index;
   const auto p = volume->IndexToPhysical(at);
   const double offset = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
@@ -318,7 +318,7 @@ void qMeshSegSliceCutEditor::hideGuardMark()
 void qMeshSegSliceCutEditor::updateEdgeOverlay()
 {
   vtkMRMLEdgeMapNode* map = this->Enabled && this->ShowEdges ? this->Logic->GetEdgeMap() : nullptr;
-  vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
+  vtkMRMLMeshSegVolumeNode* volume = this->Logic->GetActiveVolume();
   if (!map || !volume)
   {
     this->Edges->VisibilityOff();
@@ -561,7 +561,7 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
       if (this->Settings->isTransformMode() && mouse->button() == Qt::RightButton)
       {
         double world[3];
-        vtkMRMLVolumeNode* volume = this->Logic->GetActiveVolume();
+        vtkMRMLMeshSegVolumeNode* volume = this->Logic->GetActiveVolume();
         const auto d = volume->GetDirection();
         const int axis = this->Hooks.axis();
         if (!this->Hooks.displayToSlice(mouse->pos(), world))

@@ -28,7 +28,7 @@ class QWidget;
 class qMeshSegEditSettings;
 class vtkActor;
 class vtkMRMLMeshNode;
-class vtkMRMLVolumeNode;
+class vtkMRMLMeshSegVolumeNode;
 class vtkRenderer;
 class vtkSlicerMeshSegmentationLogic;
 
@@ -92,7 +92,7 @@ private:
   using Vec3Array = std::array<double, 3>;
   bool pressDeformation(const QPoint& pixel, bool right);
   void updatePreview();
-  void drawCuts(vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* volume, int axis, int index);
+  void drawCuts(vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* volume, int axis, int index);
   /// The area shown, its vertex mask, and areaChanged.
   void setArea(std::vector<int> area);
   void updateEdgeOverlay();

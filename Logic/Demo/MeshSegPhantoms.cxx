@@ -1,7 +1,7 @@
 #include "MeshSegPhantoms.h"
 
 #include "MeshSegIcosphere.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -326,7 +326,7 @@ vtkMRMLVolumeSequenceNode* AddPhantomSequence(vtkMeshSegScene* scene, const Phan
   vtkMeshSegSceneBatch batch(scene);
   for (size_t f = 0; f < phantom.frames.size(); ++f)
   {
-    auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
     volume->SetName(phantom.name + "_" + std::to_string(f));
     volume->SetImage(phantom.frames[f].image);
     scene->AddNode(volume);

@@ -9,14 +9,15 @@
 #include "MeshSegMeshIO.h"
 #include "MeshSegQualityMetrics.h"
 #include "MeshSegIcosphere.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegVolumeIO.h"
 #include "MeshSegSelfIntersection.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -96,7 +97,7 @@ py::dict CheckReportToDict(const meshseg::MeshCheckReport& report)
   return d;
 }
 
-py::array_t<float> VolumeArray(const vtkMRMLVolumeNode& node)
+py::array_t<float> VolumeArray(const vtkMRMLMeshSegVolumeNode& node)
 {
   const auto dims = node.GetDimensions();
   py::array_t<float> result({ static_cast<py::ssize_t>(dims[2]), static_cast<py::ssize_t>(dims[1]),
@@ -105,7 +106,7 @@ py::array_t<float> VolumeArray(const vtkMRMLVolumeNode& node)
   return result;
 }
 
-py::array_t<double> DirectionArray(const vtkMRMLVolumeNode& node)
+py::array_t<double> DirectionArray(const vtkMRMLMeshSegVolumeNode& node)
 {
   const auto m = node.GetDirection();
   py::array_t<double> result({ py::ssize_t(3), py::ssize_t(3) });
@@ -231,35 +232,35 @@ PYBIND11_MODULE(meshseg, m)
   m.def("set_allocation_limit", &meshseg::SetAllocationLimit, py::arg("nbytes"),
         "Change the allocation limit; a file declaring more is refused with DataError before it is read.");
 
-  py::class_<vtkMRMLNode, Holder<vtkMRMLNode>>(m, "Node", "A node of the scene.")
-    .def_property_readonly("id", &vtkMRMLNode::GetID)
-    .def_property("name", &vtkMRMLNode::GetName, &vtkMRMLNode::SetName)
-    .def_property_readonly("class_name", [](vtkMRMLNode& n) { return std::string(n.GetClassName()); })
-    .def("__repr__", [](vtkMRMLNode& n) {
+  py::class_<vtkMRMLMeshSegNode, Holder<vtkMRMLMeshSegNode>>(m, "Node", "A node of the scene.")
+    .def_property_readonly("id", &vtkMRMLMeshSegNode::GetID)
+    .def_property("name", &vtkMRMLMeshSegNode::GetName, &vtkMRMLMeshSegNode::SetName)
+    .def_property_readonly("class_name", [](vtkMRMLMeshSegNode& n) { return std::string(n.GetClassName()); })
+    .def("__repr__", [](vtkMRMLMeshSegNode& n) {
       return "<meshseg." + std::string(n.GetClassName()) + " id='" + n.GetID() + "' name='" + n.GetName() + "'>";
     });
 
-  py::class_<vtkMRMLVolumeNode, vtkMRMLNode, Holder<vtkMRMLVolumeNode>>(m, "VolumeNode",
+  py::class_<vtkMRMLMeshSegVolumeNode, vtkMRMLMeshSegNode, Holder<vtkMRMLMeshSegVolumeNode>>(m, "VolumeNode",
                                                                      "A 3D image with float voxels.")
     .def_property_readonly("array", &VolumeArray, "Voxels as a numpy array of shape (nz, ny, nx), a copy.")
-    .def_property_readonly("shape", [](vtkMRMLVolumeNode& v) {
+    .def_property_readonly("shape", [](vtkMRMLMeshSegVolumeNode& v) {
       const auto d = v.GetDimensions();
       return py::make_tuple(d[2], d[1], d[0]);
     }, "(nz, ny, nx), the shape of `array`.")
-    .def_property_readonly("spacing", [](vtkMRMLVolumeNode& v) { return v.GetSpacing(); }, "(x, y, z) mm")
-    .def_property_readonly("origin", [](vtkMRMLVolumeNode& v) { return v.GetOrigin(); }, "(x, y, z) mm")
+    .def_property_readonly("spacing", [](vtkMRMLMeshSegVolumeNode& v) { return v.GetSpacing(); }, "(x, y, z) mm")
+    .def_property_readonly("origin", [](vtkMRMLMeshSegVolumeNode& v) { return v.GetOrigin(); }, "(x, y, z) mm")
     .def_property_readonly("direction", &DirectionArray, "3 x 3; column c is the direction of index axis c.")
-    .def_property_readonly("component_type", &vtkMRMLVolumeNode::GetOriginalComponentType,
+    .def_property_readonly("component_type", &vtkMRMLMeshSegVolumeNode::GetOriginalComponentType,
                            "Pixel type of the source file, written again on save.")
-    .def("index_to_physical", [](vtkMRMLVolumeNode& v, const Vector3& ijk) { return v.IndexToPhysical(ijk); },
+    .def("index_to_physical", [](vtkMRMLMeshSegVolumeNode& v, const Vector3& ijk) { return v.IndexToPhysical(ijk); },
          py::arg("ijk"))
-    .def("physical_to_index", [](vtkMRMLVolumeNode& v, const Vector3& xyz) { return v.PhysicalToIndex(xyz); },
+    .def("physical_to_index", [](vtkMRMLMeshSegVolumeNode& v, const Vector3& xyz) { return v.PhysicalToIndex(xyz); },
          py::arg("xyz"))
-    .def("save", [](vtkMRMLVolumeNode& v, const std::string& path) {
+    .def("save", [](vtkMRMLMeshSegVolumeNode& v, const std::string& path) {
       meshseg::WriteVolume(v.GetImage(), v.GetOriginalComponentType(), path);
     }, py::arg("path"), "Write .nrrd, .nii, .nii.gz or .mha in the original pixel type.");
 
-  py::class_<vtkMRMLMeshDisplayNode, vtkMRMLNode, Holder<vtkMRMLMeshDisplayNode>>(m, "MeshDisplayNode")
+  py::class_<vtkMRMLMeshDisplayNode, vtkMRMLMeshSegNode, Holder<vtkMRMLMeshDisplayNode>>(m, "MeshDisplayNode")
     .def_property("color", &vtkMRMLMeshDisplayNode::GetColor, &vtkMRMLMeshDisplayNode::SetColor)
     .def_property("opacity", &vtkMRMLMeshDisplayNode::GetOpacity, &vtkMRMLMeshDisplayNode::SetOpacity)
     .def_property("visible_3d", &vtkMRMLMeshDisplayNode::GetVisibility3D, &vtkMRMLMeshDisplayNode::SetVisibility3D)
@@ -267,7 +268,7 @@ PYBIND11_MODULE(meshseg, m)
     .def_property("slice_intersection_thickness", &vtkMRMLMeshDisplayNode::GetSliceIntersectionThickness,
                   &vtkMRMLMeshDisplayNode::SetSliceIntersectionThickness);
 
-  py::class_<vtkMRMLMeshNode, vtkMRMLNode, Holder<vtkMRMLMeshNode>>(m, "MeshNode", "A triangle surface mesh (mm, LPS).")
+  py::class_<vtkMRMLMeshNode, vtkMRMLMeshSegNode, Holder<vtkMRMLMeshNode>>(m, "MeshNode", "A triangle surface mesh (mm, LPS).")
     .def_property_readonly("vertices", &MeshVertices, "(N, 3) float64, a copy.")
     .def_property_readonly("faces", &MeshFaces, "(M, 3) int64 vertex indices, a copy.")
     .def("set_vertices", &SetMeshVertices, py::arg("array"), "Replace all vertex positions; shape (N, 3), finite.")
@@ -279,11 +280,11 @@ PYBIND11_MODULE(meshseg, m)
     .def("save", [](vtkMRMLMeshNode& n, const std::string& path) { meshseg::WriteSurfaceMesh(n.GetMesh(), path); },
          py::arg("path"), "Write OBJ, STL, PLY, OFF, VTK or VTP (by extension).");
 
-  py::class_<vtkMRMLVolumeSequenceNode, vtkMRMLNode, Holder<vtkMRMLVolumeSequenceNode>>(
+  py::class_<vtkMRMLVolumeSequenceNode, vtkMRMLMeshSegNode, Holder<vtkMRMLVolumeSequenceNode>>(
     m, "VolumeSequenceNode", "A 4D data set: volumes of one grid (time points or modalities), one mesh each.")
     .def("__len__", &vtkMRMLVolumeSequenceNode::GetNumberOfItems)
     .def("__getitem__", [](vtkMRMLVolumeSequenceNode& s, int item) {
-      return Holder<vtkMRMLVolumeNode>(s.GetVolume(NormalisedItem(s, item)));
+      return Holder<vtkMRMLMeshSegVolumeNode>(s.GetVolume(NormalisedItem(s, item)));
     })
     .def_property_readonly("kind", [](vtkMRMLVolumeSequenceNode& s) {
       return std::string(vtkMRMLVolumeSequenceNode::KindName(s.GetKind()));
@@ -303,7 +304,7 @@ PYBIND11_MODULE(meshseg, m)
   py::class_<vtkMeshSegScene, Holder<vtkMeshSegScene>>(m, "Scene", "The scene: owns volumes, sequences and meshes.")
     .def(py::init([] { return Holder<vtkMeshSegScene>::New(); }))
     .def("add_volume_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
-      return Holder<vtkMRMLVolumeNode>(meshseg::AddVolumeFromFile(s, path, name));
+      return Holder<vtkMRMLMeshSegVolumeNode>(meshseg::AddVolumeFromFile(s, path, name));
     }, py::arg("path"), py::arg("name") = "", "NRRD, NIfTI (.nii, .nii.gz), MetaImage or a DICOM series folder.")
     .def("add_volume_sequence_from_files", [](vtkMeshSegScene* s, const std::vector<std::string>& paths,
                                               const std::string& kind, const std::string& name) {
@@ -334,27 +335,27 @@ PYBIND11_MODULE(meshseg, m)
     }, py::arg("sequence"), py::arg("mesh"), py::arg("item") = 0,
        "Make mesh the item's mesh; items without a mesh get a copy (sec. 4.15.1).")
     .def_property_readonly("nodes", [](vtkMeshSegScene* s) {
-      std::vector<Holder<vtkMRMLNode>> nodes;
-      for (vtkMRMLNode* node : s->GetNodes())
+      std::vector<Holder<vtkMRMLMeshSegNode>> nodes;
+      for (vtkMRMLMeshSegNode* node : s->GetNodes())
         nodes.emplace_back(node);
       return nodes;
     })
     .def("__len__", &vtkMeshSegScene::GetNumberOfNodes)
-    .def("get_node", [](vtkMeshSegScene* s, const std::string& id) { return Holder<vtkMRMLNode>(s->GetNodeByID(id)); },
+    .def("get_node", [](vtkMeshSegScene* s, const std::string& id) { return Holder<vtkMRMLMeshSegNode>(s->GetNodeByID(id)); },
          py::arg("id"), "The node with this ID, or None.")
     .def("nodes_by_name", [](vtkMeshSegScene* s, const std::string& name) {
-      std::vector<Holder<vtkMRMLNode>> nodes;
-      for (vtkMRMLNode* node : s->GetNodesByName(name))
+      std::vector<Holder<vtkMRMLMeshSegNode>> nodes;
+      for (vtkMRMLMeshSegNode* node : s->GetNodesByName(name))
         nodes.emplace_back(node);
       return nodes;
     }, py::arg("name"))
     .def("nodes_by_class", [](vtkMeshSegScene* s, const std::string& className) {
-      std::vector<Holder<vtkMRMLNode>> nodes;
-      for (vtkMRMLNode* node : s->GetNodesByClass(className))
+      std::vector<Holder<vtkMRMLMeshSegNode>> nodes;
+      for (vtkMRMLMeshSegNode* node : s->GetNodesByClass(className))
         nodes.emplace_back(node);
       return nodes;
     }, py::arg("class_name"), "e.g. 'vtkMRMLMeshNode'")
-    .def("remove_node", [](vtkMeshSegScene* s, vtkMRMLNode* node) { s->RemoveNode(node); }, py::arg("node"))
+    .def("remove_node", [](vtkMeshSegScene* s, vtkMRMLMeshSegNode* node) { s->RemoveNode(node); }, py::arg("node"))
     .def("save", &vtkMeshSegScene::Save, py::arg("path"), "Scene file (XML) with its data files beside it.")
     .def("import_file", &vtkMeshSegScene::Import, py::arg("path"), "Add the nodes of a scene file.")
     .def_property_readonly("import_warnings", &vtkMeshSegScene::GetImportWarnings,
@@ -384,8 +385,8 @@ PYBIND11_MODULE(meshseg, m)
 
   metrics.def("dice", [](py::object a, py::object b) {
     auto mask = [](py::object x) {
-      if (py::isinstance<vtkMRMLVolumeNode>(x))
-        x = VolumeArray(*x.cast<vtkMRMLVolumeNode*>());
+      if (py::isinstance<vtkMRMLMeshSegVolumeNode>(x))
+        x = VolumeArray(*x.cast<vtkMRMLMeshSegVolumeNode*>());
       return py::array_t<double, py::array::c_style | py::array::forcecast>(x);
     };
     const auto first = mask(a), second = mask(b);
@@ -404,10 +405,10 @@ PYBIND11_MODULE(meshseg, m)
      "2 |A and B| / (|A| + |B|) of two labelmaps (VolumeNodes or arrays of one shape; nonzero = inside).");
 
   py::module_ labelmap = m.def_submodule("labelmap", "Meshes to labelmaps.");
-  labelmap.def("from_mesh", [](vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* reference) {
+  labelmap.def("from_mesh", [](vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* reference) {
     if (!mesh || !reference)
       throw py::value_error("from_mesh: needs a mesh and a reference volume");
-    auto label = Holder<vtkMRMLVolumeNode>::New();
+    auto label = Holder<vtkMRMLMeshSegVolumeNode>::New();
     label->SetImage(meshseg::MeshToLabelmap(mesh->GetMesh(), *reference));
     label->SetOriginalComponentType("unsigned_char");
     label->SetName(mesh->GetName() + " labelmap");
@@ -426,11 +427,11 @@ PYBIND11_MODULE(meshseg, m)
       if (py::isinstance<vtkMRMLVolumeSequenceNode>(volume))
         l.SetActive(mesh, volume.cast<vtkMRMLVolumeSequenceNode*>(), item);
       else
-        l.SetActive(mesh, volume.cast<vtkMRMLVolumeNode*>());
+        l.SetActive(mesh, volume.cast<vtkMRMLMeshSegVolumeNode*>());
     }, py::arg("mesh"), py::arg("volume"), py::arg("item") = 0,
        "Edit mesh on a volume, or on item `item` of a sequence (items without a mesh get a copy).")
     .def_property_readonly("active_mesh", [](Logic& l) { return Holder<vtkMRMLMeshNode>(l.GetActiveMesh()); })
-    .def_property_readonly("active_volume", [](Logic& l) { return Holder<vtkMRMLVolumeNode>(l.GetActiveVolume()); })
+    .def_property_readonly("active_volume", [](Logic& l) { return Holder<vtkMRMLMeshSegVolumeNode>(l.GetActiveVolume()); })
     .def("slice_cut", [](Logic& l, int axis, int index) {
       const meshseg::SliceCut cut = l.CutSlice(axis, index);
       py::list polylines;

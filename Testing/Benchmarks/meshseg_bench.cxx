@@ -51,6 +51,7 @@
 #include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegIcosphere.h"
 #include "MeshSegMeshTransaction.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegStickyEdges.h"
 #include "vtkMRMLEdgeMapNode.h"
@@ -64,7 +65,7 @@
 #include "MeshSegSqrt3Subdivision.h"
 #include "MeshSegSurfaceDistance.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
@@ -279,7 +280,7 @@ struct DragScene
     const double origin[3] = { -63.5, -63.5, -63.5 };
     image->SetOrigin(origin);
     image->Allocate(true);
-    auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
     volume->SetImage(image);
     scene->AddNode(volume);
     mesh = AddMesh(scene, Sphere(triangles), "sphere");
@@ -420,7 +421,7 @@ struct DropScene
   explicit DropScene(int64_t triangles)
   {
     const FloatImage3Pointer image = meshseg::testing::MakeBallsVolume({ { { 0.0, 0.0, 0.0 }, 15.0 } }, 5.0);
-    volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
     volume->SetImage(image);
     scene->AddNode(volume);
     vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, LevelFor(triangles));
@@ -443,7 +444,7 @@ struct DropScene
     return dragged;
   }
   vtkNew<vtkMeshSegScene> scene;
-  vtkSmartPointer<vtkMRMLVolumeNode> volume;
+  vtkSmartPointer<vtkMRMLMeshSegVolumeNode> volume;
   vtkNew<vtkSlicerMeshSegmentationLogic> logic;
   DeformationAreaFinder finder;
   DeformationFrame frame;

@@ -17,7 +17,7 @@ meshseg_add_test_executable(MeshSegMRMLTests
     MeshSegMeshIOTest.cxx
     MeshSegVolumeIOTest.cxx
     vtkMRMLMeshNodeTest.cxx
-    vtkMRMLVolumeNodeTest.cxx
+    vtkMRMLMeshSegVolumeNodeTest.cxx
     vtkMRMLVolumeSequenceNodeTest.cxx
     vtkMeshSegSceneTest.cxx
   LIBRARIES MeshSegMRML ${ITK_LIBRARIES} VTK::CommonCore VTK::CommonDataModel)
@@ -33,6 +33,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegMeshInvariantsTest.cxx
     MeshSegMeshTransactionTest.cxx
     MeshSegMotionTrackingTest.cxx
+    MeshSegOperationTableTest.cxx
     MeshSegPhantomsTest.cxx
     MeshSegPropagationTest.cxx
     MeshSegQualityMetricsTest.cxx

@@ -5,9 +5,10 @@
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegIcosphere.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegNoiseEstimate.h"
 #include "vtkMRMLEdgeMapNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 
 #include <gtest/gtest.h>
 #include <vtkNew.h>
@@ -142,7 +143,7 @@ TEST(MeshSegEdges, ClassificationSeparatesTouchingStructures)
 TEST(MeshSegEdges, BoxIsOneAndAHalfTimesTheMeshClippedToTheVolume)
 {
   const auto image = MakeBallsVolume({}, 0.0);
-  vtkNew<vtkMRMLVolumeNode> volume;
+  vtkNew<vtkMRMLMeshSegVolumeNode> volume;
   volume->SetImage(image);
   // A 20 mm sphere at the origin: the box spans +-15 mm, indices 31.5 -+ 15.
   const auto box = EdgeDetectionBox(MakeIcosphere({ 0, 0, 0 }, 10.0, 3), volume);

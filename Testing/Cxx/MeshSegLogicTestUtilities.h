@@ -2,9 +2,10 @@
 // A scene with a volume and an icosphere made active in a logic, for the tests of the logic.
 
 #include "MeshSegIcosphere.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegSceneLoading.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
@@ -27,7 +28,7 @@ struct LogicFixture
     const double origin[3] = { -31.5 * spacing[0], -31.5 * spacing[1], -31.5 * spacing[2] };
     image->SetOrigin(origin);
     image->Allocate(true);
-    volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
     volume->SetName("volume");
     volume->SetImage(image);
     scene->AddNode(volume);
@@ -43,7 +44,7 @@ struct LogicFixture
     return positions;
   }
   vtkNew<vtkMeshSegScene> scene;
-  vtkSmartPointer<vtkMRMLVolumeNode> volume;
+  vtkSmartPointer<vtkMRMLMeshSegVolumeNode> volume;
   vtkMRMLMeshNode* mesh = nullptr;
   vtkNew<vtkSlicerMeshSegmentationLogic> logic;
 };

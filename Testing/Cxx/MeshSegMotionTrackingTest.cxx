@@ -6,12 +6,13 @@
 #include "MeshSegIcosphere.h"
 #include "MeshSegMeshInvariants.h"
 #include "MeshSegMotionTracking.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegPhantoms.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegSurfaceDistance.h"
 #include "MeshSegTransforms.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -56,14 +57,14 @@ FloatImage3::Pointer BallImage(const Vec3& centre, unsigned slices = 48, double 
   return image;
 }
 
-vtkSmartPointer<vtkMRMLVolumeNode> Volume(const FloatImage3::Pointer& image)
+vtkSmartPointer<vtkMRMLMeshSegVolumeNode> Volume(const FloatImage3::Pointer& image)
 {
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
   volume->SetImage(image);
   return volume;
 }
 
-vtkSmartPointer<vtkMRMLVolumeNode> Ball(const Vec3& centre) { return Volume(BallImage(centre)); }
+vtkSmartPointer<vtkMRMLMeshSegVolumeNode> Ball(const Vec3& centre) { return Volume(BallImage(centre)); }
 
 std::vector<Vec3> Points(const vtkMRMLMeshNode* node)
 {

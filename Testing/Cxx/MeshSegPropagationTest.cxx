@@ -3,13 +3,14 @@
 // the thread count, a Cancel that changes nothing, one undo step, replay onto another topology.
 #include "MeshSegIcosphere.h"
 #include "MeshSegMeshInvariants.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegPhantoms.h"
 #include "MeshSegPropagation.h"
 #include "MeshSegSelfIntersection.h"
 #include "MeshSegTransforms.h"
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -92,19 +93,19 @@ TEST(MeshSegPropagation, WeightIsTheNormalisedGaussianOfTheItemDistance)
   EXPECT_THROW(PropagationWeight(1, NAN), std::invalid_argument);
 
   OperationRecord translate;
-  translate.type = "translate";
+  translate.kind = OperationKind::Translate;
   translate.vector = OperationRecord::Point{ 2, -4, 6 };
   EXPECT_EQ(*WeightOperation(translate, 0.5).vector, (OperationRecord::Point{ 1, -2, 3 }));
   OperationRecord rotate;
-  rotate.type = "rotate";
+  rotate.kind = OperationKind::Rotate;
   rotate.angleDegrees = 30;
   EXPECT_DOUBLE_EQ(WeightOperation(rotate, 0.25).angleDegrees, 7.5);
   OperationRecord scale;
-  scale.type = "scale";
+  scale.kind = OperationKind::Scale;
   scale.factor = 1.4;
   EXPECT_DOUBLE_EQ(WeightOperation(scale, 0.5).factor, 1.2);
   OperationRecord deform;
-  deform.type = "deform";
+  deform.kind = OperationKind::Deform;
   deform.center = OperationRecord::Point{ 10, 0, 0 };
   deform.press = OperationRecord::Point{ 10.4, 0, 0 };
   deform.release = OperationRecord::Point{ 14, 2, 0 };
@@ -402,7 +403,7 @@ TEST(MeshSegPropagation, BadArgumentsAreRefusedBeforeAnythingChanges)
   EXPECT_THROW(f.logic->Propagate(ops, {}, true, 0.0), std::invalid_argument);
   EXPECT_THROW(f.logic->Propagate(ops, {}, true, std::nullopt, -1), std::invalid_argument);
   auto unknown = ops;
-  unknown[0].type = "explode";
+  unknown[0].kind = static_cast<OperationKind>(99); // no such kind
   EXPECT_THROW(f.logic->Propagate(unknown), std::invalid_argument);
   EXPECT_EQ(Points(f.logic->MeshOf(1)), before);
   vtkNew<vtkSlicerMeshSegmentationLogic> threeD;

@@ -7,6 +7,7 @@
 #include "MeshSegIcosphere.h"
 #include "MeshSegLogicTestUtilities.h"
 #include "MeshSegMeshInvariants.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegSelfIntersection.h"
 
 #include <gtest/gtest.h>
@@ -44,7 +45,7 @@ Snapshot Take(const SurfaceMesh& mesh)
 }
 
 /// The mesh's extent along a volume index axis, as slice indices.
-std::pair<int, int> SliceRange(const vtkMRMLVolumeNode& volume, const SurfaceMesh& mesh, int axis)
+std::pair<int, int> SliceRange(const vtkMRMLMeshSegVolumeNode& volume, const SurfaceMesh& mesh, int axis)
 {
   double lo = 1e300, hi = -1e300;
   for (const auto vh : mesh.vertices())
@@ -60,7 +61,7 @@ std::pair<int, int> SliceRange(const vtkMRMLVolumeNode& volume, const SurfaceMes
 
 /// Random drags (lengths 1 to 15 mm, kernels 2 to 12 mm, both methods and attenuations, Sticky
 /// Edges, smoothing and resolution keeping on), each checked; then everything undone.
-void RandomDrags(vtkSlicerMeshSegmentationLogic* logic, vtkMRMLMeshNode* mesh, vtkMRMLVolumeNode* volume, int drags,
+void RandomDrags(vtkSlicerMeshSegmentationLogic* logic, vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* volume, int drags,
                  unsigned seed)
 {
   logic->GetUndoHistory().SetMemoryLimit(size_t(8) << 30); // keep every step: all are undone below
@@ -123,7 +124,7 @@ struct BallScene
     logic->SetActive(mesh, volume);
   }
   vtkNew<vtkMeshSegScene> scene;
-  vtkSmartPointer<vtkMRMLVolumeNode> volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  vtkSmartPointer<vtkMRMLMeshSegVolumeNode> volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
   vtkMRMLMeshNode* mesh = nullptr;
   vtkNew<vtkSlicerMeshSegmentationLogic> logic;
 };
@@ -139,8 +140,8 @@ TEST(MeshSegSafeEdits, TwoHundredRandomDragsOnAPhantomStayValidAndUndoExactly)
 TEST(MeshSegSafeEdits, TwoHundredRandomDragsOnTheRealMriStayValidAndUndoExactly)
 {
   vtkNew<vtkMeshSegScene> scene;
-  vtkMRMLVolumeNode* volume = AddVolumeFromFile(scene, MESHSEG_REAL_DATA_DIR "/inia19_98_t1.nrrd");
-  vtkMRMLVolumeNode* label = AddVolumeFromFile(scene, MESHSEG_REAL_DATA_DIR "/inia19_98_label.nrrd");
+  vtkMRMLMeshSegVolumeNode* volume = AddVolumeFromFile(scene, MESHSEG_REAL_DATA_DIR "/inia19_98_t1.nrrd");
+  vtkMRMLMeshSegVolumeNode* label = AddVolumeFromFile(scene, MESHSEG_REAL_DATA_DIR "/inia19_98_label.nrrd");
   // The structure's centroid (it is compact) as the start sphere's centre.
   std::array<double, 3> centre{ 0.0, 0.0, 0.0 };
   size_t count = 0;

@@ -3,12 +3,13 @@
 #include "MeshSegErrors.h"
 #include "MeshSegIcosphere.h"
 #include "MeshSegMeshIO.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegPhantoms.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegTestUtilities.h"
 #include "MeshSegVolumeIO.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -50,7 +51,7 @@ std::unique_ptr<ScratchFolder> SceneLoading::Folder;
 TEST_F(SceneLoading, VolumeNodeIsNamedAfterTheFile)
 {
   vtkNew<vtkMeshSegScene> scene;
-  vtkMRMLVolumeNode* volume = AddVolumeFromFile(scene, File("brain.nrrd"));
+  vtkMRMLMeshSegVolumeNode* volume = AddVolumeFromFile(scene, File("brain.nrrd"));
   EXPECT_EQ(volume->GetName(), "brain");
   EXPECT_EQ(volume->GetOriginalComponentType(), "short");
   EXPECT_EQ(volume->GetScene(), scene.GetPointer());
@@ -73,7 +74,7 @@ TEST_F(SceneLoading, SequenceFromA4DFileMatchesTheSeparateFiles)
   vtkNew<vtkMeshSegScene> scene;
   vtkMRMLVolumeSequenceNode* sequence = AddVolumeSequenceFromFile(scene, File("cine4d.nii.gz"), "time");
   ASSERT_EQ(sequence->GetNumberOfItems(), 3);
-  vtkMRMLVolumeNode* separate = AddVolumeFromFile(scene, File("t1.nrrd"));
+  vtkMRMLMeshSegVolumeNode* separate = AddVolumeFromFile(scene, File("t1.nrrd"));
   std::string difference;
   EXPECT_TRUE(sequence->GetVolume(1)->HasSameGeometry(separate, &difference)) << difference;
   const size_t n = separate->GetImage()->GetLargestPossibleRegion().GetNumberOfPixels();

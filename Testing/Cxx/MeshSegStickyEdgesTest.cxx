@@ -4,13 +4,14 @@
 #include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegErrors.h"
 #include "MeshSegIcosphere.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegStickyEdges.h"
 #include "MeshSegTestUtilities.h"
 #include "MeshSegVolumeIO.h"
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
@@ -32,7 +33,7 @@ struct StickyFixture
 {
   StickyFixture()
   {
-    volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
     volume->SetName("balls");
     volume->SetImage(MakeBallsVolume({ TrueSphere }, 5.0));
     scene->AddNode(volume);
@@ -49,7 +50,7 @@ struct StickyFixture
     return sum / vertices.size();
   }
   vtkNew<vtkMeshSegScene> scene;
-  vtkSmartPointer<vtkMRMLVolumeNode> volume;
+  vtkSmartPointer<vtkMRMLMeshSegVolumeNode> volume;
   vtkMRMLMeshNode* mesh = nullptr;
   vtkNew<vtkSlicerMeshSegmentationLogic> logic;
 };
@@ -93,7 +94,7 @@ TEST(MeshSegStickyEdges, SnapsOnlyToTheCentresEdgeClass)
   // A dark hole in the ball just inside the mesh, under the drag: its edges have gradients that
   // point away from it, another class than the ball's surface.
   vtkNew<vtkMeshSegScene> scene;
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
   volume->SetImage(MakeBallsVolume({ TrueSphere, { { 0.0, 10.0, 0.5 }, 2.5, 100.0 } }, 5.0));
   scene->AddNode(volume);
   vtkMRMLMeshNode* mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, 5);
@@ -207,7 +208,7 @@ TEST(vtkSlicerMeshSegmentationLogic, TheCallerCanBringTheEdgesUpToDate)
     vtkMRMLMeshNode* mesh = nullptr;
     Setup()
     {
-      auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+      auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
       volume->SetImage(MakeBallsVolume({ TrueSphere }, 5.0));
       scene->AddNode(volume);
       mesh = AddIcosphere(scene, { 0.0, 0.0, 0.0 }, 12.0, 4);

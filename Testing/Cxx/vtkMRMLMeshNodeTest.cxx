@@ -133,7 +133,7 @@ TEST(vtkMRMLMeshNode, ModifyBlockerFiresEachEventOnce)
   EventCounter meshEvents(node, vtkMRMLMeshNode::MeshModifiedEvent);
   EventCounter modified(node, vtkCommand::ModifiedEvent);
   {
-    vtkMRMLNodeModifyBlocker blocker(node);
+    vtkMRMLMeshSegNodeModifyBlocker blocker(node);
     for (int i = 0; i < 10; ++i)
     {
       node->GetMutableMesh().set_point(SurfaceMesh::VertexHandle(1), SurfaceMesh::Point(i, i, i));

@@ -2,7 +2,7 @@
 #include "MeshSegErrors.h"
 #include "MeshSegTestUtilities.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -15,7 +15,7 @@ using meshseg::FloatImage3;
 
 namespace {
 
-vtkSmartPointer<vtkMRMLVolumeNode> MakeVolume(const std::string& name, double spacingZ = 2.0)
+vtkSmartPointer<vtkMRMLMeshSegVolumeNode> MakeVolume(const std::string& name, double spacingZ = 2.0)
 {
   auto image = FloatImage3::New();
   FloatImage3::RegionType region;
@@ -24,7 +24,7 @@ vtkSmartPointer<vtkMRMLVolumeNode> MakeVolume(const std::string& name, double sp
   const double spacing[3] = { 1.0, 1.0, spacingZ };
   image->SetSpacing(spacing);
   image->Allocate(true);
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
   volume->SetName(name);
   volume->SetImage(image);
   return volume;

@@ -4,7 +4,7 @@
 #include "MeshSegTestUtilities.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 
@@ -31,7 +31,7 @@ struct SceneEventLog
     this->Callback->SetClientData(this);
     this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* callData) {
       auto* log = static_cast<SceneEventLog*>(self);
-      auto* node = static_cast<vtkMRMLNode*>(callData);
+      auto* node = static_cast<vtkMRMLMeshSegNode*>(callData);
       log->Events.emplace_back(event, node ? node->GetID() : "");
     });
     for (unsigned long event : { vtkMeshSegScene::NodeAddedEvent, vtkMeshSegScene::NodeRemovedEvent,
@@ -47,7 +47,7 @@ struct SceneEventLog
   vtkNew<vtkCallbackCommand> Callback;
 };
 
-vtkSmartPointer<vtkMRMLVolumeNode> MakeVolume(const std::string& name, float value, double spacingZ = 2.0)
+vtkSmartPointer<vtkMRMLMeshSegVolumeNode> MakeVolume(const std::string& name, float value, double spacingZ = 2.0)
 {
   auto image = FloatImage3::New();
   FloatImage3::RegionType region;
@@ -60,7 +60,7 @@ vtkSmartPointer<vtkMRMLVolumeNode> MakeVolume(const std::string& name, float val
   image->Allocate();
   for (size_t v = 0; v < region.GetNumberOfPixels(); ++v)
     image->GetBufferPointer()[v] = value + static_cast<float>(v);
-  auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+  auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
   volume->SetName(name);
   volume->SetImage(image);
   volume->SetOriginalComponentType("short");
@@ -121,7 +121,7 @@ TEST(vtkMeshSegScene, NodesGetUniqueIDsAndCanBeLookedUp)
   EXPECT_EQ(scene->GetNodeByID("Mesh9"), nullptr);
   EXPECT_EQ(scene->GetNodesByName("liver").size(), 2u);
   EXPECT_EQ(scene->GetNodesByClass("vtkMRMLMeshNode").size(), 2u);
-  EXPECT_EQ(scene->GetNodesByClass("vtkMRMLNode").size(), 3u) << "look-up by class includes subclasses";
+  EXPECT_EQ(scene->GetNodesByClass("vtkMRMLMeshSegNode").size(), 3u) << "look-up by class includes subclasses";
   EXPECT_EQ(a->GetScene(), scene.GetPointer());
   EXPECT_THROW(scene->AddNode(a), std::invalid_argument) << "already in a scene";
   EXPECT_THROW(scene->AddNode(nullptr), std::invalid_argument);
@@ -167,7 +167,7 @@ TEST(vtkMeshSegScene, ModifyBlockerGivesOneNodeModifiedEvent)
   auto mesh = MakeMeshWithDisplay(scene, "m", 1.0);
   SceneEventLog log(scene);
   {
-    vtkMRMLNodeModifyBlocker blocker(mesh);
+    vtkMRMLMeshSegNodeModifyBlocker blocker(mesh);
     for (int i = 0; i < 5; ++i)
       mesh->SetName("n" + std::to_string(i));
   }
@@ -178,7 +178,7 @@ TEST(vtkMeshSegScene, ReferencedNodesCannotBeRemoved)
 {
   vtkNew<vtkMeshSegScene> scene;
   auto mesh = MakeMeshWithDisplay(scene, "m", 1.0);
-  vtkMRMLNode* display = mesh->GetDisplayNode();
+  vtkMRMLMeshSegNode* display = mesh->GetDisplayNode();
   EXPECT_THROW(scene->RemoveNode(display), std::invalid_argument);
   EXPECT_EQ(scene->GetNumberOfNodes(), 2u);
   EXPECT_EQ(scene->GetReferencingNodeIDs(display->GetID()), std::vector<std::string>{ mesh->GetID() });
@@ -201,9 +201,9 @@ TEST(vtkMeshSegScene, SaveThenLoadGivesTheSameScene)
   loaded->Import(file);
   EXPECT_EQ(log.CountOf(vtkMeshSegScene::StartBatchProcessEvent), 1u);
   ASSERT_EQ(loaded->GetNumberOfNodes(), scene->GetNumberOfNodes());
-  for (vtkMRMLNode* original : scene->GetNodes())
+  for (vtkMRMLMeshSegNode* original : scene->GetNodes())
   {
-    vtkMRMLNode* copy = loaded->GetNodeByID(original->GetID());
+    vtkMRMLMeshSegNode* copy = loaded->GetNodeByID(original->GetID());
     ASSERT_NE(copy, nullptr) << original->GetID();
     EXPECT_STREQ(copy->GetClassName(), original->GetClassName());
     EXPECT_EQ(copy->GetName(), original->GetName());
@@ -226,9 +226,9 @@ TEST(vtkMeshSegScene, SaveThenLoadGivesTheSameScene)
       EXPECT_EQ(other->GetVisibility3D(), display->GetVisibility3D());
       EXPECT_EQ(other->GetSliceIntersectionThickness(), display->GetSliceIntersectionThickness());
     }
-    if (auto* volume = vtkMRMLVolumeNode::SafeDownCast(original))
+    if (auto* volume = vtkMRMLMeshSegVolumeNode::SafeDownCast(original))
     {
-      auto* other = vtkMRMLVolumeNode::SafeDownCast(copy);
+      auto* other = vtkMRMLMeshSegVolumeNode::SafeDownCast(copy);
       EXPECT_EQ(other->GetOriginalComponentType(), "short");
       EXPECT_TRUE(volume->HasSameGeometry(other));
       const size_t n = volume->GetImage()->GetLargestPossibleRegion().GetNumberOfPixels();

@@ -343,7 +343,7 @@ TEST(vtkSlicerMeshSegmentationLogic, RecordedOperationsRoundTripThroughJson)
   const auto records = f.logic->StopRecording();
   ASSERT_EQ(records.size(), 2u);
   const OperationRecord& deform = records[0];
-  EXPECT_EQ(deform.type, "deform");
+  EXPECT_EQ(deform.kind, OperationKind::Deform);
   EXPECT_EQ(deform.sliceAxis, 1);
   EXPECT_EQ(deform.sliceIndex, 33);
   EXPECT_EQ(deform.method, "normals");
@@ -367,10 +367,10 @@ TEST(vtkSlicerMeshSegmentationLogic, ActiveItemOfASequenceGetsTheMeshAndOthersAC
 {
   LogicFixture f(3);
   vtkNew<vtkMRMLVolumeSequenceNode> sequence;
-  std::vector<vtkSmartPointer<vtkMRMLVolumeNode>> volumes;
+  std::vector<vtkSmartPointer<vtkMRMLMeshSegVolumeNode>> volumes;
   for (int i = 0; i < 3; ++i)
   {
-    auto volume = vtkSmartPointer<vtkMRMLVolumeNode>::New();
+    auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
     volume->SetImage(f.volume->GetImage());
     f.scene->AddNode(volume);
     sequence->AddItem(volume, std::to_string(i));

@@ -7,11 +7,13 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # The operation records (and the smoothing names they check), compiled here so that the fuzzers need no whole logic library.
-add_library(MeshSegFuzzOperations STATIC ${PROJECT_SOURCE_DIR}/Logic/MeshSegOperation.cxx
-  ${PROJECT_SOURCE_DIR}/Logic/MeshSegSmoothing.cxx)
-generate_export_header(MeshSegFuzzOperations BASE_NAME MeshSegLogic EXPORT_FILE_NAME MeshSegLogicExport.h
-  EXPORT_MACRO_NAME MESHSEGLOGIC_EXPORT)
-target_include_directories(MeshSegFuzzOperations PUBLIC ${PROJECT_SOURCE_DIR}/Logic ${CMAKE_CURRENT_BINARY_DIR})
+add_library(MeshSegFuzzOperations STATIC ${PROJECT_SOURCE_DIR}/Logic/Editing/MeshSegOperation.cxx
+  ${PROJECT_SOURCE_DIR}/Logic/Algorithms/MeshSegSmoothing.cxx)
+# Both libraries' export macros, empty in this static library.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/MeshSegLogicExport.h "#pragma once\n#define MESHSEGLOGIC_EXPORT\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/MeshSegAlgorithmsExport.h "#pragma once\n#define MESHSEGALGORITHMS_EXPORT\n")
+target_include_directories(MeshSegFuzzOperations PUBLIC ${PROJECT_SOURCE_DIR}/Logic/Editing
+  ${PROJECT_SOURCE_DIR}/Logic/Algorithms ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(MeshSegFuzzOperations PUBLIC MeshSegMRML PRIVATE nlohmann_json::nlohmann_json)
 
 set(MESHSEG_FUZZ_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)

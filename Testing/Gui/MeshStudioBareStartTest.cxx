@@ -21,7 +21,7 @@
 #include "qMeshStudioThreeDViewWidget.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 
 #include <vtkPolyData.h>
 #include "vtkMeshSegScene.h"
@@ -78,7 +78,7 @@ public:
 std::set<std::string> NodeIDs(vtkMeshSegScene* scene)
 {
   std::set<std::string> ids;
-  for (vtkMRMLNode* node : scene->GetNodes())
+  for (vtkMRMLMeshSegNode* node : scene->GetNodes())
     ids.insert(node->GetID());
   return ids;
 }
@@ -99,7 +99,7 @@ private:
   qMeshSegEditSettings* settings() const { return this->panel()->findChild<qMeshSegEditSettings*>(); }
   QListWidget* history() const { return this->panel()->findChild<qMeshSegHistoryWidget*>()->findChild<QListWidget*>(); }
   QString panelStatus() const { return this->panel()->findChild<QLabel*>("MeshSegmentationStatus")->text(); }
-  std::vector<vtkMRMLNode*> meshes() const { return this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode"); }
+  std::vector<vtkMRMLMeshSegNode*> meshes() const { return this->Window->scene()->GetNodesByClass("vtkMRMLMeshNode"); }
   vtkMRMLMeshNode* mesh() const { return vtkMRMLMeshNode::SafeDownCast(this->meshes().back()); }
   qMeshStudioSliceViewWidget* axial() const { return this->Window->sliceViewWidget(0); }
 
@@ -225,7 +225,7 @@ private slots:
     // File > Open Volume: the window goes on while the file is read; then the volume is shown.
     this->Window->openVolumesInBackground({ SharedMri() });
     QVERIFY(this->Window->isTaskRunning());
-    QVERIFY(this->Window->scene()->GetNodesByClass("vtkMRMLVolumeNode").empty()); // added when read
+    QVERIFY(this->Window->scene()->GetNodesByClass("vtkMRMLMeshSegVolumeNode").empty()); // added when read
     QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 20000);
     QVERIFY(this->Window->displayedVolume());
     QCOMPARE(this->Window->displayedVolume()->GetDimensions()[1], size_t(206));
@@ -251,7 +251,7 @@ private slots:
     QCOMPARE(this->meshes().size(), size_t(1));
     // The whole MRI (168 x 206 x 128): every view's middle slice is beyond the first volume's.
     QVERIFY(this->Window->openVolumes({ SharedMri() }));
-    vtkMRMLVolumeNode* big = this->Window->displayedVolume();
+    vtkMRMLMeshSegVolumeNode* big = this->Window->displayedVolume();
     QCOMPARE(big->GetDimensions()[0], size_t(168));
     QComboBox* selector = this->Window->volumeSelector();
     QCOMPARE(selector->count(), 2);
@@ -261,7 +261,7 @@ private slots:
         selector->setCurrentIndex(entry);
         emit selector->activated(entry);
         QApplication::processEvents();
-        vtkMRMLVolumeNode* shown = this->Window->displayedVolume();
+        vtkMRMLMeshSegVolumeNode* shown = this->Window->displayedVolume();
         QCOMPARE(QString::fromStdString(shown->GetID()), selector->itemData(entry).toString());
         for (int v = 0; v < 3; ++v)
         {
@@ -279,7 +279,7 @@ private slots:
     QVERIFY(this->Window->openVolumes({ RealCrop("inia19_98_t1.nrrd") }));
     this->placeSphere(this->viewCentre());
     const auto nodes = NodeIDs(this->Window->scene());
-    vtkMRMLVolumeNode* shown = this->Window->displayedVolume();
+    vtkMRMLMeshSegVolumeNode* shown = this->Window->displayedVolume();
     auto write = [this](const char* name, const QByteArray& bytes) {
       const QString path = QDir(this->Work.path()).filePath(name);
       QFile file(path);
@@ -309,7 +309,7 @@ private slots:
     unchanged("a 4D data set of mismatched volumes");
     // And the window still works.
     QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
-    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLVolumeNode").size(), size_t(2));
+    QCOMPARE(this->Window->scene()->GetNodesByClass("vtkMRMLMeshSegVolumeNode").size(), size_t(2));
   }
 
   void anExceptionInAnEventHandlerIsShownAndTheWindowGoesOn()
@@ -331,7 +331,7 @@ private slots:
   void theNavigationShowsWhatTheUserPointsAtAndSets()
   {
     QVERIFY(this->Window->openVolumes({ RealCrop("inia19_82_t1.nrrd") }));
-    vtkMRMLVolumeNode* volume = this->Window->displayedVolume();
+    vtkMRMLMeshSegVolumeNode* volume = this->Window->displayedVolume();
     this->Window->renderAllNow();
     // The status line: position, voxel and value under the mouse.
     QWidget* widget = this->axial()->renderWidget();
@@ -459,7 +459,7 @@ private slots:
     QTRY_COMPARE(this->meshes().size(), size_t(1));
     QTRY_COMPARE(selector->currentText(), QString("putamen"));
     QVERIFY(in3D->isEnabled());
-    vtkMRMLVolumeNode* volume = this->Window->displayedVolume();
+    vtkMRMLMeshSegVolumeNode* volume = this->Window->displayedVolume();
     double bounds[6];
     this->mesh()->GetPolyData()->GetBounds(bounds);
     const auto middle = volume->PhysicalToIndex({ 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) });

@@ -20,7 +20,7 @@
 #include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
-#include "vtkMRMLVolumeNode.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 #include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
@@ -97,7 +97,7 @@ private:
   std::unique_ptr<Reference> reference() const
   {
     auto ref = std::make_unique<Reference>();
-    vtkMRMLVolumeNode* volume = meshseg::AddVolumeFromFile(ref->scene, QDir(this->Demo.path()).filePath("mr_brain.nrrd").toStdString());
+    vtkMRMLMeshSegVolumeNode* volume = meshseg::AddVolumeFromFile(ref->scene, QDir(this->Demo.path()).filePath("mr_brain.nrrd").toStdString());
     ref->mesh = meshseg::AddMeshFromFile(ref->scene, QDir(this->Demo.path()).filePath("mr_brain_start_sphere.obj").toStdString());
     ref->logic->SetScene(ref->scene);
     ref->logic->SetActive(ref->mesh, volume);

@@ -19,6 +19,7 @@
 // "Finished" means glFinish (vtkRenderWindow::WaitForCompletion) after the render.
 
 #include "MeshSegIcosphere.h"
+#include "MeshSegNodeAdapters.h"
 #include "MeshStudioGuiTestUtilities.h"
 #include "qMeshSegSliceCutEditor.h"
 #include "qMeshStudioMainWindow.h"

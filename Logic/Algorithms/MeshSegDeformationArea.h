@@ -1,0 +1,45 @@
+#pragma once
+// The deformation area (sec. 4.7, 4.15.1): the vertices whose shortest edge-path distance from
+// the deformation centre is below the kernel size k (Dijkstra over the mesh edges, stopped at k).
+//
+// The centre lies on a mesh edge (it is a point of the 2D cut); the two ends of that edge start at
+// their distance from the centre point, so that the area is measured from the centre itself and
+// no vertex beyond k of it is included. The finder keeps its scratch arrays between calls, so
+// that a call costs time in proportion to the area, not to the mesh.
+
+#include "MeshSegAlgorithmsExport.h"
+#include "MeshSegSurfaceMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace meshseg {
+
+using Vec3 = OpenMesh::Vec3d;
+
+struct AreaVertex
+{
+  int vertex;
+  double distance; ///< shortest edge-path distance from the centre point, mm
+};
+
+class MESHSEGALGORITHMS_EXPORT DeformationAreaFinder
+{
+public:
+  /// Vertices within distance < k of the point \p centre on edge \p centreEdge, nearest first;
+  /// the path runs through either end of the edge. Throws std::invalid_argument for k <= 0 or an
+  /// edge index out of range.
+  std::vector<AreaVertex> Find(const SurfaceMesh& mesh, int centreEdge, const Vec3& centre, double kernelSize);
+  /// The same around a vertex (distance 0 at the vertex), into \p area (reused between calls).
+  void FindAroundVertex(const SurfaceMesh& mesh, int vertex, double kernelSize, std::vector<AreaVertex>& area);
+
+private:
+  void Search(const SurfaceMesh& mesh, const AreaVertex* seeds, int seedCount, double kernelSize,
+              std::vector<AreaVertex>& area);
+  std::vector<std::pair<double, int>> Heap; // (distance, vertex), a min-heap kept between calls
+  std::vector<double> Distance;
+  std::vector<uint32_t> Stamp;
+  uint32_t Current = 0;
+};
+
+} // namespace meshseg

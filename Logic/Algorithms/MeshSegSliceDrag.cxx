@@ -1,0 +1,84 @@
+#include "MeshSegSliceDrag.h"
+
+#include "MeshSegTransforms.h"
+
+#include <itkImage.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace meshseg {
+
+namespace {
+
+bool Finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+std::string Format(const char* format, double a, double b)
+{
+  char text[200];
+  std::snprintf(text, sizeof(text), format, a, b);
+  return text;
+}
+
+} // namespace
+
+CutPoint PickCutPoint(const SliceCut& cut, const SlicePlane& plane, const Vec3& onPlane, double kernelSize, int axis,
+                      int index)
+{
+  double distance = 0.0;
+  const int nearest = cut.FindNearest(onPlane, &distance);
+  const double tolerance = std::max(kernelSize, 2.0 * plane.pickSpacing);
+  if (nearest < 0)
+    throw std::invalid_argument("The mesh does not cross slice " + std::to_string(index) + " of axis " +
+                                std::to_string(axis));
+  if (distance > tolerance)
+    throw std::invalid_argument(Format("The press is %.3g mm from the mesh outline; it must be within %.3g mm", distance,
+                                       tolerance));
+  return cut.points[nearest];
+}
+
+double DragReach(const SurfaceMesh& mesh, const FloatImage3& image)
+{
+  const auto size = image.GetLargestPossibleRegion().GetSize();
+  itk::ContinuousIndex<double, 3> first, last;
+  first.Fill(0.0);
+  for (unsigned d = 0; d < 3; ++d)
+    last[d] = static_cast<double>(size[d]);
+  itk::Point<double, 3> p, q;
+  image.TransformContinuousIndexToPhysicalPoint(first, p);
+  image.TransformContinuousIndexToPhysicalPoint(last, q);
+  return MeshExtent(mesh).norm() + (Vec3(q[0], q[1], q[2]) - Vec3(p[0], p[1], p[2])).norm();
+}
+
+DragPress PressOnSlice(const SurfaceMesh& mesh, const FloatImage3& image, const SlicePlane& plane, SliceCutter& cutter,
+                       int axis, int index, const Vec3& press, const DeformationSettings& settings,
+                       DeformationAreaFinder& areaFinder)
+{
+  DragPress result;
+  result.plane = plane;
+  result.press = result.plane.Project(press);
+  const CutPoint centre =
+    PickCutPoint(cutter.Cut(result.plane.offset), result.plane, result.press, settings.kernelSize, axis, index);
+  result.reach = DragReach(mesh, image);
+  result.frame = PrepareDeformation(mesh, centre, result.plane.normal, settings, areaFinder);
+  return result;
+}
+
+Vec3 DropVector(const DragPress& press, const Vec3& release, Vec3& onPlane)
+{
+  if (!Finite(release))
+    throw std::invalid_argument("The release position must be finite");
+  onPlane = press.plane.Project(release);
+  if (!Finite(onPlane))
+    throw std::invalid_argument("The release position is too far away to be used");
+  const Vec3 vector = onPlane - press.frame.centre;
+  if (vector.norm() > press.reach)
+    throw std::invalid_argument(Format("The drop is %.3g mm from the centre; a drag reaches at most %.3g mm (the "
+                                       "volume's and the mesh's diagonals)", vector.norm(), press.reach));
+  return vector;
+}
+
+} // namespace meshseg

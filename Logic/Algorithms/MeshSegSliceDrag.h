@@ -1,0 +1,42 @@
+#pragma once
+// A drag in a slice view (sec. 5.4.3): the press picks the cut point nearest to it as the
+// deformation centre (within the pick tolerance max(k, 2 in-plane voxels)) and finds the
+// deformation area there; each move is the deformation from the centre to the release projected
+// onto the slice, recomputed from the mesh as it was at the press.
+
+#include "MeshSegAlgorithmsExport.h"
+#include "MeshSegDeformation.h"
+#include "MeshSegImageForward.h"
+#include "MeshSegSliceCut.h"
+#include "MeshSegSlicePlane.h"
+
+namespace meshseg {
+
+/// The cut point nearest to \p onPlane on slice (axis, index); throws std::invalid_argument when
+/// the mesh does not cross the slice or the point is beyond the pick tolerance.
+MESHSEGALGORITHMS_EXPORT CutPoint PickCutPoint(const SliceCut& cut, const SlicePlane& plane, const Vec3& onPlane,
+                                               double kernelSize, int axis, int index);
+
+/// The longest drag accepted: the image's diagonal plus the mesh's (anything farther is outside
+/// every slice view, and a huge vector would only overflow the later stages).
+MESHSEGALGORITHMS_EXPORT double DragReach(const SurfaceMesh& mesh, const FloatImage3& image);
+
+struct DragPress
+{
+  SlicePlane plane;
+  Vec3 press;   ///< projected onto the slice
+  double reach = 0.0;
+  DeformationFrame frame; ///< the centre, the area and its positions at the press
+};
+/// The press on slice (axis, index) of \p image, with its \p plane (PlaneOfSlice) and the mesh's
+/// \p cutter for it. Throws as PickCutPoint does.
+MESHSEGALGORITHMS_EXPORT DragPress PressOnSlice(const SurfaceMesh& mesh, const FloatImage3& image, const SlicePlane& plane,
+                                                SliceCutter& cutter, int axis, int index, const Vec3& press,
+                                                const DeformationSettings& settings, DeformationAreaFinder& areaFinder);
+
+/// The deformation vector of a release (sec. 5.4.3: from the centre to the release projected onto
+/// the slice); throws std::invalid_argument for a release that is not finite or beyond the reach.
+/// \p onPlane receives the projected release.
+MESHSEGALGORITHMS_EXPORT Vec3 DropVector(const DragPress& press, const Vec3& release, Vec3& onPlane);
+
+} // namespace meshseg

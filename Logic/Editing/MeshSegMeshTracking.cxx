@@ -1,0 +1,38 @@
+#include "MeshSegMeshTracking.h"
+
+#include "MeshSegMeshTransaction.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace meshseg {
+
+TrackedMesh TrackMeshToItem(const SurfaceMesh& source, const FloatImage3& fixed, const FloatImage3& moving,
+                            const MotionTrackingSettings& settings, int item, const std::atomic<bool>& cancel)
+{
+  const std::vector<Vec3> motion = TrackVertices(fixed, moving, source, settings, &cancel);
+  auto tracked = std::make_shared<SurfaceMesh>(source);
+  SurfaceMesh& mesh = *tracked;
+  TrackedMesh result;
+  std::vector<int> vertices(mesh.n_vertices());
+  std::vector<Vec3> from(mesh.n_vertices());
+  for (const auto v : mesh.vertices())
+  {
+    const size_t k = static_cast<size_t>(v.idx());
+    vertices[k] = v.idx();
+    from[k] = mesh.point(v);
+    mesh.set_point(v, from[k] + motion[k]);
+    result.largestMove = std::max(result.largestMove, motion[k].norm());
+    if (!std::isfinite(motion[k][0] + motion[k][1] + motion[k][2]))
+      throw std::runtime_error("Track Mesh: the motion to item " + std::to_string(item) +
+                               " is not finite; nothing was changed");
+  }
+  SelfIntersectionFinder finder;
+  result.scaledTo = GuardMovedVertices(mesh, vertices, from, finder).scaledTo;
+  mesh.update_normals();
+  result.mesh = std::move(tracked);
+  return result;
+}
+
+} // namespace meshseg

@@ -1,0 +1,55 @@
+#include "MeshSegLogicReplay.h"
+
+#include "MeshSegDeformationRecord.h"
+#include "vtkSlicerMeshSegmentationLogic.h"
+
+namespace meshseg {
+
+namespace {
+
+Vec3 ToVec(const OperationRecord::Point& p) { return Vec3(p[0], p[1], p[2]); }
+
+std::optional<Vec3> ToVec(const std::optional<OperationRecord::Point>& p)
+{
+  return p ? std::optional<Vec3>(ToVec(*p)) : std::nullopt;
+}
+
+} // namespace
+
+std::string LogicReplay::Deform(const OperationRecord& r)
+{
+  return this->Logic.Deform(r.sliceAxis, r.sliceIndex, ToVec(r.press.value()), ToVec(r.release.value()),
+                            DeformationSettingsOf(r))
+    .label;
+}
+
+std::string LogicReplay::Translate(const Point& vector) { return this->Logic.Translate(ToVec(vector)); }
+
+std::string LogicReplay::Rotate(const Point& axis, double angleDegrees, const std::optional<Point>& centre)
+{
+  return this->Logic.Rotate(ToVec(axis), angleDegrees, ToVec(centre));
+}
+
+std::string LogicReplay::Scale(double factor, const std::optional<Point>& centre)
+{
+  return this->Logic.Scale(factor, ToVec(centre));
+}
+
+std::string LogicReplay::Smooth(const std::string& method, int iterations, const std::vector<int>& vertices)
+{
+  return this->Logic.Smooth(SmoothingMethodFromName(method), iterations, vertices).label;
+}
+
+std::string LogicReplay::Subdivide(const std::vector<int>& faces, bool uniform)
+{
+  return this->Logic.Subdivide(faces, uniform).label;
+}
+
+std::string LogicReplay::Decimate(double threshold) { return this->Logic.Decimate(threshold).label; }
+
+std::string LogicReplay::Interpolate(int vertex, const std::vector<int>& samplingVertices)
+{
+  return this->Logic.Interpolate(vertex, samplingVertices).label;
+}
+
+} // namespace meshseg
