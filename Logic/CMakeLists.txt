@@ -7,6 +7,7 @@ add_library(MeshSegLogic
   Editing/MeshSegDeformationRecord.cxx
   Editing/MeshSegDropStages.cxx
   Editing/MeshSegEditSession.cxx
+  Editing/MeshSegItemEditor.cxx
   Editing/MeshSegItemTasks.cxx
   Editing/MeshSegLiveTransform.cxx
   Editing/MeshSegMeshTracking.cxx
@@ -21,6 +22,7 @@ add_library(MeshSegLogic
   MeshSegLogicReplay.cxx
   MeshSegNodeAdapters.cxx
   vtkSlicerMeshSegmentationLogic.cxx
+  vtkSlicerMeshSegmentationLogicEdges.cxx
   vtkSlicerMeshSegmentationLogicFourD.cxx
 )
 target_compile_options(MeshSegLogic PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>) # as the algorithms (Algorithms/CMakeLists.txt)

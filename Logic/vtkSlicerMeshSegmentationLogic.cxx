@@ -3,8 +3,6 @@
 
 #include "MeshSegDeformationRecord.h"
 #include "MeshSegDropStages.h"
-#include "MeshSegEdgeBox.h"
-#include "MeshSegEdgeMaps.h"
 #include "MeshSegLogicReplay.h"
 #include "MeshSegOptimisationEdits.h"
 #include "MeshSegSceneLoading.h"
@@ -16,7 +14,6 @@
 
 #include <vtkObjectFactory.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -148,11 +145,6 @@ void vtkSlicerMeshSegmentationLogic::vtkInternal::OnNodeRemoved(vtkObject*, unsi
     this->Session.MeshRemoved(mesh->GetID());
 }
 
-bool vtkSlicerMeshSegmentationLogic::vtkInternal::RecomputeEdgesIfNeeded()
-{
-  return this->UpdatesEdgesItself && this->Self->GetEdgeMap() && this->Self->UpdateEdges();
-}
-
 // ---- scene and active nodes ----
 
 vtkSlicerMeshSegmentationLogic::vtkSlicerMeshSegmentationLogic() : Internal(std::make_unique<vtkInternal>())
@@ -250,13 +242,7 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   vtkInternal& d = *this->Internal;
   if (d.Drag)
     throw std::logic_error("BeginDrag: a drag is already in progress");
-  CheckKernel(settings.kernelSize);
-  if (settings.autoSmooth &&
-      (!(settings.smoothing.curvatureThreshold > 0.0) || !std::isfinite(settings.smoothing.curvatureThreshold) ||
-       settings.smoothing.maxPasses < 1))
-    throw std::invalid_argument("Automatic smoothing needs a positive curvature threshold and at least one pass");
-  if (!Finite(press))
-    throw std::invalid_argument("The press position must be finite");
+  meshseg::CheckDragArguments(settings, press);
   vtkMRMLMeshNode* mesh = d.RequireEditableMesh("A drag");
   auto drag = std::make_unique<vtkInternal::DragState>();
   drag->meshID = mesh->GetID();
@@ -318,8 +304,7 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
   meshseg::DeformationFrame& frame = drag->press.frame;
   DeformResult result;
   result.centre = frame.centre;
-  for (size_t i = 0; i < frame.vertices.size(); ++i)
-    result.moved += mesh->GetMesh().point(SurfaceMesh::VertexHandle(frame.vertices[i])) != frame.positions[i];
+  result.moved = meshseg::MovedSincePress(mesh->GetMesh(), frame);
   if (result.moved == 0)
   {
     d.Session.RememberVersion(mesh);
@@ -598,67 +583,4 @@ bool vtkSlicerMeshSegmentationLogic::GetSelfIntersectionGuard() const { return t
 void vtkSlicerMeshSegmentationLogic::SetStageCallback(std::function<void(const std::string&)> callback)
 {
   this->Internal->StageCallback = std::move(callback);
-}
-
-// ---- edges (sec. 4.3 to 4.5, 4.15.1) ----
-
-vtkMRMLEdgeMapNode* vtkSlicerMeshSegmentationLogic::GetEdgeMap() const
-{
-  return meshseg::EdgeMapOf(this->Internal->Scene, this->Internal->ActiveVolumeID);
-}
-
-vtkSlicerMeshSegmentationLogic::EdgeResult vtkSlicerMeshSegmentationLogic::DetectEdges(
-  const meshseg::EdgeDetectionSettings& settings)
-{
-  vtkInternal& d = *this->Internal;
-  vtkMRMLMeshNode* mesh = d.RequireActiveMesh();
-  meshseg::ValidateEdgeDetectionSettings(settings);
-  const auto start = std::chrono::steady_clock::now();
-  const meshseg::EdgeMapDetection detected = meshseg::DetectEdgesIntoMap(
-    d.Scene, d.ActiveVolume(), mesh->GetMesh(), settings, [&d](const char* stage) { d.Stage(stage); });
-  d.EdgeSettings = settings;
-  EdgeResult result;
-  result.box = detected.box;
-  result.edgeVoxels = detected.map->GetEdges().size();
-  result.classes = detected.map->GetNumberOfClasses();
-  result.method = detected.method;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
-}
-
-void vtkSlicerMeshSegmentationLogic::SetEdgeDetectionSettings(const meshseg::EdgeDetectionSettings& settings)
-{
-  meshseg::ValidateEdgeDetectionSettings(settings);
-  this->Internal->EdgeSettings = settings;
-}
-
-const meshseg::EdgeDetectionSettings& vtkSlicerMeshSegmentationLogic::GetEdgeDetectionSettings() const
-{
-  return this->Internal->EdgeSettings;
-}
-
-void vtkSlicerMeshSegmentationLogic::SetUpdatesEdgesItself(bool itself) { this->Internal->UpdatesEdgesItself = itself; }
-
-bool vtkSlicerMeshSegmentationLogic::EdgesNeedUpdate() const
-{
-  const vtkMRMLMeshNode* mesh = this->GetActiveMesh();
-  if (!mesh || !this->GetActiveVolume())
-    return false;
-  const vtkMRMLEdgeMapNode* map = this->GetEdgeMap();
-  return !map || meshseg::EdgesNeedRecompute(map->GetMeshExtent(), map->GetMeshCentre(), mesh->GetMesh());
-}
-
-bool vtkSlicerMeshSegmentationLogic::UpdateEdges()
-{
-  if (!this->EdgesNeedUpdate())
-    return false;
-  try
-  {
-    this->DetectEdges(this->Internal->EdgeSettings);
-  }
-  catch (const std::invalid_argument&)
-  {
-    return false; // the mesh left the volume: keep the edges it had; Sticky Edges finds none there
-  }
-  return true;
 }

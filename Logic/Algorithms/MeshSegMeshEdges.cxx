@@ -6,6 +6,7 @@
 
 #include <itkImage.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace meshseg {
@@ -27,6 +28,8 @@ MeshEdges DetectMeshEdges(const FloatImage3& image, const SurfaceMesh& mesh, con
     const auto code = EncodeEdgeDirection({ g[0], g[1], g[2] });
     edges.voxels[e] = { detected.voxels[e], { code[0], code[1] }, classes[e] };
   }
+  // Sorted by voxel, as FindEdgeVoxel reads them (the detection gives them in that order).
+  std::sort(edges.voxels.begin(), edges.voxels.end(), [](const EdgeVoxel& a, const EdgeVoxel& b) { return a.voxel < b.voxel; });
   edges.method = detected.method;
   const Vec3 extent = MeshExtent(mesh), centre = MeshCentre(mesh);
   edges.meshExtent = { extent[0], extent[1], extent[2] };

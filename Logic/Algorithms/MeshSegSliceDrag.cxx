@@ -25,6 +25,26 @@ std::string Format(const char* format, double a, double b)
 
 } // namespace
 
+void CheckDragArguments(const DeformationSettings& settings, const Vec3& press)
+{
+  if (!(settings.kernelSize > 0.0) || !std::isfinite(settings.kernelSize))
+    throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(settings.kernelSize));
+  if (settings.autoSmooth &&
+      (!(settings.smoothing.curvatureThreshold > 0.0) || !std::isfinite(settings.smoothing.curvatureThreshold) ||
+       settings.smoothing.maxPasses < 1))
+    throw std::invalid_argument("Automatic smoothing needs a positive curvature threshold and at least one pass");
+  if (!Finite(press))
+    throw std::invalid_argument("The press position must be finite");
+}
+
+int MovedSincePress(const SurfaceMesh& mesh, const DeformationFrame& frame)
+{
+  int moved = 0;
+  for (size_t i = 0; i < frame.vertices.size(); ++i)
+    moved += mesh.point(SurfaceMesh::VertexHandle(frame.vertices[i])) != frame.positions[i];
+  return moved;
+}
+
 CutPoint PickCutPoint(const SliceCut& cut, const SlicePlane& plane, const Vec3& onPlane, double kernelSize, int axis,
                       int index)
 {

@@ -12,6 +12,10 @@
 
 namespace meshseg {
 
+/// Throws std::invalid_argument for a kernel size that is not positive and finite, automatic
+/// smoothing without a positive curvature threshold or a pass, or a press that is not finite.
+MESHSEGALGORITHMS_EXPORT void CheckDragArguments(const DeformationSettings& settings, const Vec3& press);
+
 /// The cut point nearest to \p onPlane on slice (axis, index); throws std::invalid_argument when
 /// the mesh does not cross the slice or the point is beyond the pick tolerance.
 MESHSEGALGORITHMS_EXPORT CutPoint PickCutPoint(const SliceCut& cut, const SlicePlane& plane, const Vec3& onPlane,
@@ -33,6 +37,10 @@ struct DragPress
 MESHSEGALGORITHMS_EXPORT DragPress PressOnSlice(const SurfaceMesh& mesh, const FloatImage3& image, const SlicePlane& plane,
                                                 SliceCutter& cutter, int axis, int index, const Vec3& press,
                                                 const DeformationSettings& settings, DeformationAreaFinder& areaFinder);
+
+/// How many of the area's vertices are away from where they were at the press (0: the drop
+/// changed nothing, and is no operation).
+MESHSEGALGORITHMS_EXPORT int MovedSincePress(const SurfaceMesh& mesh, const DeformationFrame& frame);
 
 /// The deformation vector of a release (sec. 5.4.3: from the centre to the release projected onto
 /// the slice); throws std::invalid_argument for a release that is not finite or beyond the reach.

@@ -1,18 +1,10 @@
 #include "MeshSegPropagation.h"
 
-#include "MeshSegDeformationRecord.h"
+#include "MeshSegEdgeMaps.h"
 #include "MeshSegErrors.h"
-#include "MeshSegLogicReplay.h"
-#include "MeshSegSceneLoading.h"
-#include "MeshSegTransforms.h"
+#include "MeshSegItemEditor.h"
 #include "vtkMRMLEdgeMapNode.h"
-#include "vtkMRMLMeshNode.h"
 #include "vtkMRMLMeshSegVolumeNode.h"
-#include "vtkMeshSegScene.h"
-#include "vtkSlicerMeshSegmentationLogic.h"
-
-#include <itkImage.h>
-#include <vtkNew.h>
 
 #include <cmath>
 
@@ -62,89 +54,17 @@ int RecordedItemOf(const std::vector<OperationRecord>& operations, const std::ar
 
 namespace {
 
-bool IndicesExist(const std::vector<int>& indices, size_t count)
+/// The edges of an edge map node, as the item editor keeps them.
+MeshEdges EdgesOf(const vtkMRMLEdgeMapNode& map)
 {
-  for (int i : indices)
-    if (i < 0 || static_cast<size_t>(i) >= count)
-      return false;
-  return true;
+  MeshEdges edges;
+  edges.voxels = map.GetEdges();
+  edges.box = map.GetBox();
+  edges.meshExtent = map.GetMeshExtent();
+  edges.meshCentre = map.GetMeshCentre();
+  edges.description = map.GetDescription();
+  return edges;
 }
-
-Vec3 ToVec(const OperationRecord::Point& p) { return Vec3(p[0], p[1], p[2]); }
-
-/// A copy of an edge map node, for the private scene.
-vtkSmartPointer<vtkMRMLEdgeMapNode> CopyEdges(const vtkMRMLEdgeMapNode* edges)
-{
-  auto copy = vtkSmartPointer<vtkMRMLEdgeMapNode>::New();
-  copy->SetName(edges->GetName());
-  copy->SetEdges(edges->GetEdges(), edges->GetGeometry(), edges->GetBox());
-  copy->SetMeshReference(edges->GetMeshExtent(), edges->GetMeshCentre());
-  copy->SetDescription(edges->GetDescription());
-  return copy;
-}
-
-/// The replay on one item (sec. 4.14, alg. 4.17): a deformation from the point of the item's own
-/// cut nearest to the recorded centre, a rotation or scaling about the item's own mesh centre, an
-/// optimisation only where its vertex and face numbers exist in the item's mesh. What cannot be
-/// applied on this item throws, and the caller skips it.
-class ItemReplay final : public LogicReplay
-{
-public:
-  ItemReplay(vtkSlicerMeshSegmentationLogic& logic, vtkMRMLMeshNode& mesh) : LogicReplay(logic), Mesh(mesh) {}
-
-  std::string Deform(const OperationRecord& op) override
-  {
-    if (!op.release || !(op.press || op.center) || op.sliceAxis < 0)
-      throw std::invalid_argument("the record has no slice, press or release");
-    const Vec3 recordedCentre = ToVec(op.center ? *op.center : *op.press);
-    const SliceCut cut = this->Logic.CutSlice(op.sliceAxis, op.sliceIndex);
-    const int nearest = cut.FindNearest(recordedCentre);
-    if (nearest < 0)
-      throw std::invalid_argument("the mesh does not cross the recorded slice");
-    const Vec3 centre = cut.points[static_cast<size_t>(nearest)].position;
-    const Vec3 vector = ToVec(*op.release) - recordedCentre;
-    return this->Logic.Deform(op.sliceAxis, op.sliceIndex, centre, centre + vector, DeformationSettingsOf(op)).label;
-  }
-  std::string Rotate(const Point& axis, double angleDegrees, const std::optional<Point>&) override
-  {
-    return this->LogicReplay::Rotate(axis, angleDegrees, this->OwnCentre());
-  }
-  std::string Scale(double factor, const std::optional<Point>&) override
-  {
-    return this->LogicReplay::Scale(factor, this->OwnCentre());
-  }
-  std::string Smooth(const std::string& method, int iterations, const std::vector<int>& vertices) override
-  {
-    this->RequireVertices(vertices);
-    return this->LogicReplay::Smooth(method, iterations, vertices);
-  }
-  std::string Subdivide(const std::vector<int>& faces, bool uniform) override
-  {
-    if (!IndicesExist(faces, this->Mesh.GetMesh().n_faces()))
-      throw std::invalid_argument(Missing);
-    return this->LogicReplay::Subdivide(faces, uniform);
-  }
-  std::string Interpolate(int vertex, const std::vector<int>& samplingVertices) override
-  {
-    this->RequireVertices(samplingVertices);
-    this->RequireVertices({ vertex });
-    return this->LogicReplay::Interpolate(vertex, samplingVertices);
-  }
-
-private:
-  static constexpr const char* Missing = "its vertex or face numbers do not exist in this mesh";
-  void RequireVertices(const std::vector<int>& vertices) const
-  {
-    if (!IndicesExist(vertices, this->Mesh.GetMesh().n_vertices()))
-      throw std::invalid_argument(Missing);
-  }
-  Point OwnCentre() const
-  {
-    const Vec3 c = MeshCentre(this->Mesh.GetMesh());
-    return { c[0], c[1], c[2] };
-  }
-  vtkMRMLMeshNode& Mesh;
-};
 
 } // namespace
 
@@ -154,33 +74,9 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
 {
   if (!target.volume || !target.volume->HasImage())
     throw std::invalid_argument("PropagateToItem: the item has no volume");
-  // The private scene: the item's voxels shared (read only), its mesh and edges copied.
-  vtkNew<vtkMeshSegScene> scene;
-  auto volume = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
-  volume->SetName(target.volume->GetName());
-  volume->SetImage(target.volume->GetImage());
-  scene->AddNode(volume);
-  vtkMRMLMeshNode* mesh = AddMesh(scene, SurfaceMesh(), "item mesh");
-  mesh->SetMeshWithCurrentNormals(*target.mesh); // a copy of the item's node
-  vtkMRMLEdgeMapNode* edges = nullptr;
-  if (target.edges)
-  {
-    vtkSmartPointer<vtkMRMLEdgeMapNode> copy = CopyEdges(target.edges);
-    copy->SetVolumeID(volume->GetID());
-    scene->AddNode(copy);
-    edges = copy;
-  }
-  const unsigned long edgesVersion = edges ? edges->GetMTime() : 0;
-  vtkNew<vtkSlicerMeshSegmentationLogic> logic;
-  logic->SetScene(scene);
-  logic->SetActive(mesh, volume);
-  logic->SetEdgeDetectionSettings(edgeSettings);
-  logic->SetStageCallback([&cancel](const std::string&) {
-    if (cancel)
-      throw OperationCancelled();
-  });
-
-  ItemReplay item(*logic, *mesh);
+  // The task's own copy of the item's mesh and edges, on the item's voxels (read only).
+  ItemEditor item(*target.mesh, *target.volume->GetImage(),
+                  target.edges ? std::optional<MeshEdges>(EdgesOf(*target.edges)) : std::nullopt, edgeSettings, cancel);
   PropagationOutcome outcome;
   auto skip = [&](const OperationRecord& op, const std::string& why) {
     ++outcome.skipped;
@@ -216,11 +112,12 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
       skip(op, e.what()); // e.g. the guard refused the result on this item
     }
   }
-  outcome.mesh = mesh->ShareMesh(); // the private node goes with the task: no copy
-  vtkMRMLEdgeMapNode* after = logic->GetEdgeMap();
-  if (after && (after != edges || after->GetMTime() != edgesVersion))
+  outcome.mesh = item.Mesh(); // the task's copy goes with it: no copy
+  if (item.EdgesChanged())
   {
-    outcome.edges = CopyEdges(after);
+    outcome.edges = vtkSmartPointer<vtkMRMLEdgeMapNode>::New();
+    outcome.edges->SetName(target.volume->GetName() + " edges");
+    SetEdgeMap(outcome.edges, *item.Edges(), target.volume);
     outcome.edges->SetVolumeID(target.volume->GetID());
   }
   return outcome;

@@ -17,9 +17,10 @@
 // given settings when the item has none yet). A rotation or scaling is about the item's own mesh
 // centre, as the user's would be there. Optimisations replay unweighted; one given as vertex or
 // face numbers only where those numbers exist in the item's mesh (on another tessellation they
-// name other elements: such records are best left out of a propagation). The replay runs on a private scene and logic: the item's volume
-// (sharing its voxels, read only), a copy of its mesh and of its edges; so items can be replayed
-// in parallel, and the caller commits the results.
+// name other elements: such records are best left out of a propagation). Each item's task runs the
+// operation table's rows on its own copy of the item's mesh and edges, on the item's voxels (read
+// only), with no scene (MeshSegItemEditor.h); so items are replayed in parallel, and the caller
+// commits the results.
 
 #include "MeshSegEdgeDetection.h"
 #include "MeshSegLogicExport.h"
