@@ -58,6 +58,9 @@ int main(int argc, char* argv[])
       window.resize(wh[0].toInt(), wh[1].toInt());
   }
   window.show();
+  // Keyboard focus from the start, so that the shortcuts the panel names (p: Place sphere) work
+  // before the first click, also where no window manager gives it.
+  window.activateWindow();
 
   int status = 0;
   if (parser.isSet(demo))
