@@ -43,10 +43,6 @@ public:
   const std::array<int64_t, 6>& GetBox() const { return this->Box; }
   uint32_t GetNumberOfClasses() const { return this->NumberOfClasses; }
 
-  /// The edge at a voxel, or nullptr.
-  const EdgeVoxel* Find(uint64_t voxel) const { return meshseg::FindEdgeVoxel(this->Edges, voxel); }
-  static std::array<int16_t, 2> EncodeDirection(const std::array<double, 3>& unit) { return meshseg::EncodeEdgeDirection(unit); }
-  static std::array<double, 3> DecodeDirection(const int16_t encoded[2]) { return meshseg::DecodeEdgeDirection(encoded); }
 
   static Geometry GeometryOf(const vtkMRMLMeshSegVolumeNode* volume);
   /// Does the map belong to a volume of this geometry? The difference in \p why.

@@ -200,9 +200,9 @@ TEST(vtkMRMLEdgeMapNode, DirectionsSurviveTheirSixteenBitEncoding)
     const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (double& c : n)
       c /= l;
-    const auto code = vtkMRMLEdgeMapNode::EncodeDirection(n);
+    const auto code = EncodeEdgeDirection(n);
     const int16_t raw[2] = { code[0], code[1] };
-    const auto back = vtkMRMLEdgeMapNode::DecodeDirection(raw);
+    const auto back = DecodeEdgeDirection(raw);
     EXPECT_GT(n[0] * back[0] + n[1] * back[1] + n[2] * back[2], std::cos(0.01));
   }
 }

@@ -124,7 +124,7 @@ TEST(MeshSegStickyEdges, SnapsOnlyToTheCentresEdgeClass)
   EXPECT_GT(result.snapped.size(), 10u);
   for (const auto& [vertex, voxel] : result.snapped)
   {
-    const auto* edge = map->Find(voxel);
+    const auto* edge = FindEdgeVoxel(map->GetEdges(), voxel);
     ASSERT_NE(edge, nullptr);
     EXPECT_EQ(static_cast<int>(edge->edgeClass), result.centreClass) << "vertex " << vertex;
   }
