@@ -8,6 +8,7 @@ add_library(MeshSegLogic
   Editing/MeshSegDropStages.cxx
   Editing/MeshSegEditSession.cxx
   Editing/MeshSegItemEditor.cxx
+  Editing/MeshSegItemEdits.cxx
   Editing/MeshSegItemTasks.cxx
   Editing/MeshSegLiveTransform.cxx
   Editing/MeshSegMeshTracking.cxx

@@ -7,32 +7,30 @@ namespace meshseg {
 
 namespace {
 
-Vec3 ToVec(const OperationRecord::Point& p) { return Vec3(p[0], p[1], p[2]); }
-
-std::optional<Vec3> ToVec(const std::optional<OperationRecord::Point>& p)
+std::optional<Vec3> OptionalVecOf(const std::optional<OperationRecord::Point>& p)
 {
-  return p ? std::optional<Vec3>(ToVec(*p)) : std::nullopt;
+  return p ? std::optional<Vec3>(VecOf(*p)) : std::nullopt;
 }
 
 } // namespace
 
 std::string LogicReplay::Deform(const OperationRecord& r)
 {
-  return this->Logic.Deform(r.sliceAxis, r.sliceIndex, ToVec(r.press.value()), ToVec(r.release.value()),
+  return this->Logic.Deform(r.sliceAxis, r.sliceIndex, VecOf(r.press.value()), VecOf(r.release.value()),
                             DeformationSettingsOf(r))
     .label;
 }
 
-std::string LogicReplay::Translate(const Point& vector) { return this->Logic.Translate(ToVec(vector)); }
+std::string LogicReplay::Translate(const Point& vector) { return this->Logic.Translate(VecOf(vector)); }
 
 std::string LogicReplay::Rotate(const Point& axis, double angleDegrees, const std::optional<Point>& centre)
 {
-  return this->Logic.Rotate(ToVec(axis), angleDegrees, ToVec(centre));
+  return this->Logic.Rotate(VecOf(axis), angleDegrees, OptionalVecOf(centre));
 }
 
 std::string LogicReplay::Scale(double factor, const std::optional<Point>& centre)
 {
-  return this->Logic.Scale(factor, ToVec(centre));
+  return this->Logic.Scale(factor, OptionalVecOf(centre));
 }
 
 std::string LogicReplay::Smooth(const std::string& method, int iterations, const std::vector<int>& vertices)

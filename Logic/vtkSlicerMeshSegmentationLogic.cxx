@@ -14,38 +14,14 @@
 
 #include <vtkObjectFactory.h>
 
-#include <cmath>
-#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkSlicerMeshSegmentationLogic);
 
 using meshseg::EditSession;
-using meshseg::OperationKind;
 using meshseg::OperationRecord;
 using meshseg::SurfaceMesh;
-
-namespace {
-
-OperationRecord::Point ToPoint(const meshseg::Vec3& v) { return { v[0], v[1], v[2] }; }
-
-std::string Format(const char* format, double a, double b = 0.0)
-{
-  char text[160];
-  std::snprintf(text, sizeof(text), format, a, b);
-  return text;
-}
-
-bool Finite(const meshseg::Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-
-void CheckKernel(double kernelSize)
-{
-  if (!(kernelSize > 0.0) || !std::isfinite(kernelSize))
-    throw std::invalid_argument("The kernel size must be positive, got " + std::to_string(kernelSize));
-}
-
-} // namespace
 
 // ---- the internal: active nodes, slices, the commit path ----
 
@@ -261,9 +237,7 @@ vtkSlicerMeshSegmentationLogic::AreaPreview vtkSlicerMeshSegmentationLogic::Prev
   int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings)
 {
   vtkInternal& d = *this->Internal;
-  CheckKernel(settings.kernelSize);
-  if (!Finite(press))
-    throw std::invalid_argument("The press position must be finite");
+  meshseg::CheckDragArguments(settings, press);
   const meshseg::DeformationFrame frame = d.Press(axis, index, press, settings).frame; // as the drag will find it
   return { frame.centre, frame.vertices };
 }
@@ -334,19 +308,9 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
     result.refinementSplits = stages.refinementSplits;
     result.selfIntersectionsPrevented = stages.selfIntersectionsPrevented;
     result.scaledTo = stages.scaledTo;
-    if (stages.gradientDirection)
-      record.gradientDirection = ToPoint(*stages.gradientDirection);
     const auto direction = d.ActiveVolume()->GetDirection();
-    const std::array<double, 3> normal{ direction[0][drag->axis], direction[1][drag->axis], direction[2][drag->axis] };
-    record.kind = OperationKind::Deform;
-    record.sliceAxis = drag->axis;
-    record.sliceIndex = drag->index;
-    record.press = ToPoint(drag->press.press);
-    record.release = ToPoint(drag->release);
-    record.center = ToPoint(frame.centre); // the cut point the press picked: the vector starts there
-    meshseg::RecordDeformationSettings(frame.settings, record);
-    record.label = "Deform (" + record.method + ", k=" + Format("%g", frame.settings.kernelSize) + " mm) at " +
-      meshseg::SliceOrientationName(normal) + " slice " + std::to_string(drag->index);
+    record = meshseg::DragRecord(drag->axis, drag->index, { direction[0][drag->axis], direction[1][drag->axis], direction[2][drag->axis] },
+                                 drag->press.press, drag->release, frame, stages.gradientDirection);
   };
   const EditSession::Outcome outcome = d.Commit(std::move(edit), &result.edgesRecomputed);
   result.label = outcome.label;
@@ -371,7 +335,7 @@ void vtkSlicerMeshSegmentationLogic::CancelDrag()
 vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Deform(
   int axis, int index, const Vec3& press, const Vec3& release, const meshseg::DeformationSettings& settings)
 {
-  if (!Finite(release))
+  if (!meshseg::IsFinite(release))
     throw std::invalid_argument("The release position must be finite");
   this->BeginDrag(axis, index, press, settings);
   try
@@ -409,7 +373,7 @@ std::string vtkSlicerMeshSegmentationLogic::TransformFromMouse(const std::string
                                                                const Vec3& current, const Vec3& viewNormal)
 {
   const SurfaceMesh& mesh = this->Internal->RequireActiveMesh()->GetMesh();
-  if (!Finite(press) || !Finite(current))
+  if (!meshseg::IsFinite(press) || !meshseg::IsFinite(current))
     throw std::invalid_argument("The mouse positions must be finite");
   return this->Internal->Transform(meshseg::TransformationFromMouse(mode, meshseg::MeshCentre(mesh),
                                                                     meshseg::MeshExtent(mesh), press, current, viewNormal));
@@ -420,10 +384,6 @@ void vtkSlicerMeshSegmentationLogic::BeginTransform(const std::string& mode, con
   vtkInternal& d = *this->Internal;
   if (d.LiveTransform)
     throw std::logic_error("BeginTransform: a transformation is already in progress");
-  if (mode != "translate" && mode != "rotate" && mode != "scale")
-    throw std::invalid_argument("The transformation mode must be 'translate', 'rotate' or 'scale', got '" + mode + "'");
-  if (!Finite(press) || !Finite(viewNormal) || viewNormal.norm() == 0.0)
-    throw std::invalid_argument("The press position and the view normal must be finite (and the normal not zero)");
   d.LiveTransform =
     std::make_unique<meshseg::LiveTransform>(d.RequireEditableMesh("A transformation"), mode, press, viewNormal);
 }
@@ -433,8 +393,6 @@ void vtkSlicerMeshSegmentationLogic::UpdateTransform(const Vec3& current)
   vtkInternal& d = *this->Internal;
   if (!d.LiveTransform)
     throw std::logic_error("UpdateTransform: no transformation in progress");
-  if (!Finite(current))
-    throw std::invalid_argument("The mouse position must be finite");
   d.LiveTransform->Update(current);
   d.Session.RememberVersion(d.LiveTransform->Mesh());
 }
@@ -506,12 +464,7 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
 vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Smooth(
   meshseg::SmoothingMethod method, int iterations, const std::vector<int>& vertices)
 {
-  OperationRecord record;
-  record.kind = OperationKind::Smooth;
-  record.smoothing = meshseg::SmoothingMethodName(method);
-  record.iterations = iterations;
-  record.vertices = vertices;
-  OptimisationResult result = this->Internal->Optimise(record, [&](meshseg::MeshTransaction& transaction) {
+  OptimisationResult result = this->Internal->Optimise(meshseg::SmoothRecord(method, iterations, vertices), [&](meshseg::MeshTransaction& transaction) {
     return meshseg::SmoothEdit(transaction, this->Internal->Smoother, method, iterations, vertices);
   });
   if (result.label.empty())
@@ -524,31 +477,20 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
 {
   if (uniform && !faces.empty())
     throw std::invalid_argument("Subdivide: a uniform step takes no faces");
-  OperationRecord record;
-  record.kind = OperationKind::Subdivide;
-  record.faces = faces;
-  record.uniform = uniform;
   return this->Internal->Optimise(
-    record, [&](meshseg::MeshTransaction& transaction) { return meshseg::SubdivideEdit(transaction, faces, uniform); });
+    meshseg::SubdivideRecord(faces, uniform), [&](meshseg::MeshTransaction& transaction) { return meshseg::SubdivideEdit(transaction, faces, uniform); });
 }
 
 vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Decimate(double threshold)
 {
-  OperationRecord record;
-  record.kind = OperationKind::Decimate;
-  record.threshold = threshold;
   return this->Internal->Optimise(
-    record, [&](meshseg::MeshTransaction& transaction) { return meshseg::DecimateEdit(transaction, threshold); });
+    meshseg::DecimateRecord(threshold), [&](meshseg::MeshTransaction& transaction) { return meshseg::DecimateEdit(transaction, threshold); });
 }
 
 vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogic::Interpolate(
   int vertex, const std::vector<int>& samplingVertices)
 {
-  OperationRecord record;
-  record.kind = OperationKind::Interpolate;
-  record.vertex = vertex;
-  record.vertices = samplingVertices;
-  return this->Internal->Optimise(record, [&](meshseg::MeshTransaction& transaction) {
+  return this->Internal->Optimise(meshseg::InterpolateRecord(vertex, samplingVertices), [&](meshseg::MeshTransaction& transaction) {
     return meshseg::InterpolateEdit(transaction, this->Internal->AreaFinder, vertex, samplingVertices);
   });
 }

@@ -5,20 +5,15 @@
 #include "vtkSlicerMeshSegmentationLogic.h"
 #include "vtkSlicerMeshSegmentationLogicInternal.h"
 
-#include "MeshSegEdgeMaps.h"
-#include "MeshSegItemTasks.h"
+#include "MeshSegItemEdits.h"
 #include "MeshSegMeshTracking.h"
 #include "MeshSegPropagation.h"
-#include "vtkMRMLEdgeMapNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLMeshSegVolumeNode.h"
 #include "vtkMRMLVolumeSequenceNode.h"
 
-#include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <memory>
-#include <set>
 
 namespace {
 
@@ -27,56 +22,6 @@ vtkMRMLVolumeSequenceNode* RequireSequence(vtkMRMLVolumeSequenceNode* sequence, 
   if (!sequence)
     throw std::logic_error(std::string(what) + " needs a 4D data set: call SetActive(mesh, sequence, item) first");
   return sequence;
-}
-
-// OpenMesh's meshes have no move, so a mesh passed by value or "moved" is copied whole; the 4D
-// operations pass shared meshes instead, and take the items' meshes with ShareMesh (no copy).
-using MeshPointer = std::shared_ptr<const meshseg::SurfaceMesh>;
-
-/// The given target items, or when none are given every item but \p source.
-std::vector<int> TargetsOrAllOthers(const std::vector<int>& targets, const vtkMRMLVolumeSequenceNode* sequence,
-                                    int source)
-{
-  if (!targets.empty())
-    return targets;
-  std::vector<int> items;
-  for (int i = 0; i < sequence->GetNumberOfItems(); ++i)
-    if (i != source)
-      items.push_back(i);
-  return items;
-}
-
-/// A whole-mesh part of a group step.
-meshseg::UndoStep MeshPart(vtkMRMLMeshNode* node, MeshPointer before, MeshPointer after, const std::string& label)
-{
-  meshseg::UndoStep part;
-  part.meshID = node->GetID();
-  part.record.label = label;
-  part.meshBefore = std::move(before);
-  part.meshAfter = std::move(after);
-  return part;
-}
-
-/// Throws before anything changes for a target item of a whole-mesh 4D operation that is out of
-/// range, given twice, without a mesh of its own or with one in use; and, for an operation that
-/// carries the \p source mesh (the active item's) to others, the active item itself.
-void CheckTargetItems(const vtkSlicerMeshSegmentationLogic& logic, const std::vector<int>& items,
-                      const vtkMRMLMeshNode* source, const char* what)
-{
-  std::set<int> seen;
-  for (int item : items)
-  {
-    vtkMRMLMeshNode* target = logic.MeshOf(item); // range checked
-    if (source && item == logic.GetActiveItem())
-      throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " is the active item");
-    if (!seen.insert(item).second)
-      throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " is given twice");
-    if (!target || target == source)
-      throw std::invalid_argument(std::string(what) + ": item " + std::to_string(item) + " has no mesh of its own");
-    if (target->IsLocked())
-      throw std::logic_error(std::string(what) + ": the mesh of item " + std::to_string(item) + " is in use (" +
-                             target->GetLockReason() + ")");
-  }
 }
 
 } // namespace
@@ -92,19 +37,16 @@ vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::MeshOf(int item) const
 
 std::string vtkSlicerMeshSegmentationLogic::SetMeshTo(const std::vector<int>& items)
 {
-  RequireSequence(this->GetActiveSequence(), "SetMeshTo");
+  vtkMRMLVolumeSequenceNode* sequence = RequireSequence(this->GetActiveSequence(), "SetMeshTo");
   vtkMRMLMeshNode* source = this->Internal->RequireEditableMesh("Set Mesh");
   if (items.empty())
     throw std::invalid_argument("SetMeshTo: no items given");
-  CheckTargetItems(*this, items, source, "SetMeshTo");
-  meshseg::EditSession::Edit edit;
-  edit.record.kind = meshseg::OperationKind::SetMesh;
-  edit.record.label = "Set the mesh of item " + std::to_string(this->Internal->ActiveItem) + " to " +
-                      std::to_string(items.size()) + (items.size() == 1 ? " item" : " items");
-  const MeshPointer copy = source->ShareMesh();
-  for (int item : items)
-    edit.parts.push_back(MeshPart(this->MeshOf(item), this->MeshOf(item)->ShareMesh(), copy, edit.record.label));
-  return this->Internal->Session.Commit(std::move(edit)).label;
+  meshseg::CheckTargetItems(*sequence, items, this->Internal->ActiveItem, source, "SetMeshTo");
+  const std::string label =
+    "Set the mesh of item " + std::to_string(this->Internal->ActiveItem) + " to " + meshseg::ItemCount(items.size());
+  const std::vector<std::shared_ptr<const meshseg::SurfaceMesh>> copies(items.size(), source->ShareMesh());
+  return this->Internal->Session.Commit(meshseg::ItemMeshesEdit(meshseg::OperationKind::SetMesh, label, *sequence,
+                                                                items, copies)).label;
 }
 
 vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic::Propagate(
@@ -125,51 +67,29 @@ vtkSlicerMeshSegmentationLogic::PropagationResult vtkSlicerMeshSegmentationLogic
     throw std::invalid_argument("Propagate: the number of threads must be >= 0");
 
   PropagationResult result;
-  result.items = TargetsOrAllOthers(targets, sequence, recordedItem);
-  CheckTargetItems(*this, result.items, nullptr, "Propagate"); // the operations replay on any item
-  std::vector<meshseg::PropagationTarget> inputs;
-  inputs.reserve(result.items.size());
-  for (int item : result.items)
-  {
-    meshseg::PropagationTarget target;
-    target.item = item;
-    target.volume = sequence->GetVolume(item);
-    target.mesh = this->MeshOf(item)->ShareMesh(); // the tasks never read the scene; also the undo step's before
-    target.edges = meshseg::EdgeMapOf(this->Internal->Scene, target.volume->GetID());
-    inputs.push_back(std::move(target));
-  }
-
-  std::vector<meshseg::PropagationOutcome> outcomes(inputs.size());
-  const meshseg::EdgeDetectionSettings edgeSettings = this->Internal->EdgeSettings;
-  meshseg::RunItemTasks(inputs.size(), threads, [this] { this->Internal->Stage("propagation"); }, [&](size_t i, const std::atomic<bool>& cancel) {
-    outcomes[i] = meshseg::PropagateToItem(inputs[i], operations, recordedItem, weighted, s, edgeSettings, cancel);
-  });
+  result.items = meshseg::TargetsOrAllOthers(targets, *sequence, recordedItem);
+  // The operations replay on any item, the recorded one too.
+  meshseg::CheckTargetItems(*sequence, result.items, this->Internal->ActiveItem, nullptr, "Propagate");
+  const std::vector<meshseg::PropagationTarget> inputs =
+    meshseg::PropagationTargets(this->Internal->Scene, *sequence, result.items);
+  const std::vector<meshseg::PropagationOutcome> outcomes = meshseg::PropagateToItems(
+    inputs, operations, recordedItem, weighted, s, this->Internal->EdgeSettings, threads,
+    [this] { this->Internal->Stage("propagation"); });
 
   // Commit: the targets' meshes and one undo step; edges the tasks found go into the scene.
-  char weighting[64];
-  std::snprintf(weighting, sizeof(weighting), weighted ? "weighted, sigma %.3g" : "unweighted", s);
-  meshseg::EditSession::Edit edit;
-  edit.record.kind = meshseg::OperationKind::Propagate;
-  edit.record.label = "Propagate " + std::to_string(operations.size()) + " operations from item " +
-                      std::to_string(recordedItem) + " to " + std::to_string(inputs.size()) + " items (" + weighting + ")";
+  std::vector<std::shared_ptr<const meshseg::SurfaceMesh>> meshes;
   for (size_t i = 0; i < inputs.size(); ++i)
   {
-    edit.parts.push_back(MeshPart(this->MeshOf(inputs[i].item), inputs[i].mesh, outcomes[i].mesh, edit.record.label));
+    meshes.push_back(outcomes[i].mesh);
     result.applied.push_back(outcomes[i].applied);
     result.skipped.push_back(outcomes[i].skipped);
     for (const std::string& why : outcomes[i].skippedWhy)
       result.skippedWhy.push_back("item " + std::to_string(inputs[i].item) + ": " + why);
   }
-  edit.withTheParts = [&] { // the edges the tasks found
-    for (size_t i = 0; i < inputs.size(); ++i)
-      if (outcomes[i].edges)
-      {
-        if (inputs[i].edges)
-          this->Internal->Scene->RemoveNode(const_cast<vtkMRMLEdgeMapNode*>(inputs[i].edges));
-        outcomes[i].edges->SetName(inputs[i].volume->GetName() + " edges");
-        this->Internal->Scene->AddNode(outcomes[i].edges);
-      }
-  };
+  const std::string label = meshseg::PropagationLabel(operations.size(), recordedItem, inputs.size(), weighted, s);
+  meshseg::EditSession::Edit edit =
+    meshseg::ItemMeshesEdit(meshseg::OperationKind::Propagate, label, *sequence, result.items, meshes);
+  edit.withTheParts = [&] { meshseg::AddEdgesFound(this->Internal->Scene, inputs, outcomes); };
   result.label = this->Internal->Session.Commit(std::move(edit)).label;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -188,29 +108,23 @@ vtkSlicerMeshSegmentationLogic::TrackingResult vtkSlicerMeshSegmentationLogic::T
   if (threads < 0)
     throw std::invalid_argument("TrackMesh: the number of threads must be >= 0");
   TrackingResult result;
-  result.items = TargetsOrAllOthers(targets, sequence, this->Internal->ActiveItem);
-  CheckTargetItems(*this, result.items, sourceNode, "TrackMesh");
-
-  // The tasks read the source mesh and the volumes only (copies and read-only images).
-  const MeshPointer source = sourceNode->ShareMesh();
-  const meshseg::FloatImage3* fixed = sequence->GetVolume(this->Internal->ActiveItem)->GetImage();
-  std::vector<meshseg::TrackedMesh> carried(result.items.size());
-  meshseg::RunItemTasks(result.items.size(), threads, [this] { this->Internal->Stage("tracking"); },
-                        [&](size_t i, const std::atomic<bool>& cancel) {
-                          carried[i] = meshseg::TrackMeshToItem(*source, *fixed, *sequence->GetVolume(result.items[i])->GetImage(),
-                                                                settings, result.items[i], cancel);
-                        });
-  meshseg::EditSession::Edit edit;
-  edit.record.kind = meshseg::OperationKind::TrackMesh;
-  edit.record.label = "Track the mesh of item " + std::to_string(this->Internal->ActiveItem) + " to " +
-                      std::to_string(result.items.size()) + (result.items.size() == 1 ? " item" : " items");
-  for (size_t i = 0; i < result.items.size(); ++i)
+  result.items = meshseg::TargetsOrAllOthers(targets, *sequence, this->Internal->ActiveItem);
+  meshseg::CheckTargetItems(*sequence, result.items, this->Internal->ActiveItem, sourceNode, "TrackMesh");
+  const std::shared_ptr<const meshseg::SurfaceMesh> source = sourceNode->ShareMesh(); // the tasks never read the scene
+  const std::vector<meshseg::TrackedMesh> carried =
+    meshseg::TrackMeshToItems(*source, *sequence, this->Internal->ActiveItem, result.items, settings,
+                              threads, [this] { this->Internal->Stage("tracking"); });
+  std::vector<std::shared_ptr<const meshseg::SurfaceMesh>> meshes;
+  for (const meshseg::TrackedMesh& tracked : carried)
   {
-    edit.parts.push_back(MeshPart(this->MeshOf(result.items[i]), this->MeshOf(result.items[i])->ShareMesh(),
-                                  carried[i].mesh, edit.record.label));
-    result.largestMove.push_back(carried[i].largestMove);
-    result.scaledTo.push_back(carried[i].scaledTo);
+    meshes.push_back(tracked.mesh);
+    result.largestMove.push_back(tracked.largestMove);
+    result.scaledTo.push_back(tracked.scaledTo);
   }
+  const std::string label = "Track the mesh of item " + std::to_string(this->Internal->ActiveItem) + " to " +
+                            meshseg::ItemCount(result.items.size());
+  meshseg::EditSession::Edit edit =
+    meshseg::ItemMeshesEdit(meshseg::OperationKind::TrackMesh, label, *sequence, result.items, meshes);
   result.label = this->Internal->Session.Commit(std::move(edit)).label;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

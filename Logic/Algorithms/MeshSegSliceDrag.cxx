@@ -1,29 +1,16 @@
 #include "MeshSegSliceDrag.h"
 
+#include "MeshSegFormat.h"
 #include "MeshSegTransforms.h"
 
 #include <itkImage.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace meshseg {
-
-namespace {
-
-bool Finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-
-std::string Format(const char* format, double a, double b)
-{
-  char text[200];
-  std::snprintf(text, sizeof(text), format, a, b);
-  return text;
-}
-
-} // namespace
 
 void CheckDragArguments(const DeformationSettings& settings, const Vec3& press)
 {
@@ -33,7 +20,7 @@ void CheckDragArguments(const DeformationSettings& settings, const Vec3& press)
       (!(settings.smoothing.curvatureThreshold > 0.0) || !std::isfinite(settings.smoothing.curvatureThreshold) ||
        settings.smoothing.maxPasses < 1))
     throw std::invalid_argument("Automatic smoothing needs a positive curvature threshold and at least one pass");
-  if (!Finite(press))
+  if (!IsFinite(press))
     throw std::invalid_argument("The press position must be finite");
 }
 
@@ -89,10 +76,10 @@ DragPress PressOnSlice(const SurfaceMesh& mesh, const FloatImage3& image, const 
 
 Vec3 DropVector(const DragPress& press, const Vec3& release, Vec3& onPlane)
 {
-  if (!Finite(release))
+  if (!IsFinite(release))
     throw std::invalid_argument("The release position must be finite");
   onPlane = press.plane.Project(release);
-  if (!Finite(onPlane))
+  if (!IsFinite(onPlane))
     throw std::invalid_argument("The release position is too far away to be used");
   const Vec3 vector = onPlane - press.frame.centre;
   if (vector.norm() > press.reach)

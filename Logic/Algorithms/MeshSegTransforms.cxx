@@ -7,12 +7,6 @@
 
 namespace meshseg {
 
-namespace {
-
-bool Finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-
-} // namespace
-
 void MeshBounds(const SurfaceMesh& mesh, Vec3& lower, Vec3& upper)
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -41,7 +35,7 @@ Vec3 MeshExtent(const SurfaceMesh& mesh)
 
 void TranslateMesh(SurfaceMesh& mesh, const Vec3& translation)
 {
-  if (!Finite(translation))
+  if (!IsFinite(translation))
     throw std::invalid_argument("The translation must be finite");
   for (const auto vh : mesh.vertices())
     mesh.set_point(vh, mesh.point(vh) + translation);
@@ -49,7 +43,7 @@ void TranslateMesh(SurfaceMesh& mesh, const Vec3& translation)
 
 void RotateMesh(SurfaceMesh& mesh, const Vec3& axis, double angleDegrees, const Vec3& centre)
 {
-  if (!Finite(axis) || !Finite(centre) || !std::isfinite(angleDegrees))
+  if (!IsFinite(axis) || !IsFinite(centre) || !std::isfinite(angleDegrees))
     throw std::invalid_argument("The rotation axis, angle and centre must be finite");
   const double length = axis.norm();
   if (length < 1e-12)
@@ -65,7 +59,7 @@ void RotateMesh(SurfaceMesh& mesh, const Vec3& axis, double angleDegrees, const 
 
 void ScaleMesh(SurfaceMesh& mesh, double factor, const Vec3& centre)
 {
-  if (!(factor > 0.0) || !std::isfinite(factor) || !Finite(centre))
+  if (!(factor > 0.0) || !std::isfinite(factor) || !IsFinite(centre))
     throw std::invalid_argument("The scale factor must be positive and finite, got " + std::to_string(factor));
   for (const auto vh : mesh.vertices())
     mesh.set_point(vh, centre + (mesh.point(vh) - centre) * factor);

@@ -17,10 +17,6 @@ namespace meshseg {
 
 namespace {
 
-Vec3 ToVec(const OperationRecord::Point& p) { return Vec3(p[0], p[1], p[2]); }
-
-bool Finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-
 bool IndicesExist(const std::vector<int>& indices, size_t count)
 {
   for (int i : indices)
@@ -152,7 +148,7 @@ const MeshEdges& ItemEditor::EdgesForStickyEdges()
 std::string ItemEditor::Drag(int axis, int index, const Vec3& press, const Vec3& release, const DeformationSettings& settings)
 {
   // The press, the one move and the drop of the logic's Deform (vtkSlicerMeshSegmentationLogic).
-  if (!Finite(release))
+  if (!IsFinite(release))
     throw std::invalid_argument("The release position must be finite");
   CheckDragArguments(settings, press);
   SurfaceMesh& mesh = *this->Current;
@@ -200,14 +196,14 @@ std::string ItemEditor::Deform(const OperationRecord& op)
   if (!op.release || !(op.press || op.center) || op.sliceAxis < 0)
     throw std::invalid_argument("the record has no slice, press or release");
   // The centre: the point of this item's cut closest to the recorded centre.
-  const Vec3 recordedCentre = ToVec(op.center ? *op.center : *op.press);
+  const Vec3 recordedCentre = VecOf(op.center ? *op.center : *op.press);
   const SlicePlane plane = PlaneOfSlice(this->Image, op.sliceAxis, op.sliceIndex);
   const SliceCut cut = this->CutterFor(op.sliceAxis, plane).Cut(plane.offset);
   const int nearest = cut.FindNearest(recordedCentre);
   if (nearest < 0)
     throw std::invalid_argument("the mesh does not cross the recorded slice");
   const Vec3 centre = cut.points[static_cast<size_t>(nearest)].position;
-  const Vec3 vector = ToVec(*op.release) - recordedCentre;
+  const Vec3 vector = VecOf(*op.release) - recordedCentre;
   return this->Drag(op.sliceAxis, op.sliceIndex, centre, centre + vector, DeformationSettingsOf(op));
 }
 
@@ -224,11 +220,11 @@ std::string ItemEditor::Transform(const MeshTransformation& transformation)
     Guarding::NotNeeded);
 }
 
-std::string ItemEditor::Translate(const Point& vector) { return this->Transform(Translation(ToVec(vector))); }
+std::string ItemEditor::Translate(const Point& vector) { return this->Transform(Translation(VecOf(vector))); }
 
 std::string ItemEditor::Rotate(const Point& axis, double angleDegrees, const std::optional<Point>&)
 {
-  return this->Transform(Rotation(ToVec(axis), angleDegrees, MeshCentre(*this->Current)));
+  return this->Transform(Rotation(VecOf(axis), angleDegrees, MeshCentre(*this->Current)));
 }
 
 std::string ItemEditor::Scale(double factor, const std::optional<Point>&)
@@ -245,11 +241,9 @@ void ItemEditor::RequireVertices(const std::vector<int>& vertices) const
 std::string ItemEditor::Smooth(const std::string& method, int iterations, const std::vector<int>& vertices)
 {
   this->RequireVertices(vertices);
-  OperationRecord record;
-  record.kind = OperationKind::Smooth;
   const SmoothingMethod smoothing = SmoothingMethodFromName(method);
   return this->Run(
-    record,
+    SmoothRecord(smoothing, iterations, vertices),
     [&](MeshTransaction& t, OperationRecord& r) { r.label = SmoothEdit(t, this->Smoother, smoothing, iterations, vertices).label; },
     Guarding::MovedVertices);
 }
@@ -260,19 +254,15 @@ std::string ItemEditor::Subdivide(const std::vector<int>& faces, bool uniform)
     throw std::invalid_argument(MissingNumbers);
   if (uniform && !faces.empty())
     throw std::invalid_argument("Subdivide: a uniform step takes no faces");
-  OperationRecord record;
-  record.kind = OperationKind::Subdivide;
   return this->Run(
-    record, [&](MeshTransaction& t, OperationRecord& r) { r.label = SubdivideEdit(t, faces, uniform).label; },
+    SubdivideRecord(faces, uniform), [&](MeshTransaction& t, OperationRecord& r) { r.label = SubdivideEdit(t, faces, uniform).label; },
     Guarding::MovedVertices);
 }
 
 std::string ItemEditor::Decimate(double threshold)
 {
-  OperationRecord record;
-  record.kind = OperationKind::Decimate;
   return this->Run(
-    record, [&](MeshTransaction& t, OperationRecord& r) { r.label = DecimateEdit(t, threshold).label; },
+    DecimateRecord(threshold), [&](MeshTransaction& t, OperationRecord& r) { r.label = DecimateEdit(t, threshold).label; },
     Guarding::MovedVertices);
 }
 
@@ -280,10 +270,8 @@ std::string ItemEditor::Interpolate(int vertex, const std::vector<int>& sampling
 {
   this->RequireVertices(samplingVertices);
   this->RequireVertices({ vertex });
-  OperationRecord record;
-  record.kind = OperationKind::Interpolate;
   return this->Run(
-    record,
+    InterpolateRecord(vertex, samplingVertices),
     [&](MeshTransaction& t, OperationRecord& r) {
       r.label = InterpolateEdit(t, this->AreaFinder, vertex, samplingVertices).label;
     },

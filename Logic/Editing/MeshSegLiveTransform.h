@@ -6,6 +6,7 @@
 #include "MeshSegLogicExport.h"
 #include "MeshSegSurfaceMesh.h"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,12 @@ using Vec3 = OpenMesh::Vec3d;
 class MESHSEGLOGIC_EXPORT LiveTransform
 {
 public:
-  /// Locks the mesh; \p mode is "translate", "rotate" or "scale" (checked by the caller).
+  /// Locks the mesh. Throws std::invalid_argument, before anything changes, unless \p mode is
+  /// "translate", "rotate" or "scale", \p press is finite and \p viewNormal finite and not zero.
   LiveTransform(vtkMRMLMeshNode* mesh, const std::string& mode, const Vec3& press, const Vec3& viewNormal);
-  /// The mesh as the transformation from the press to \p current makes it. Throws for numbers the
-  /// transformation refuses (a scale factor <= 0), keeping the last state.
+  /// The mesh as the transformation from the press to \p current makes it. Throws for a \p current
+  /// that is not finite and for numbers the transformation refuses (a scale factor <= 0), keeping
+  /// the last state.
   void Update(const Vec3& current);
   /// Back to the press state, unlocked.
   void Cancel();

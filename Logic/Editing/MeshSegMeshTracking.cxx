@@ -1,6 +1,9 @@
 #include "MeshSegMeshTracking.h"
 
+#include "MeshSegItemTasks.h"
 #include "MeshSegMeshTransaction.h"
+#include "vtkMRMLMeshSegVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -33,6 +36,19 @@ TrackedMesh TrackMeshToItem(const SurfaceMesh& source, const FloatImage3& fixed,
   mesh.update_normals();
   result.mesh = std::move(tracked);
   return result;
+}
+
+std::vector<TrackedMesh> TrackMeshToItems(const SurfaceMesh& source, const vtkMRMLVolumeSequenceNode& sequence,
+                                          int sourceItem, const std::vector<int>& items,
+                                          const MotionTrackingSettings& settings, int threads,
+                                          const std::function<void()>& progress)
+{
+  const FloatImage3& fixed = *sequence.GetVolume(sourceItem)->GetImage();
+  std::vector<TrackedMesh> carried(items.size());
+  RunItemTasks(items.size(), threads, progress, [&](size_t i, const std::atomic<bool>& cancel) {
+    carried[i] = TrackMeshToItem(source, fixed, *sequence.GetVolume(items[i])->GetImage(), settings, items[i], cancel);
+  });
+  return carried;
 }
 
 } // namespace meshseg

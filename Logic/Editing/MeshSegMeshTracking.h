@@ -9,7 +9,11 @@
 #include "MeshSegSurfaceMesh.h"
 
 #include <atomic>
+#include <functional>
 #include <memory>
+#include <vector>
+
+class vtkMRMLVolumeSequenceNode;
 
 namespace meshseg {
 
@@ -25,5 +29,14 @@ struct TrackedMesh
 MESHSEGLOGIC_EXPORT TrackedMesh TrackMeshToItem(const SurfaceMesh& source, const FloatImage3& fixed,
                                                 const FloatImage3& moving, const MotionTrackingSettings& settings,
                                                 int item, const std::atomic<bool>& cancel);
+
+/// TrackMeshToItem from item \p sourceItem of \p sequence to each of \p items, in parallel on up to
+/// \p threads (MeshSegItemTasks.h; \p progress on the calling thread). The tasks read \p source and
+/// the volumes only. Throws the first failure once all tasks have ended.
+MESHSEGLOGIC_EXPORT std::vector<TrackedMesh> TrackMeshToItems(const SurfaceMesh& source,
+                                                              const vtkMRMLVolumeSequenceNode& sequence,
+                                                              int sourceItem, const std::vector<int>& items,
+                                                              const MotionTrackingSettings& settings, int threads,
+                                                              const std::function<void()>& progress);
 
 } // namespace meshseg

@@ -1,10 +1,10 @@
 #include "MeshSegOptimisationEdits.h"
 
 #include "MeshSegDecimation.h"
+#include "MeshSegFormat.h"
 #include "MeshSegInterpolation.h"
 #include "MeshSegSqrt3Subdivision.h"
 
-#include <cstdio>
 #include <memory>
 
 namespace meshseg {
@@ -44,9 +44,7 @@ OptimisationEdit DecimateEdit(MeshTransaction& transaction, double threshold)
   auto changed = std::make_shared<SurfaceMesh>(transaction.Mesh());
   OptimisationEdit edit;
   edit.steps = DecimateMesh(*changed, threshold).rounds;
-  char what[64];
-  std::snprintf(what, sizeof(what), "Decimate (threshold %g)", threshold);
-  edit.label = what + std::string(": ") + std::to_string(transaction.Mesh().n_faces()) + " -> " +
+  edit.label = Format("Decimate (threshold %g)", threshold) + ": " + std::to_string(transaction.Mesh().n_faces()) + " -> " +
     std::to_string(changed->n_faces()) + " triangles";
   transaction.ReplaceMesh(std::move(changed));
   return edit;
@@ -63,6 +61,42 @@ OptimisationEdit InterpolateEdit(MeshTransaction& transaction, DeformationAreaFi
   edit.label = "Interpolate vertex " + std::to_string(vertex) + " from " + std::to_string(samplingVertices.size()) +
     " sampling vertices";
   return edit;
+}
+
+OperationRecord SmoothRecord(SmoothingMethod method, int iterations, const std::vector<int>& vertices)
+{
+  OperationRecord record;
+  record.kind = OperationKind::Smooth;
+  record.smoothing = SmoothingMethodName(method);
+  record.iterations = iterations;
+  record.vertices = vertices;
+  return record;
+}
+
+OperationRecord SubdivideRecord(const std::vector<int>& faces, bool uniform)
+{
+  OperationRecord record;
+  record.kind = OperationKind::Subdivide;
+  record.faces = faces;
+  record.uniform = uniform;
+  return record;
+}
+
+OperationRecord DecimateRecord(double threshold)
+{
+  OperationRecord record;
+  record.kind = OperationKind::Decimate;
+  record.threshold = threshold;
+  return record;
+}
+
+OperationRecord InterpolateRecord(int vertex, const std::vector<int>& samplingVertices)
+{
+  OperationRecord record;
+  record.kind = OperationKind::Interpolate;
+  record.vertex = vertex;
+  record.vertices = samplingVertices;
+  return record;
 }
 
 } // namespace meshseg

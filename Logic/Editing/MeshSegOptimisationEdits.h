@@ -2,11 +2,13 @@
 // The mesh optimisations as edits of a transaction (sec. 4.9 to 4.12, 4.15.3, 5.4.5): each
 // computes on the transaction's mesh, keeps what it moved (or the refined or decimated mesh) in
 // the transaction and returns its label; the commit path guards, verifies and commits it. The
-// logic's Smooth, Subdivide, Decimate and Interpolate are these plus that one commit.
+// logic's Smooth, Subdivide, Decimate and Interpolate are these plus that one commit, each made
+// with its record (the kind and parameters that are recorded and replayed).
 
 #include "MeshSegDeformationArea.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegMeshTransaction.h"
+#include "MeshSegOperation.h"
 #include "MeshSegSmoothing.h"
 
 #include <string>
@@ -32,5 +34,11 @@ MESHSEGLOGIC_EXPORT OptimisationEdit DecimateEdit(MeshTransaction& transaction, 
 /// Interpolation between slices (sec. 4.9).
 MESHSEGLOGIC_EXPORT OptimisationEdit InterpolateEdit(MeshTransaction& transaction, DeformationAreaFinder& areaFinder,
                                                      int vertex, const std::vector<int>& samplingVertices);
+
+/// The records of the four: their kind and parameters.
+MESHSEGLOGIC_EXPORT OperationRecord SmoothRecord(SmoothingMethod method, int iterations, const std::vector<int>& vertices);
+MESHSEGLOGIC_EXPORT OperationRecord SubdivideRecord(const std::vector<int>& faces, bool uniform);
+MESHSEGLOGIC_EXPORT OperationRecord DecimateRecord(double threshold);
+MESHSEGLOGIC_EXPORT OperationRecord InterpolateRecord(int vertex, const std::vector<int>& samplingVertices);
 
 } // namespace meshseg

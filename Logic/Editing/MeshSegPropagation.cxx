@@ -2,9 +2,14 @@
 
 #include "MeshSegEdgeMaps.h"
 #include "MeshSegErrors.h"
+#include "MeshSegFormat.h"
 #include "MeshSegItemEditor.h"
+#include "MeshSegItemTasks.h"
 #include "vtkMRMLEdgeMapNode.h"
+#include "vtkMRMLMeshNode.h"
 #include "vtkMRMLMeshSegVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
 
 #include <cmath>
 
@@ -121,6 +126,54 @@ PropagationOutcome PropagateToItem(const PropagationTarget& target, const std::v
     outcome.edges->SetVolumeID(target.volume->GetID());
   }
   return outcome;
+}
+
+std::vector<PropagationTarget> PropagationTargets(vtkMeshSegScene* scene, const vtkMRMLVolumeSequenceNode& sequence,
+                                                  const std::vector<int>& items)
+{
+  std::vector<PropagationTarget> targets;
+  targets.reserve(items.size());
+  for (int item : items)
+  {
+    PropagationTarget target;
+    target.item = item;
+    target.volume = sequence.GetVolume(item);
+    target.mesh = sequence.GetMesh(item)->ShareMesh(); // the tasks never read the scene
+    target.edges = EdgeMapOf(scene, target.volume->GetID());
+    targets.push_back(std::move(target));
+  }
+  return targets;
+}
+
+std::vector<PropagationOutcome> PropagateToItems(const std::vector<PropagationTarget>& targets,
+                                                 const std::vector<OperationRecord>& operations, int recordedItem,
+                                                 bool weight, double sigma, const EdgeDetectionSettings& edgeSettings,
+                                                 int threads, const std::function<void()>& progress)
+{
+  std::vector<PropagationOutcome> outcomes(targets.size());
+  RunItemTasks(targets.size(), threads, progress, [&](size_t i, const std::atomic<bool>& cancel) {
+    outcomes[i] = PropagateToItem(targets[i], operations, recordedItem, weight, sigma, edgeSettings, cancel);
+  });
+  return outcomes;
+}
+
+std::string PropagationLabel(size_t operations, int recordedItem, size_t items, bool weight, double sigma)
+{
+  return "Propagate " + std::to_string(operations) + " operations from item " + std::to_string(recordedItem) + " to " +
+         std::to_string(items) + " items (" + (weight ? Format("weighted, sigma %.3g", sigma) : "unweighted") + ")";
+}
+
+void AddEdgesFound(vtkMeshSegScene* scene, const std::vector<PropagationTarget>& targets,
+                   const std::vector<PropagationOutcome>& outcomes)
+{
+  for (size_t i = 0; i < targets.size(); ++i)
+    if (outcomes[i].edges)
+    {
+      if (targets[i].edges)
+        scene->RemoveNode(const_cast<vtkMRMLEdgeMapNode*>(targets[i].edges));
+      outcomes[i].edges->SetName(targets[i].volume->GetName() + " edges");
+      scene->AddNode(outcomes[i].edges);
+    }
 }
 
 } // namespace meshseg

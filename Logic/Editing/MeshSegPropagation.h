@@ -31,13 +31,16 @@
 
 #include <array>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+class vtkMeshSegScene;
 class vtkMRMLEdgeMapNode;
 class vtkMRMLMeshSegVolumeNode;
+class vtkMRMLVolumeSequenceNode;
 
 namespace meshseg {
 
@@ -81,5 +84,27 @@ MESHSEGLOGIC_EXPORT PropagationOutcome PropagateToItem(const PropagationTarget& 
                                                        int recordedItem, bool weight, double sigma,
                                                        const EdgeDetectionSettings& edgeSettings,
                                                        const std::atomic<bool>& cancel);
+
+/// The targets of \p items of \p sequence in \p scene: their volumes, a share of their meshes (no
+/// copy; also the undo step's meshes before) and their edge maps.
+MESHSEGLOGIC_EXPORT std::vector<PropagationTarget> PropagationTargets(vtkMeshSegScene* scene,
+                                                                      const vtkMRMLVolumeSequenceNode& sequence,
+                                                                      const std::vector<int>& items);
+
+/// PropagateToItem on every target, in parallel on up to \p threads (MeshSegItemTasks.h; \p
+/// progress on the calling thread). Throws the first failure once all tasks have ended.
+MESHSEGLOGIC_EXPORT std::vector<PropagationOutcome> PropagateToItems(
+  const std::vector<PropagationTarget>& targets, const std::vector<OperationRecord>& operations, int recordedItem,
+  bool weight, double sigma, const EdgeDetectionSettings& edgeSettings, int threads,
+  const std::function<void()>& progress);
+
+/// "Propagate 3 operations from item 0 to 5 items (weighted, sigma 2)": the undo step's label.
+MESHSEGLOGIC_EXPORT std::string PropagationLabel(size_t operations, int recordedItem, size_t items, bool weight,
+                                                 double sigma);
+
+/// The edges the tasks found put into \p scene, each in place of its item's edge map (part of the
+/// propagation's commit).
+MESHSEGLOGIC_EXPORT void AddEdgesFound(vtkMeshSegScene* scene, const std::vector<PropagationTarget>& targets,
+                                       const std::vector<PropagationOutcome>& outcomes);
 
 } // namespace meshseg

@@ -1,30 +1,18 @@
 #include "MeshSegTransformRecords.h"
 
+#include "MeshSegDeformationRecord.h"
+#include "MeshSegFormat.h"
 #include "MeshSegTransforms.h"
 
-#include <cstdio>
 #include <stdexcept>
 
 namespace meshseg {
-
-namespace {
-
-OperationRecord::Point ToPoint(const Vec3& v) { return { v[0], v[1], v[2] }; }
-
-std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
-{
-  char text[160];
-  std::snprintf(text, sizeof(text), format, a, b, c);
-  return text;
-}
-
-} // namespace
 
 MeshTransformation Translation(const Vec3& vector)
 {
   MeshTransformation t;
   t.record.kind = OperationKind::Translate;
-  t.record.vector = ToPoint(vector);
+  t.record.vector = PointOf(vector);
   t.record.label = Format("Translate by (%.3g, %.3g, %.3g) mm", vector[0], vector[1], vector[2]);
   t.apply = [vector](SurfaceMesh& m) { TranslateMesh(m, vector); };
   return t;
@@ -34,9 +22,9 @@ MeshTransformation Rotation(const Vec3& axis, double angleDegrees, const Vec3& c
 {
   MeshTransformation t;
   t.record.kind = OperationKind::Rotate;
-  t.record.axis = ToPoint(axis);
+  t.record.axis = PointOf(axis);
   t.record.angleDegrees = angleDegrees;
-  t.record.center = ToPoint(centre);
+  t.record.center = PointOf(centre);
   const double length = axis.norm();
   const Vec3 u = length > 0.0 ? axis / length : axis;
   t.record.label = Format("Rotate %.3g degrees about ", angleDegrees) + Format("(%.2g, %.2g, %.2g)", u[0], u[1], u[2]);
@@ -49,7 +37,7 @@ MeshTransformation Scaling(double factor, const Vec3& centre)
   MeshTransformation t;
   t.record.kind = OperationKind::Scale;
   t.record.factor = factor;
-  t.record.center = ToPoint(centre);
+  t.record.center = PointOf(centre);
   t.record.label = Format("Scale by %.4g", factor);
   t.apply = [=](SurfaceMesh& m) { ScaleMesh(m, factor, centre); };
   return t;
@@ -71,8 +59,8 @@ MeshTransformation TransformationFromMouse(const std::string& mode, const Vec3& 
     t = Scaling(ScaleFactorFromMouse(extent, press, current), centre);
   else
     throw std::invalid_argument("The transformation mode must be 'translate', 'rotate' or 'scale', got '" + mode + "'");
-  t.record.press = ToPoint(press); // the mouse positions are part of the record (sec. 4.15.2)
-  t.record.release = ToPoint(current);
+  t.record.press = PointOf(press); // the mouse positions are part of the record (sec. 4.15.2)
+  t.record.release = PointOf(current);
   return t;
 }
 

@@ -6,6 +6,8 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <cmath>
+
 namespace meshseg {
 
 struct SurfaceMeshTraits : public OpenMesh::DefaultTraits
@@ -19,5 +21,9 @@ struct SurfaceMeshTraits : public OpenMesh::DefaultTraits
 };
 
 using SurfaceMesh = OpenMesh::TriMesh_ArrayKernelT<SurfaceMeshTraits>;
+using Vec3 = OpenMesh::Vec3d;
+
+/// All three coordinates are finite (no NaN, no infinity).
+inline bool IsFinite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 } // namespace meshseg
