@@ -3,6 +3,7 @@
 
 #include "MeshSegDeformationRecord.h"
 #include "MeshSegDropStages.h"
+#include "MeshSegFormat.h"
 #include "MeshSegLogicReplay.h"
 #include "MeshSegOptimisationEdits.h"
 #include "MeshSegSceneLoading.h"
@@ -493,6 +494,23 @@ vtkSlicerMeshSegmentationLogic::OptimisationResult vtkSlicerMeshSegmentationLogi
   return this->Internal->Optimise(meshseg::InterpolateRecord(vertex, samplingVertices), [&](meshseg::MeshTransaction& transaction) {
     return meshseg::InterpolateEdit(transaction, this->Internal->AreaFinder, vertex, samplingVertices);
   });
+}
+
+std::string vtkSlicerMeshSegmentationLogic::SetMeshFromLabelmap(vtkMRMLMeshSegVolumeNode* labelmap, double label,
+                                                                const meshseg::LabelmapSurfaceSettings& settings)
+{
+  if (!labelmap || !labelmap->GetImage())
+    throw std::invalid_argument("SetMeshFromLabelmap: no labelmap given");
+  EditSession::Edit edit;
+  edit.record.kind = meshseg::OperationKind::MeshFromLabelmap;
+  edit.guarding = EditSession::Guarding::NotNeeded; // LabelmapToMesh hands back no self-intersection
+  edit.compute = [&](meshseg::MeshTransaction& transaction, OperationRecord& record) {
+    meshseg::LabelmapSurface surface = meshseg::LabelmapToMesh(*labelmap->GetImage(), label, settings);
+    record.label = "Mesh from label " + meshseg::Format("%g", label) + " of " + labelmap->GetName() + " (" +
+                   std::to_string(surface.mesh.n_faces()) + " triangles)";
+    transaction.ReplaceMesh(std::make_shared<SurfaceMesh>(std::move(surface.mesh)));
+  };
+  return this->Internal->Commit(std::move(edit)).label;
 }
 
 // ---- undo, recording, settings ----

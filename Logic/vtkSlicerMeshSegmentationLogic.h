@@ -16,6 +16,7 @@
 #include "MeshSegDecimation.h"
 #include "MeshSegDeformation.h"
 #include "MeshSegEdgeDetection.h"
+#include "MeshSegLabelmapSurface.h"
 #include "MeshSegLogicExport.h"
 #include "MeshSegMotionTracking.h"
 #include "MeshSegOperation.h"
@@ -189,6 +190,12 @@ public:
   OptimisationResult Decimate(double threshold = meshseg::DefaultDecimationThreshold);
   /// Interpolation between slices (sec. 4.9).
   OptimisationResult Interpolate(int vertex, const std::vector<int>& samplingVertices);
+
+  /// The active mesh replaced by the surface of \p label in \p labelmap (MeshSegLabelmapSurface.h:
+  /// a valid segmentation in the labelmap's physical space), as one undo step; returns its label.
+  /// Throws, changing nothing, for a missing labelmap or label and what LabelmapToMesh throws.
+  std::string SetMeshFromLabelmap(vtkMRMLMeshSegVolumeNode* labelmap, double label,
+                                  const meshseg::LabelmapSurfaceSettings& settings = {});
 
   struct EdgeResult
   {

@@ -231,6 +231,25 @@ bool IsWritableComponentType(const std::string& componentType)
   return DispatchComponentType(componentType, [](auto) {});
 }
 
+std::string LabelComponentType(const std::vector<double>& values)
+{
+  double lowest = 0.0, highest = 0.0;
+  for (double v : values)
+  {
+    if (v != std::round(v) || std::abs(v) > 16777216.0) // beyond 2^24 a float label is not exact either
+      return "float";
+    lowest = std::min(lowest, v);
+    highest = std::max(highest, v);
+  }
+  if (lowest >= 0.0 && highest <= 255.0)
+    return "unsigned_char";
+  if (lowest >= -32768.0 && highest <= 32767.0)
+    return "short";
+  if (lowest >= 0.0 && highest <= 65535.0)
+    return "unsigned_short";
+  return "int";
+}
+
 void ValidateImage(const FloatImage3* image, const std::string& what)
 {
   if (!image)

@@ -47,4 +47,8 @@ MESHSEGMRML_EXPORT void ValidateImage(const FloatImage3* image, const std::strin
 /// Component types WriteVolume can write.
 MESHSEGMRML_EXPORT bool IsWritableComponentType(const std::string& componentType);
 
+/// The smallest component type that stores each of \p values exactly, and 0 ("unsigned_char",
+/// "short", "unsigned_short", "int", else "float"): the type of a labelmap with these labels.
+MESHSEGMRML_EXPORT std::string LabelComponentType(const std::vector<double>& values);
+
 } // namespace meshseg

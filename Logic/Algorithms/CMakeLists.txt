@@ -15,6 +15,7 @@ add_library(MeshSegAlgorithms
   MeshSegIcosphere.cxx
   MeshSegInterpolation.cxx
   MeshSegLabelmap.cxx
+  MeshSegLabelmapSurface.cxx
   MeshSegMeshEdges.cxx
   MeshSegMeshInvariants.cxx
   MeshSegMotionTracking.cxx
@@ -27,6 +28,7 @@ add_library(MeshSegAlgorithms
   MeshSegSmoothing.cxx
   MeshSegSqrt3Subdivision.cxx
   MeshSegStickyEdges.cxx
+  MeshSegSurfaceComparison.cxx
   MeshSegSurfaceDistance.cxx
   MeshSegTransforms.cxx
 )

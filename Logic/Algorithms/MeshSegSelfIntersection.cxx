@@ -95,6 +95,20 @@ bool TrianglesIntersect(const OpenMesh::Vec3d t[3], const OpenMesh::Vec3d u[3])
 
 size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::vector<int>& changedFaces, size_t limit)
 {
+  return this->Find(mesh, changedFaces, limit, nullptr);
+}
+
+std::vector<std::array<int, 2>> SelfIntersectionFinder::IntersectingPairs(const SurfaceMesh& mesh,
+                                                                          const std::vector<int>& changedFaces)
+{
+  std::vector<std::array<int, 2>> pairs;
+  this->Find(mesh, changedFaces, std::numeric_limits<size_t>::max(), &pairs);
+  return pairs;
+}
+
+size_t SelfIntersectionFinder::Find(const SurfaceMesh& mesh, const std::vector<int>& changedFaces, size_t limit,
+                                    std::vector<std::array<int, 2>>* pairs)
+{
   const size_t faceCount = mesh.n_faces();
   if (faceCount < 2 || changedFaces.empty() || limit == 0)
     return 0;
@@ -213,7 +227,7 @@ size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::
   {
     range(this->Boxes[f], r);
     const CellEntry entry{ this->Boxes[f], this->Corners[f],
-                           { static_cast<int>(r[0]), static_cast<int>(r[1]), static_cast<int>(r[2]) },
+                           { static_cast<int>(r[0]), static_cast<int>(r[1]), static_cast<int>(r[2]) }, f,
                            this->Changed[f] == changedStamp };
     forEachCell(r, [&](size_t c) { this->Entries[static_cast<size_t>(fill[c]++)] = entry; });
   }
@@ -248,7 +262,11 @@ size_t SelfIntersectionFinder::CountChanged(const SurfaceMesh& mesh, const std::
               continue;
             const P t[3] = { points[a->corners[0]], points[a->corners[1]], points[a->corners[2]] };
             const P u[3] = { points[b->corners[0]], points[b->corners[1]], points[b->corners[2]] };
-            if (TrianglesIntersect(t, u) && ++intersections >= limit)
+            if (!TrianglesIntersect(t, u))
+              continue;
+            if (pairs)
+              pairs->push_back({ std::min(a->face, b->face), std::max(a->face, b->face) });
+            if (++intersections >= limit)
               return intersections;
           }
       }

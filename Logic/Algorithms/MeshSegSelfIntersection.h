@@ -36,13 +36,18 @@ public:
                       size_t limit = std::numeric_limits<size_t>::max());
   /// Intersecting pairs of the whole mesh.
   size_t CountAll(const SurfaceMesh& mesh);
+  /// The pairs CountChanged counts, as face indices (smaller first).
+  std::vector<std::array<int, 2>> IntersectingPairs(const SurfaceMesh& mesh, const std::vector<int>& changedFaces);
 
 private:
+  size_t Find(const SurfaceMesh& mesh, const std::vector<int>& changedFaces, size_t limit,
+              std::vector<std::array<int, 2>>* pairs);
   struct CellEntry
   {
     std::array<double, 6> box;
     std::array<int, 3> corners;
     std::array<int, 3> firstCell; ///< the cell of the box's lower corner
+    int face;
     bool changed;
   };
   std::vector<std::array<int, 3>> Corners;

@@ -2,6 +2,8 @@
 // Each subcommand explains itself with --help; bad input exits with status 1 and one line on
 // stderr, a wrong command line with status 2.
 
+#include "MeshSegCliArguments.h"
+#include "MeshSegCliSegmentations.h"
 #include "MeshSegVTKMessageCapture.h"
 #include "MeshSegDemoData.h"
 #include "MeshSegErrors.h"
@@ -39,41 +41,10 @@
 
 namespace {
 
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
-/// The number an option was given; a UsageError naming the option otherwise.
-double NumberArgument(const std::string& option, const std::string& text)
-{
-  try
-  {
-    size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used == text.size())
-      return value;
-  }
-  catch (const std::exception&)
-  {
-  }
-  throw UsageError(option + " needs a number, got '" + text + "'");
-}
-
-/// The value given after option args[a], which a then points to; a UsageError when none is.
-const std::string& OptionValue(const std::vector<std::string>& args, size_t& a)
-{
-  if (a + 1 >= args.size())
-    throw UsageError(args[a] + " needs a value");
-  return args[++a];
-}
-
-struct Subcommand
-{
-  std::string synopsis;
-  std::string help;
-  std::function<void(const std::vector<std::string>&)> run;
-};
+using meshseg::cli::NumberArgument;
+using meshseg::cli::OptionValue;
+using meshseg::cli::Subcommand;
+using meshseg::cli::UsageError;
 
 bool IsMeshFile(const std::string& path)
 {
@@ -402,14 +373,14 @@ void Edges(const std::vector<std::string>& args)
 /// `metrics MESH [--json]`: the quality figures of sec. 6.2.3.
 void Metrics(const std::vector<std::string>& args)
 {
+  if (meshseg::cli::IsComparison(args))
+    return meshseg::cli::CompareSegmentations(args);
   std::vector<std::string> files;
   bool json = false;
   for (const auto& arg : args)
   {
     if (arg == "--json")
       json = true;
-    else if (arg == "--reference" || arg == "--labelmap" || arg == "--reference-labelmap")
-      throw std::runtime_error(arg + ": the comparison figures are not in this version; only the quality figures are");
     else if (!arg.empty() && arg[0] == '-')
       throw UsageError("unexpected option '" + arg + "'");
     else
@@ -498,11 +469,15 @@ std::map<std::string, Subcommand> Subcommands()
                         "  --canny-upper T1 --canny-lower T2  (Canny; automatic when left out)\n"
                         "  --edge-preserving          (curvature anisotropic diffusion first)",
                         Edges };
-  commands["metrics"] = { "metrics MESH [--json]",
+  commands["metrics"] = { "metrics (MESH [--reference MESH] | --labelmap L --reference-labelmap R) [--tolerance T] [--json]",
                           "The mesh-quality figures of the thesis' evaluation (sec. 6.2.3): smoothness (distance\n"
                           "of each vertex to its one-ring centroid, mm), Gaussian and mean curvature (Meyer et al.,\n"
                           "signed, 1/mm^2 and 1/mm) and triangle quality (smallest angle, degrees), each as median,\n"
-                          "mean, 95th percentile and maximum. --json prints one JSON object.",
+                          "mean, 95th percentile and maximum. --json prints one JSON object.\n"
+                          "With a reference (two meshes, or two labelmaps of one grid): surface distances both\n"
+                          "ways (mean, ASSD, Hausdorff, HD95, mm) on area-weighted samples (16 per mm^2 at least),\n"
+                          "the normals' deviation, the normalised surface Dice at --tolerance (1 mm), Dice and\n"
+                          "the volumes (docs/scripting-api.md, metrics.compare).",
                           Metrics };
   commands["replay"] = { "replay OPS.json (--volume V [V ...] | --sequence 4D) --mesh MESH --out OUT",
                          "Apply recorded operations (the JSON list Logic.stop_recording returns) in order to MESH\n"
@@ -526,6 +501,7 @@ std::map<std::string, Subcommand> Subcommands()
                         "  --update-smoothing U  each iteration's update's Gaussian, voxels (4; 0: none)\n"
                         "  --threads N      one task per item on N threads (default: all cores)",
                         Track };
+  meshseg::cli::AddSegmentationSubcommands(commands);
   return commands;
 }
 

@@ -266,6 +266,7 @@ const OperationRow Rows[] = {
   { OperationKind::SetMesh, "set_mesh", nullptr, nullptr, nullptr, nullptr },
   { OperationKind::Propagate, "propagate", nullptr, nullptr, nullptr, nullptr },
   { OperationKind::TrackMesh, "track_mesh", nullptr, nullptr, nullptr, nullptr },
+  { OperationKind::MeshFromLabelmap, "mesh_from_labelmap", nullptr, nullptr, nullptr, nullptr },
 };
 
 const OperationRow& RowOf(OperationKind kind)

@@ -23,8 +23,9 @@
 
 namespace meshseg {
 
-/// What an operation does. The first eight are recorded and replayed; the last three change the
-/// meshes of several items of a 4D data set and name their undo steps only.
+/// What an operation does. The first eight are recorded and replayed; the next three change the
+/// meshes of several items of a 4D data set, and the last replaces a mesh by a labelmap's surface:
+/// they name their undo steps only.
 enum class OperationKind
 {
   Deform,
@@ -38,6 +39,7 @@ enum class OperationKind
   SetMesh,
   Propagate,
   TrackMesh,
+  MeshFromLabelmap,
 };
 
 struct OperationRecord
@@ -74,7 +76,8 @@ struct OperationRecord
   int vertex = -1;            ///< interpolate
 };
 
-/// The kind's name in JSON ("deform", "translate", ..., "set_mesh", "propagate", "track_mesh").
+/// The kind's name in JSON ("deform", "translate", ..., "set_mesh", "propagate", "track_mesh",
+/// "mesh_from_labelmap").
 MESHSEGLOGIC_EXPORT const char* OperationName(OperationKind kind);
 /// Throws std::invalid_argument for a name no kind has.
 MESHSEGLOGIC_EXPORT OperationKind OperationKindFromName(const std::string& name);

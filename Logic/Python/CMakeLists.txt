@@ -5,7 +5,8 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development NumPy REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(meshseg_python MODULE meshseg_python.cxx MeshSegPythonConversions.cxx)
+pybind11_add_module(meshseg_python MODULE meshseg_python.cxx MeshSegPythonConversions.cxx
+  MeshSegPythonSegmentations.cxx)
 set_target_properties(meshseg_python PROPERTIES
   OUTPUT_NAME meshseg
   LIBRARY_OUTPUT_DIRECTORY ${MESHSEG_PYTHON_OUTPUT_DIRECTORY})

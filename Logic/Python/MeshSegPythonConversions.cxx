@@ -1,4 +1,5 @@
 #include "MeshSegPythonConversions.h"
+#include "MeshSegVolumeIO.h"
 
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLMeshSegVolumeNode.h"
@@ -68,6 +69,48 @@ py::array_t<float> VolumeArray(const vtkMRMLMeshSegVolumeNode& node)
                               static_cast<py::ssize_t>(dims[0]) });
   std::memcpy(result.mutable_data(), node.GetImage()->GetBufferPointer(), sizeof(float) * dims[0] * dims[1] * dims[2]);
   return result;
+}
+
+vtkSmartPointer<vtkMRMLMeshSegVolumeNode> VolumeFromArray(const py::array& array, const Vector3& spacing,
+                                                          const Vector3& origin, const std::optional<py::array>& direction,
+                                                          const std::string& name)
+{
+  if (array.ndim() != 3)
+    throw py::value_error("add_volume_from_array: the array must have 3 dimensions (nz, ny, nx)");
+  const auto voxels = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+  auto image = meshseg::FloatImage3::New();
+  meshseg::FloatImage3::SizeType size;
+  for (int d = 0; d < 3; ++d)
+    size[d] = static_cast<size_t>(array.shape(2 - d));
+  image->SetRegions(size);
+  image->SetSpacing(spacing.data());
+  image->SetOrigin(origin.data());
+  if (direction)
+  {
+    const auto m = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(*direction);
+    if (!m || m.ndim() != 2 || m.shape(0) != 3 || m.shape(1) != 3)
+      throw py::value_error("add_volume_from_array: the direction must be 3 x 3");
+    meshseg::FloatImage3::DirectionType cosines;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        cosines[r][c] = m.at(r, c);
+    image->SetDirection(cosines);
+  }
+  image->Allocate();
+  std::memcpy(image->GetBufferPointer(), voxels.data(), sizeof(float) * static_cast<size_t>(voxels.size()));
+  meshseg::ValidateImage(image, "add_volume_from_array");
+  static const std::pair<char, const char*> types[] = { { 'B', "unsigned_char" }, { 'b', "char" },
+                                                        { 'H', "unsigned_short" }, { 'h', "short" },
+                                                        { 'I', "unsigned_int" }, { 'i', "int" }, { 'd', "double" } };
+  std::string componentType = "float";
+  for (const auto& [code, type] : types)
+    if (array.dtype().char_() == code)
+      componentType = type;
+  auto node = vtkSmartPointer<vtkMRMLMeshSegVolumeNode>::New();
+  node->SetImage(image);
+  node->SetOriginalComponentType(componentType);
+  node->SetName(name);
+  return node;
 }
 
 py::array_t<double> DirectionArray(const vtkMRMLMeshSegVolumeNode& node)

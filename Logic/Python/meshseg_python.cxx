@@ -33,18 +33,8 @@
 
 namespace py = pybind11;
 
-// VTK objects are reference counted: pybind11 keeps them in vtkSmartPointer holders.
-PYBIND11_DECLARE_HOLDER_TYPE(T, vtkSmartPointer<T>, true);
-namespace pybind11::detail {
-template <typename T> struct holder_helper<vtkSmartPointer<T>>
-{
-  static T* get(const vtkSmartPointer<T>& p) { return p.Get(); }
-};
-} // namespace pybind11::detail
-
 namespace {
 
-template <typename T> using Holder = vtkSmartPointer<T>;
 using meshseg::python::Vector3;
 using namespace meshseg::python;
 
@@ -165,6 +155,15 @@ PYBIND11_MODULE(meshseg, m)
                                              const std::string& name) {
       return Holder<vtkMRMLVolumeSequenceNode>(meshseg::AddVolumeSequenceFromFile(s, path, kind, name));
     }, py::arg("path"), py::arg("kind") = "time", py::arg("name") = "", "A 4D NRRD, NIfTI or MetaImage file.")
+    .def("add_volume_from_array", [](vtkMeshSegScene* s, const py::array& array, const Vector3& spacing,
+                                     const Vector3& origin, std::optional<py::array> direction, const std::string& name) {
+      auto volume = VolumeFromArray(array, spacing, origin, direction, name);
+      s->AddNode(volume);
+      return volume;
+    }, py::arg("array"), py::arg("spacing") = Vector3{ 1, 1, 1 }, py::arg("origin") = Vector3{ 0, 0, 0 },
+       py::arg("direction") = py::none(), py::arg("name") = "Volume",
+       "A volume of a (nz, ny, nx) array (a labelmap or an image made in Python); direction 3 x 3, column c\n"
+       "the direction of index axis c (identity by default).")
     .def("add_mesh_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
       meshseg::MeshCheckReport report;
       auto node = Holder<vtkMRMLMeshNode>(meshseg::AddMeshFromFile(s, path, &report, name));
@@ -206,6 +205,14 @@ PYBIND11_MODULE(meshseg, m)
       return nodes;
     }, py::arg("class_name"), "e.g. 'vtkMRMLMeshNode'")
     .def("remove_node", [](vtkMeshSegScene* s, vtkMRMLMeshSegNode* node) { s->RemoveNode(node); }, py::arg("node"))
+    .def("add_node", [](vtkMeshSegScene* s, vtkMRMLMeshSegNode* node) {
+      if (!node || node->GetScene())
+        throw py::value_error("add_node: the node is missing or in a scene already");
+      if (auto* mesh = vtkMRMLMeshNode::SafeDownCast(node))
+        return Holder<vtkMRMLMeshSegNode>(meshseg::AddMesh(s, mesh->GetMesh(), mesh->GetName())); // with its display
+      s->AddNode(node);
+      return Holder<vtkMRMLMeshSegNode>(node);
+    }, py::arg("node"), "Add a node made outside a scene (labelmap.from_meshes); returns the node in the scene.")
     .def("save", &vtkMeshSegScene::Save, py::arg("path"), "Scene file (XML) with its data files beside it.")
     .def("import_file", &vtkMeshSegScene::Import, py::arg("path"), "Add the nodes of a scene file.")
     .def_property_readonly("import_warnings", &vtkMeshSegScene::GetImportWarnings,
@@ -254,7 +261,8 @@ PYBIND11_MODULE(meshseg, m)
   }, py::arg("label_a"), py::arg("label_b"),
      "2 |A and B| / (|A| + |B|) of two labelmaps (VolumeNodes or arrays of one shape; nonzero = inside).");
 
-  py::module_ labelmap = m.def_submodule("labelmap", "Meshes to labelmaps.");
+  py::module_ labelmap = m.def_submodule("labelmap", "Labelmaps to meshes and back.");
+  BindSegmentations(labelmap, metrics);
   labelmap.def("from_mesh", [](vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* reference) {
     if (!mesh || !reference)
       throw py::value_error("from_mesh: needs a mesh and a reference volume");
@@ -367,6 +375,13 @@ PYBIND11_MODULE(meshseg, m)
       return OptimisationResultToDict(l.Interpolate(vertex, sampling));
     }, py::arg("vertex"), py::arg("sampling_vertices"),
        "Move the vertex towards its sampling vertices' weighted mean (sec. 4.9, eq. 4.11-4.13).")
+    .def("set_mesh_from_labelmap", [](Logic& l, vtkMRMLMeshSegVolumeNode* labelmap, double label, int targetFaces,
+                                      std::optional<double> targetEdgeMm, int smoothingIterations) {
+      return l.SetMeshFromLabelmap(labelmap, label, SurfaceSettings(targetFaces, targetEdgeMm, smoothingIterations));
+    }, py::arg("label_volume"), py::arg("label") = 1.0, py::arg("target_faces") = 20000,
+       py::arg("target_edge_mm") = py::none(), py::arg("smoothing_iterations") = 10,
+       "Replace the active mesh by the surface of a label (as labelmap.to_mesh makes it): one undo step;\n"
+       "returns its label.")
     .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
     .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {
       return l.Rotate(ToVec3(axis), angle, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);

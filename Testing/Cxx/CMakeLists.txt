@@ -30,6 +30,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegEdgesTest.cxx
     MeshSegIcosphereTest.cxx
     MeshSegInterpolationTest.cxx
+    MeshSegLabelmapTest.cxx
     MeshSegMeshInvariantsTest.cxx
     MeshSegMeshTransactionTest.cxx
     MeshSegMotionTrackingTest.cxx
@@ -46,5 +47,5 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegStickyEdgesTest.cxx
     MeshSegUndoHistoryTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx
-  LIBRARIES MeshSegLogic MeshSegDemo ${ITK_LIBRARIES})
+  LIBRARIES MeshSegLogic MeshSegDemo ${ITK_LIBRARIES} VTK::ImagingStencil)
 target_compile_definitions(MeshSegLogicTests PRIVATE MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real")

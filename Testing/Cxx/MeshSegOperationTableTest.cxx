@@ -16,7 +16,7 @@ namespace {
 const OperationKind AllKinds[] = { OperationKind::Deform,    OperationKind::Translate, OperationKind::Rotate,
                                    OperationKind::Scale,     OperationKind::Smooth,    OperationKind::Subdivide,
                                    OperationKind::Decimate,  OperationKind::Interpolate, OperationKind::SetMesh,
-                                   OperationKind::Propagate, OperationKind::TrackMesh };
+                                   OperationKind::Propagate, OperationKind::TrackMesh, OperationKind::MeshFromLabelmap };
 
 struct MeshState
 {
@@ -44,7 +44,8 @@ TEST(MeshSegOperationTable, NamesRoundTripAndOnlyTheSingleMeshKindsReplay)
   const std::vector<std::string> replayable{ "deform", "translate", "rotate", "scale",
                                              "smooth", "subdivide", "decimate", "interpolate" };
   EXPECT_EQ(OperationTypes(), replayable);
-  for (OperationKind kind : { OperationKind::SetMesh, OperationKind::Propagate, OperationKind::TrackMesh })
+  for (OperationKind kind :
+       { OperationKind::SetMesh, OperationKind::Propagate, OperationKind::TrackMesh, OperationKind::MeshFromLabelmap })
   {
     EXPECT_FALSE(IsReplayable(kind)) << OperationName(kind);
     OperationRecord record;

@@ -3,8 +3,10 @@ set(MESHSEG_PYTEST_ENVIRONMENT
   "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY}"
   "MESHSEG_DEMO_DATA=${MESHSEG_TEST_DATA_DIR}"
   "MESHSEG_CLI=$<TARGET_FILE:meshseg>"
+  "MESHSEG_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data"
   "PYTHONDONTWRITEBYTECODE=1")
-foreach(test_file test_bindings test_cli test_logic test_propagation test_hostile_inputs test_bad_corpus test_soak)
+foreach(test_file test_bindings test_cli test_logic test_propagation test_segmentations test_hostile_inputs test_bad_corpus
+    test_soak)
   add_test(NAME python_${test_file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py)
   if(test_file STREQUAL "test_bad_corpus" OR test_file STREQUAL "test_soak") # they measure their memory

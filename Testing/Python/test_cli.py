@@ -17,7 +17,8 @@ def run(*args):
 def test_help_for_every_subcommand():
     top = run("--help")
     assert top.returncode == 0
-    for sub in ("info", "demo-data", "convert", "replay", "track", "edges", "metrics"):
+    for sub in ("info", "demo-data", "convert", "replay", "track", "edges", "metrics", "labelmap",
+                "mesh-from-labelmap"):
         assert sub in top.stdout
         r = run(sub, "--help")
         assert r.returncode == 0 and r.stdout.startswith("usage: meshseg " + sub)
@@ -197,5 +198,35 @@ def test_metrics_prints_the_quality_figures(demo):
     assert quality["min_angle_deg"]["max"] <= 60.0 + 1e-9
     r = run("metrics", str(demo / "mr_brain_start_sphere.obj"))
     assert r.returncode == 0 and "mean_curvature" in r.stdout and "1/mm" in r.stdout
-    r = run("metrics", str(demo / "mr_brain_start_sphere.obj"), "--reference", str(demo / "mr_brain_tumour.vtk"))
-    assert r.returncode == 1 and "not in this version" in r.stderr
+    r = run("metrics", str(demo / "mr_brain_start_sphere.obj"), "--reference", str(demo / "mr_brain_tumour.vtk"),
+            "--json")
+    assert r.returncode == 0, r.stderr
+    figures = json.loads(r.stdout)
+    assert 0.0 < figures["dice"] < 1.0 and figures["hausdorff"] >= figures["hd95"] > 0.0
+
+
+def test_labelmaps_to_meshes_and_back(demo, tmp_path):
+    labels = demo / "mr_brain_labels.nrrd"
+    r = run("mesh-from-labelmap", str(labels), "--out", str(tmp_path / "one.obj"))
+    assert r.returncode == 1 and "3 labels" in r.stderr             # which one, then
+    r = run("mesh-from-labelmap", str(labels), "--label", "3", "--out", str(tmp_path / "tumour.obj"))
+    assert r.returncode == 0, r.stderr
+    info = json.loads(run("info", str(tmp_path / "tumour.obj"), "--json").stdout)
+    assert info["closed"] and info["manifold"] and info["self_intersections"] == 0
+    r = run("mesh-from-labelmap", str(labels), "--all", "--out", str(tmp_path / "all"))
+    assert r.returncode == 0, r.stderr
+    meshes = sorted((tmp_path / "all").glob("label_*.obj"))
+    assert [m.name for m in meshes] == ["label_1.obj", "label_2.obj", "label_3.obj"]
+    r = run("mesh-from-labelmap", str(labels), "--label", "9", "--out", str(tmp_path / "none.obj"))
+    assert r.returncode == 1 and "label 9" in r.stderr and not (tmp_path / "none.obj").exists()
+    assert run("mesh-from-labelmap", str(labels), "--label", "1", "--all", "--out", "x.obj").returncode == 2
+
+    back = tmp_path / "back.nrrd"
+    r = run("labelmap", *map(str, meshes), "--reference", str(demo / "mr_brain.nrrd"), "--out", str(back))
+    assert r.returncode == 0 and "unsigned_char" in r.stdout, r.stderr
+    r = run("metrics", "--labelmap", str(back), "--reference-labelmap", str(labels), "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["dice"] > 0.95                        # every label together
+    r = run("labelmap", str(meshes[0]), "--reference", str(demo / "mr_brain.nrrd"), "--values", "1,2",
+            "--out", str(back))
+    assert r.returncode == 2
