@@ -18,6 +18,8 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <climits>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -53,30 +55,52 @@ void CheckSettings(const LabelmapSurfaceSettings& settings)
     throw std::invalid_argument("The smoothing constraint must be in [0, 1] voxels");
 }
 
-/// Steps 1 to 3: the voxel surface of the label, in physical space.
-SurfaceMesh VoxelSurface(const FloatImage3& labelmap, float label, size_t& voxels)
+/// The voxels of a label and the box they fill (index space, inclusive).
+struct LabelBox
+{
+  size_t voxels = 0;
+  std::array<long long, 3> lower{ LLONG_MAX, LLONG_MAX, LLONG_MAX }, upper{ -1, -1, -1 };
+};
+
+/// The box of every label (or of \p only), in one pass over the rows' runs of equal values.
+std::map<float, LabelBox> LabelBoxes(const FloatImage3& labelmap, const float* only = nullptr)
 {
   const auto size = labelmap.GetLargestPossibleRegion().GetSize();
   const long long nx = static_cast<long long>(size[0]), ny = static_cast<long long>(size[1]),
                   nz = static_cast<long long>(size[2]);
   const float* values = labelmap.GetBufferPointer();
-  std::array<long long, 3> lower{ nx, ny, nz }, upper{ -1, -1, -1 };
-  voxels = 0;
+  std::map<float, LabelBox> boxes;
   for (long long k = 0; k < nz; ++k)
     for (long long j = 0; j < ny; ++j)
     {
       const float* row = values + (k * ny + j) * nx;
-      for (long long i = 0; i < nx; ++i)
-        if (row[i] == label)
-        {
-          ++voxels;
-          lower = { std::min(lower[0], i), std::min(lower[1], j), std::min(lower[2], k) };
-          upper = { std::max(upper[0], i), std::max(upper[1], j), std::max(upper[2], k) };
-        }
+      for (long long start = 0, end = 0; start < nx; start = end)
+      {
+        const float value = row[start];
+        for (end = start + 1; end < nx && row[end] == value;)
+          ++end;
+        if (!std::isfinite(value))
+          throw std::invalid_argument("The labelmap has a value that is not finite at voxel (" + std::to_string(start) +
+                                      ", " + std::to_string(j) + ", " + std::to_string(k) + ")");
+        if (value == 0.0f || (only && value != *only))
+          continue;
+        LabelBox& box = boxes[value];
+        box.voxels += static_cast<size_t>(end - start);
+        box.lower = { std::min(box.lower[0], start), std::min(box.lower[1], j), std::min(box.lower[2], k) };
+        box.upper = { std::max(box.upper[0], end - 1), std::max(box.upper[1], j), std::max(box.upper[2], k) };
+      }
     }
-  if (voxels == 0)
-    throw std::invalid_argument("The labelmap has no voxel of label " + LabelName(label));
+  return boxes;
+}
 
+/// Steps 1 to 3: the voxel surface of the label in its box, in physical space.
+SurfaceMesh VoxelSurface(const FloatImage3& labelmap, float label, const LabelBox& box)
+{
+  const auto size = labelmap.GetLargestPossibleRegion().GetSize();
+  const long long nx = static_cast<long long>(size[0]), ny = static_cast<long long>(size[1]);
+  const float* values = labelmap.GetBufferPointer();
+  const std::array<long long, 3>& lower = box.lower;
+  const std::array<long long, 3>& upper = box.upper;
   vtkNew<vtkImageData> mask; // the label's box and one voxel of background around it
   mask->SetExtent(static_cast<int>(lower[0] - 1), static_cast<int>(upper[0] + 1), static_cast<int>(lower[1] - 1),
                   static_cast<int>(upper[1] + 1), static_cast<int>(lower[2] - 1), static_cast<int>(upper[2] + 1));
@@ -223,13 +247,15 @@ double SurfaceArea(const SurfaceMesh& mesh)
 
 } // namespace
 
-LabelmapSurface LabelmapToMesh(const FloatImage3& labelmap, double label, const LabelmapSurfaceSettings& settings)
+namespace {
+
+/// Steps 1 to 7 for a label whose box is known.
+LabelmapSurface SurfaceOf(const FloatImage3& labelmap, float label, const LabelBox& box,
+                          const LabelmapSurfaceSettings& settings)
 {
-  CheckSettings(settings);
-  if (!std::isfinite(label) || label == 0.0)
-    throw std::invalid_argument("The label must be a finite value other than 0 (the background), got " + LabelName(label));
   LabelmapSurface result;
-  result.mesh = VoxelSurface(labelmap, static_cast<float>(label), result.voxels);
+  result.voxels = box.voxels;
+  result.mesh = VoxelSurface(labelmap, label, box);
   SurfaceMesh& mesh = result.mesh;
   result.facesOfVoxelSurface = mesh.n_faces();
   std::vector<Vec3> voxelSurface(mesh.n_vertices());
@@ -255,24 +281,36 @@ LabelmapSurface LabelmapToMesh(const FloatImage3& labelmap, double label, const 
   return result;
 }
 
+} // namespace
+
+LabelmapSurface LabelmapToMesh(const FloatImage3& labelmap, double label, const LabelmapSurfaceSettings& settings)
+{
+  CheckSettings(settings);
+  if (!std::isfinite(label) || label == 0.0)
+    throw std::invalid_argument("The label must be a finite value other than 0 (the background), got " + LabelName(label));
+  const float value = static_cast<float>(label);
+  const std::map<float, LabelBox> boxes = LabelBoxes(labelmap, &value);
+  if (boxes.empty())
+    throw std::invalid_argument("The labelmap has no voxel of label " + LabelName(label));
+  return SurfaceOf(labelmap, value, boxes.begin()->second, settings);
+}
+
+std::vector<std::pair<double, LabelmapSurface>> LabelmapToMeshes(const FloatImage3& labelmap,
+                                                                 const LabelmapSurfaceSettings& settings)
+{
+  CheckSettings(settings);
+  std::vector<std::pair<double, LabelmapSurface>> surfaces;
+  for (const auto& [label, box] : LabelBoxes(labelmap))
+    surfaces.emplace_back(label, SurfaceOf(labelmap, label, box, settings));
+  return surfaces;
+}
+
 std::vector<double> LabelsPresent(const FloatImage3& labelmap)
 {
-  const float* values = labelmap.GetBufferPointer();
-  const size_t count = labelmap.GetLargestPossibleRegion().GetNumberOfPixels();
-  std::set<float> labels;
-  float last = 0.0f; // most neighbouring voxels share a value: skip the set for them
-  for (size_t i = 0; i < count; ++i)
-  {
-    const float value = values[i];
-    if (value == last)
-      continue;
-    if (!std::isfinite(value))
-      throw std::invalid_argument("The labelmap has a value that is not finite at voxel " + std::to_string(i));
-    last = value;
-    if (value != 0.0f)
-      labels.insert(value);
-  }
-  return std::vector<double>(labels.begin(), labels.end());
+  std::vector<double> labels;
+  for (const auto& entry : LabelBoxes(labelmap))
+    labels.push_back(entry.first);
+  return labels;
 }
 
 } // namespace meshseg

@@ -31,6 +31,7 @@
 #include "MeshSegSurfaceMesh.h"
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace meshseg {
@@ -57,6 +58,11 @@ struct LabelmapSurface
 /// std::runtime_error when the result cannot be made valid.
 MESHSEGALGORITHMS_EXPORT LabelmapSurface LabelmapToMesh(const FloatImage3& labelmap, double label,
                                                        const LabelmapSurfaceSettings& settings = {});
+
+/// Every label present, ascending, each as LabelmapToMesh makes it, the labelmap read once for all
+/// of them. Throws as LabelmapToMesh does, and std::invalid_argument for a voxel that is not finite.
+MESHSEGALGORITHMS_EXPORT std::vector<std::pair<double, LabelmapSurface>> LabelmapToMeshes(
+  const FloatImage3& labelmap, const LabelmapSurfaceSettings& settings = {});
 
 /// The labels present: the distinct non-zero values, ascending. Throws std::invalid_argument for
 /// a value that is not finite.

@@ -117,12 +117,19 @@ void MeshesOfLabelmap(const std::vector<std::string>& args)
   if (!label && !all && present.size() > 1)
     throw std::invalid_argument("'" + input + "' has " + std::to_string(present.size()) +
                                 " labels: choose one with --label, or --all with --out a folder");
-  const std::vector<double> labels = all ? present : std::vector<double>{ label.value_or(present.front()) };
+  std::vector<std::pair<double, LabelmapSurface>> surfaces;
   if (all)
-    std::filesystem::create_directories(out);
-  for (double value : labels)
   {
-    const LabelmapSurface surface = LabelmapToMesh(*labelmap.image, value, settings);
+    surfaces = LabelmapToMeshes(*labelmap.image, settings);
+    std::filesystem::create_directories(out);
+  }
+  else
+  {
+    const double value = label.value_or(present.front());
+    surfaces.emplace_back(value, LabelmapToMesh(*labelmap.image, value, settings));
+  }
+  for (const auto& [value, surface] : surfaces)
+  {
     const std::string path = all ? (std::filesystem::path(out) / ("label_" + Format("%g", value) + ".obj")).string() : out;
     WriteSurfaceMesh(surface.mesh, path);
     std::cout << "wrote " << path << " (label " << Format("%g", value) << ": " << surface.voxels << " voxels, "

@@ -95,23 +95,19 @@ void BindSegmentations(py::module_& labelmap, py::module_& metrics)
                                int smoothingIterations) {
     const FloatImage3& image = RequireLabelmap(volume, "to_meshes");
     const LabelmapSurfaceSettings settings = SurfaceSettings(targetFaces, targetEdgeMm, smoothingIterations);
-    std::vector<double> labels;
-    std::vector<LabelmapSurface> surfaces;
+    std::vector<std::pair<double, LabelmapSurface>> surfaces;
     {
       py::gil_scoped_release release;
-      labels = LabelsPresent(image);
-      for (double label : labels)
-        surfaces.push_back(LabelmapToMesh(image, label, settings));
+      surfaces = LabelmapToMeshes(image, settings);
     }
-    if (labels.empty())
+    if (surfaces.empty())
       throw py::value_error("to_meshes: the labelmap has no label (every voxel is 0)");
     py::dict meshes;
-    for (size_t i = 0; i < labels.size(); ++i)
+    for (const auto& [value, surface] : surfaces)
     {
-      const double value = labels[i];
       const py::object key = value == std::round(value) ? py::object(py::int_(static_cast<long long>(value)))
                                                         : py::object(py::float_(value));
-      meshes[key] = MeshNodeOf(volume, surfaces[i].mesh, value);
+      meshes[key] = MeshNodeOf(volume, surface.mesh, value);
     }
     return meshes;
   }, py::arg("label_volume"), py::arg("target_faces") = 20000, py::arg("target_edge_mm") = py::none(),

@@ -9,7 +9,7 @@
 //                                      iterations, pass band 0.01, as 3D Slicer's closed surfaces) +
 //                                      vtkQuadricDecimation to the same face count; the same counters
 //   BM_LabelmapToMesh/labels20, BM_LabelmapToMesh_vtkPipeline/labels20
-//                                      the same for each of 20 labels (balls of 6 to 25 mm) of a
+//                                      the same (LabelmapToMeshes, the labelmap read once) for each of 20 labels (balls of 6 to 25 mm) of a
 //                                      256^3 labelmap; the VTK pipeline contours each label on the
 //                                      whole grid (vtkDiscreteFlyingEdges3D's input)
 //   BM_MeshToLabelmap/20480            MeshToLabelmap of a 20480-triangle sphere (radius 50 mm) on a
@@ -100,15 +100,11 @@ const Labelmaps& LabelmapCase(bool twenty)
 void BM_LabelmapToMesh(benchmark::State& state, bool twenty)
 {
   const Labelmaps& c = LabelmapCase(twenty);
-  std::vector<LabelmapSurface> surfaces;
+  std::vector<std::pair<double, LabelmapSurface>> surfaces;
   for (auto _ : state)
-  {
-    surfaces.clear();
-    for (double label : c.labels)
-      surfaces.push_back(LabelmapToMesh(*c.image, label));
-  }
+    surfaces = LabelmapToMeshes(*c.image); // what labelmap.to_meshes runs
   size_t faces = 0, intersections = 0;
-  for (const LabelmapSurface& s : surfaces)
+  for (const auto& [label, s] : surfaces)
   {
     faces += s.mesh.n_faces();
     intersections += CountSelfIntersections(s.mesh);
