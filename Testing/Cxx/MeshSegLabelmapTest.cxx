@@ -1,11 +1,15 @@
 // Meshes to labelmaps (MeshSegLabelmap.h): the scanline rasteriser gives VTK's
 // vtkPolyDataToImageStencil's voxels exactly (the even-odd rule it replaced), on an oblique,
 // anisotropic grid, for spheres and for voxel surfaces whose vertices lie on the rows (the ties
-// the top-left rule decides); several meshes take the last one's value where they overlap.
+// the top-left rule decides); several meshes take the last one's value where they overlap. And
+// the labelmap surface's self-intersection repair (MeshSegLabelmapSurface.h) on a real label.
 
 #include "MeshSegIcosphere.h"
 #include "MeshSegLabelmap.h"
 #include "MeshSegLabelmapSurface.h"
+#include "MeshSegMeshBuilder.h"
+#include "MeshSegSelfIntersection.h"
+#include "MeshSegVolumeIO.h"
 
 #include <gtest/gtest.h>
 #include <itkImage.h>
@@ -160,4 +164,22 @@ TEST(MeshSegLabelmap, SeveralMeshesTakeTheLastValueWhereTheyOverlap)
   EXPECT_THROW(MeshesToLabelmap({ &a, &b }, { 3.0 }, *grid), std::invalid_argument);
   EXPECT_THROW(MeshesToLabelmap({ &a }, { 0.0 }, *grid), std::invalid_argument);
   EXPECT_THROW(MeshesToLabelmap({ &a }, { std::nan("") }, *grid), std::invalid_argument);
+}
+
+TEST(MeshSegLabelmapSurface, TheRepairPullsBackWhereALooserSmoothingMakesTheSurfaceCrossItself)
+{
+  // Label 237 of the NeuroMaps atlas: 9758 voxels in 155 parts, many of them touching along an
+  // edge or a corner. Held within 0.45 voxel, the smoothing makes some of their surfaces cross;
+  // the repair draws those vertices back until none do (with the default 0.3 none do).
+  const LoadedVolume labelmap = ReadVolume(MESHSEG_REAL_DATA_DIR "/inia19_237_parts_label.nrrd");
+  LabelmapSurfaceSettings loose;
+  loose.constraint = 0.45;
+  loose.targetFaces = 0;
+  const LabelmapSurface repaired = LabelmapToMesh(*labelmap.image, 1.0, loose);
+  EXPECT_GT(repaired.verticesPulledBack, 0u);
+  const MeshCheckReport report = CheckSurfaceMesh(repaired.mesh);
+  EXPECT_TRUE(report.closed && report.manifold);
+  EXPECT_EQ(CountSelfIntersections(repaired.mesh), 0u);
+  EXPECT_EQ(repaired.voxels, 9758u);
+  EXPECT_EQ(LabelmapToMesh(*labelmap.image, 1.0).verticesPulledBack, 0u);
 }
