@@ -252,7 +252,7 @@ void WriteSurfaceMesh(const SurfaceMesh& mesh, const std::string& path)
   for (const auto vh : mesh.vertices())
   {
     const auto& p = mesh.point(vh);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    if (!IsFinite(p))
       throw DataError("Cannot write '" + path + "': vertex " + std::to_string(vh.idx()) +
                       " has a non-finite coordinate");
   }

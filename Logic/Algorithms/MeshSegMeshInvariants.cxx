@@ -26,7 +26,7 @@ std::string MeshInvariantViolation(const SurfaceMesh& mesh, bool mustBeClosed)
   for (const auto vh : mesh.vertices())
   {
     const auto& p = mesh.point(vh);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    if (!IsFinite(p))
       return "vertex " + std::to_string(vh.idx()) + " has a non-finite coordinate";
     if (!mesh.is_isolated(vh) && mesh.from_vertex_handle(mesh.halfedge_handle(vh)) != vh)
       return "vertex " + std::to_string(vh.idx()) + " has a wrong outgoing halfedge";

@@ -75,7 +75,7 @@ void MeshTransaction::Verify(SelfIntersectionFinder* finder) const
   for (int v : this->Vertices)
   {
     const auto& p = this->Target->point(SurfaceMesh::VertexHandle(v));
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    if (!IsFinite(p))
       throw std::runtime_error("The operation would move vertex " + std::to_string(v) +
                                " to a non-finite position; nothing was changed");
   }

@@ -23,7 +23,7 @@ MeshCheckReport CheckSurfaceMesh(const SurfaceMesh& mesh)
   for (const auto vh : mesh.vertices())
   {
     const auto& p = mesh.point(vh);
-    finite = finite && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+    finite = finite && IsFinite(p);
   }
   for (const auto fh : mesh.faces())
   {
