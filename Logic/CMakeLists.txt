@@ -22,6 +22,7 @@ add_library(MeshSegLogic
   MeshSegEdgeMaps.cxx
   MeshSegLogicReplay.cxx
   MeshSegNodeAdapters.cxx
+  MeshSegSegmentations.cxx
   vtkSlicerMeshSegmentationLogic.cxx
   vtkSlicerMeshSegmentationLogicEdges.cxx
   vtkSlicerMeshSegmentationLogicFourD.cxx

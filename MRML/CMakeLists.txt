@@ -5,9 +5,11 @@ add_subdirectory(Core)
 add_library(MeshSegMRML
   MeshSegDeclaredSpacing.cxx
   MeshSegFileUtilities.cxx
+  MeshSegLabelDescriptionFile.cxx
   MeshSegMeshFormats.cxx
   MeshSegMeshIO.cxx
   MeshSegSceneLoading.cxx
+  MeshSegSegmentationFile.cxx
   MeshSegText.cxx
   MeshSegVTKMessageCapture.cxx
   MeshSegVolumeIO.cxx

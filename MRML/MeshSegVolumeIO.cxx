@@ -12,6 +12,7 @@
 #include <itkImageFileWriter.h>
 #include <itkImageIOFactory.h>
 #include <itkImageSeriesReader.h>
+#include <itkMetaDataObject.h>
 #include <itkVectorImage.h>
 
 #include <algorithm>
@@ -310,6 +311,20 @@ size_t CountVolumesInFile(const std::string& path)
     throw DataError("'" + path + "' has " + std::to_string(io->GetNumberOfDimensions()) + " dimensions; 3 or 4 are supported");
   const size_t fourth = io->GetNumberOfDimensions() == 4 ? io->GetDimensions(3) : 1;
   return io->GetNumberOfComponents() > 1 ? io->GetNumberOfComponents() : fourth;
+}
+
+std::map<std::string, std::string> ReadVolumeFields(const std::string& path)
+{
+  itk::ImageIOBase::Pointer io = ReadHeader(path);
+  const itk::MetaDataDictionary& dictionary = io->GetMetaDataDictionary();
+  std::map<std::string, std::string> fields;
+  for (const std::string& key : dictionary.GetKeys())
+  {
+    std::string value;
+    if (itk::ExposeMetaData<std::string>(dictionary, key, value))
+      fields[key] = value;
+  }
+  return fields;
 }
 
 std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path)

@@ -7,6 +7,7 @@
 #include "MeshSegImageForward.h"
 #include "MeshSegMRMLExport.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ MESHSEGMRML_EXPORT LoadedVolume ReadVolume(const std::string& path);
 /// How many 3D volumes a file holds (1 for a 3D file), from its header only; a DICOM folder is 1.
 /// Throws as ReadVolumeSeries does for a file it cannot read.
 MESHSEGMRML_EXPORT size_t CountVolumesInFile(const std::string& path);
+
+/// The text fields of a volume file's header, from the header only: NRRD's key:=value pairs under
+/// their keys (e.g. a .seg.nrrd's "Segment0_Name"), and what ITK reads of the format's own fields.
+/// Throws as ReadVolumeSeries does for a file it cannot read.
+MESHSEGMRML_EXPORT std::map<std::string, std::string> ReadVolumeFields(const std::string& path);
 
 /// Read every 3D volume of a 4D file, in file order. A 3D file gives one volume.
 MESHSEGMRML_EXPORT std::vector<LoadedVolume> ReadVolumeSeries(const std::string& path);

@@ -47,7 +47,7 @@ public:
 
   const std::string& GetID() const { return this->ID; }
   const std::string& GetName() const { return this->Name; }
-  void SetName(const std::string& name);
+  virtual void SetName(const std::string& name);
   vtkMeshSegScene* GetScene() const { return this->Scene; }
 
   /// Hold back events until the matching EndModify; returns the previous state for EndModify.

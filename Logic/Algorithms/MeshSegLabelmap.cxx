@@ -5,6 +5,8 @@
 #include <itkImage.h>
 
 #include <algorithm>
+#include <array>
+#include <string>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -30,9 +32,9 @@ double EdgeFunction(const Corner& a, const Corner& b, double j, double k)
 /// to the triangle when the edge goes down (dk < 0), or is level and goes left.
 bool OwnsTheEdge(const Corner& a, const Corner& b) { return b.k < a.k || (b.k == a.k && b.j < a.j); }
 
-/// Writes \p value into the voxels of \p image (the reference's grid) whose centres lie inside
-/// \p mesh: scanline parity along the I rows (see the header).
-void RasteriseInto(const SurfaceMesh& mesh, float value, FloatImage3& image, const std::string& what)
+/// The runs of \p image's voxels whose centres lie inside \p mesh: scanline parity along the I rows
+/// (see the header).
+std::vector<VoxelRun> RunsInside(const SurfaceMesh& mesh, const FloatImage3& image, const std::string& what)
 {
   if (!CheckSurfaceMesh(mesh).closed)
     throw std::invalid_argument(what + " is not closed, so it has no inside");
@@ -87,7 +89,7 @@ void RasteriseInto(const SurfaceMesh& mesh, float value, FloatImage3& image, con
   std::sort(crossings.begin(), crossings.end());
 
   // Parity: a voxel centre i is inside when an odd number of crossings lie before it.
-  float* voxels = image.GetBufferPointer();
+  std::vector<VoxelRun> runs;
   for (size_t first = 0; first + 1 < crossings.size();)
   {
     const long long row = crossings[first].first;
@@ -99,11 +101,22 @@ void RasteriseInto(const SurfaceMesh& mesh, float value, FloatImage3& image, con
       const long long from = std::max(0LL, static_cast<long long>(std::floor(crossings[c].second)) + 1);
       const long long to = std::min(nx - 1, static_cast<long long>(std::floor(crossings[c + 1].second)));
       if (from <= to)
-        std::fill(voxels + row * nx + from, voxels + row * nx + to + 1, value);
+        runs.push_back({ row, from, to });
     }
     first = last;
   }
+  return runs;
 }
+
+void Fill(const std::vector<VoxelRun>& runs, float value, FloatImage3& image)
+{
+  float* voxels = image.GetBufferPointer();
+  const long long nx = static_cast<long long>(image.GetLargestPossibleRegion().GetSize()[0]);
+  for (const VoxelRun& run : runs)
+    std::fill(voxels + run.row * nx + run.first, voxels + run.row * nx + run.last + 1, value);
+}
+
+
 
 FloatImage3Pointer EmptyLabelmap(const FloatImage3& reference)
 {
@@ -114,29 +127,127 @@ FloatImage3Pointer EmptyLabelmap(const FloatImage3& reference)
   return image;
 }
 
+void CheckMeshesAndValues(const std::vector<const SurfaceMesh*>& meshes, const std::vector<double>& values,
+                          const std::string& what)
+{
+  if (values.size() != meshes.size())
+    throw std::invalid_argument(what + ": " + std::to_string(meshes.size()) + " meshes but " +
+                                std::to_string(values.size()) + " label values");
+  for (size_t i = 0; i < meshes.size(); ++i)
+    if (!meshes[i] || !std::isfinite(values[i]) || values[i] == 0.0)
+      throw std::invalid_argument(what + ": mesh " + std::to_string(i + 1) +
+                                  (meshes[i] ? " has label value 0 or one that is not finite" : " is missing"));
+}
+
+void CheckRunsAndValues(const std::vector<std::vector<VoxelRun>>& runs, const std::vector<double>& values,
+                        const FloatImage3& reference, const std::string& what)
+{
+  if (values.size() != runs.size())
+    throw std::invalid_argument(what + ": " + std::to_string(runs.size()) + " segments but " +
+                                std::to_string(values.size()) + " label values");
+  const auto size = reference.GetLargestPossibleRegion().GetSize();
+  const long long rows = static_cast<long long>(size[1] * size[2]), nx = static_cast<long long>(size[0]);
+  for (size_t i = 0; i < runs.size(); ++i)
+  {
+    if (!std::isfinite(values[i]) || values[i] == 0.0)
+      throw std::invalid_argument(what + ": segment " + std::to_string(i + 1) + " has label value 0 or one that is not finite");
+    for (const VoxelRun& run : runs[i])
+      if (run.row < 0 || run.row >= rows || run.first < 0 || run.last >= nx || run.first > run.last)
+        throw std::invalid_argument(what + ": segment " + std::to_string(i + 1) + " has voxels outside the grid");
+  }
+}
+
 } // namespace
 
 FloatImage3Pointer MeshToLabelmap(const SurfaceMesh& mesh, const FloatImage3& reference)
 {
   FloatImage3Pointer image = EmptyLabelmap(reference);
-  RasteriseInto(mesh, 1.0f, *image, "MeshToLabelmap: the mesh");
+  Fill(RunsInside(mesh, reference, "MeshToLabelmap: the mesh"), 1.0f, *image);
   return image;
+}
+
+std::vector<VoxelRun> InsideVoxelRuns(const SurfaceMesh& mesh, const FloatImage3& grid)
+{
+  return RunsInside(mesh, grid, "InsideVoxelRuns: the mesh");
 }
 
 FloatImage3Pointer MeshesToLabelmap(const std::vector<const SurfaceMesh*>& meshes, const std::vector<double>& values,
                                     const FloatImage3& reference)
 {
-  if (values.size() != meshes.size())
-    throw std::invalid_argument("MeshesToLabelmap: " + std::to_string(meshes.size()) + " meshes but " +
-                                std::to_string(values.size()) + " label values");
-  for (size_t i = 0; i < meshes.size(); ++i)
-    if (!meshes[i] || !std::isfinite(values[i]) || values[i] == 0.0)
-      throw std::invalid_argument("MeshesToLabelmap: mesh " + std::to_string(i + 1) +
-                                  (meshes[i] ? " has label value 0 or one that is not finite" : " is missing"));
+  CheckMeshesAndValues(meshes, values, "MeshesToLabelmap");
   FloatImage3Pointer image = EmptyLabelmap(reference);
   for (size_t i = 0; i < meshes.size(); ++i)
-    RasteriseInto(*meshes[i], static_cast<float>(values[i]), *image, "MeshesToLabelmap: mesh " + std::to_string(i + 1));
+    Fill(RunsInside(*meshes[i], reference, "MeshesToLabelmap: mesh " + std::to_string(i + 1)),
+         static_cast<float>(values[i]), *image);
   return image;
+}
+
+LayeredLabelmap MeshesToLayers(const std::vector<const SurfaceMesh*>& meshes, const std::vector<double>& values,
+                               const FloatImage3& reference)
+{
+  CheckMeshesAndValues(meshes, values, "MeshesToLayers");
+  std::vector<std::vector<VoxelRun>> runs;
+  for (size_t m = 0; m < meshes.size(); ++m)
+    runs.push_back(RunsInside(*meshes[m], reference, "MeshesToLayers: mesh " + std::to_string(m + 1)));
+  return RunsToLayers(runs, values, reference);
+}
+
+FloatImage3Pointer RunsToLabelmap(const std::vector<std::vector<VoxelRun>>& runs, const std::vector<double>& values,
+                                  const FloatImage3& reference)
+{
+  CheckRunsAndValues(runs, values, reference, "RunsToLabelmap");
+  FloatImage3Pointer image = EmptyLabelmap(reference);
+  for (size_t i = 0; i < runs.size(); ++i)
+    Fill(runs[i], static_cast<float>(values[i]), *image);
+  return image;
+}
+
+LayeredLabelmap RunsToLayers(const std::vector<std::vector<VoxelRun>>& runsOfSegments, const std::vector<double>& values,
+                             const FloatImage3& reference)
+{
+  CheckRunsAndValues(runsOfSegments, values, reference, "RunsToLayers");
+  LayeredLabelmap result;
+  const auto size = reference.GetLargestPossibleRegion().GetSize();
+  const long long nx = static_cast<long long>(size[0]), ny = static_cast<long long>(size[1]);
+  std::vector<std::vector<double>> valuesOfLayer;
+  for (size_t m = 0; m < runsOfSegments.size(); ++m)
+  {
+    const std::vector<VoxelRun>& runs = runsOfSegments[m];
+    // The first layer where none of the segment's voxels is taken and no segment has its value.
+    size_t layer = 0;
+    for (; layer < result.layers.size(); ++layer)
+    {
+      const std::vector<double>& taken = valuesOfLayer[layer];
+      if (std::find(taken.begin(), taken.end(), values[m]) != taken.end())
+        continue;
+      const float* voxels = result.layers[layer]->GetBufferPointer();
+      const bool vacant = std::all_of(runs.begin(), runs.end(), [&](const VoxelRun& run) {
+        const float* row = voxels + run.row * nx;
+        return std::all_of(row + run.first, row + run.last + 1, [](float v) { return v == 0.0f; });
+      });
+      if (vacant)
+        break;
+    }
+    if (layer == result.layers.size())
+    {
+      result.layers.push_back(EmptyLabelmap(reference));
+      valuesOfLayer.emplace_back();
+    }
+    Fill(runs, static_cast<float>(values[m]), *result.layers[layer]);
+    valuesOfLayer[layer].push_back(values[m]);
+    result.layerOfMesh.push_back(static_cast<int>(layer));
+    std::array<int, 6> extent{ { int(size[0]), -1, int(size[1]), -1, int(size[2]), -1 } };
+    for (const VoxelRun& run : runs)
+    {
+      const int j = int(run.row % ny), k = int(run.row / ny);
+      extent = { std::min(extent[0], int(run.first)), std::max(extent[1], int(run.last)), std::min(extent[2], j),
+                 std::max(extent[3], j), std::min(extent[4], k), std::max(extent[5], k) };
+    }
+    result.extentOfMesh.push_back(runs.empty() ? std::array<int, 6>{ { 0, -1, 0, -1, 0, -1 } } : extent);
+  }
+  if (result.layers.empty())
+    result.layers.push_back(EmptyLabelmap(reference));
+  return result;
 }
 
 } // namespace meshseg

@@ -12,15 +12,34 @@
 // inside. A row through an edge or a corner of the projected triangles belongs to exactly one of
 // the triangles that share it (the top-left rule of GPU rasterisers), so that no crossing is
 // counted twice or missed. The cost follows the rows the mesh covers, not the grid. Where meshes
-// overlap, the voxel takes the value of the mesh that comes last in the list.
+// overlap in one labelmap, the voxel takes the value of the mesh that comes last in the list; in
+// layers (3D Slicer's segmentation file) overlapping meshes go into different layers.
 
 #include "MeshSegAlgorithmsExport.h"
 #include "MeshSegSurfaceMesh.h"
 #include "MeshSegImageForward.h"
 
+#include <array>
 #include <vector>
 
 namespace meshseg {
+
+/// Voxels of one I row inside a mesh: row = k * (J size) + j, voxels first..last (inclusive).
+struct VoxelRun
+{
+  long long row;
+  long long first, last;
+};
+
+/// The voxels of \p grid whose centres lie inside \p mesh, by row. Throws as MeshToLabelmap does.
+MESHSEGALGORITHMS_EXPORT std::vector<VoxelRun> InsideVoxelRuns(const SurfaceMesh& mesh, const FloatImage3& grid);
+
+struct LayeredLabelmap
+{
+  std::vector<FloatImage3Pointer> layers;       ///< at least one, each on the reference's grid
+  std::vector<int> layerOfMesh;                 ///< per mesh
+  std::vector<std::array<int, 6>> extentOfMesh; ///< per mesh: minI maxI minJ maxJ minK maxK (max < min: no voxel)
+};
 
 /// One mesh, value 1. Throws std::invalid_argument for a mesh that is not closed or has non-finite
 /// points.
@@ -32,5 +51,23 @@ MESHSEGALGORITHMS_EXPORT FloatImage3Pointer MeshToLabelmap(const SurfaceMesh& me
 MESHSEGALGORITHMS_EXPORT FloatImage3Pointer MeshesToLabelmap(const std::vector<const SurfaceMesh*>& meshes,
                                                             const std::vector<double>& values,
                                                             const FloatImage3& reference);
+
+/// Voxel runs (one list per segment, on \p reference's grid) in as few layers as keep them apart,
+/// as MeshesToLayers places meshes. Throws std::invalid_argument for a run outside the grid.
+MESHSEGALGORITHMS_EXPORT LayeredLabelmap RunsToLayers(const std::vector<std::vector<VoxelRun>>& runs,
+                                                     const std::vector<double>& values,
+                                                     const FloatImage3& reference);
+
+/// Voxel runs into one labelmap, segment i with values[i], the later segment winning.
+MESHSEGALGORITHMS_EXPORT FloatImage3Pointer RunsToLabelmap(const std::vector<std::vector<VoxelRun>>& runs,
+                                                          const std::vector<double>& values,
+                                                          const FloatImage3& reference);
+
+/// Several meshes in as few layers as keep them apart (3D Slicer's segmentation file): mesh i, in
+/// list order, goes into the first layer where none of its voxels is taken and no mesh has
+/// \p values[i], else into a new layer. Throws as MeshesToLabelmap does.
+MESHSEGALGORITHMS_EXPORT LayeredLabelmap MeshesToLayers(const std::vector<const SurfaceMesh*>& meshes,
+                                                       const std::vector<double>& values,
+                                                       const FloatImage3& reference);
 
 } // namespace meshseg

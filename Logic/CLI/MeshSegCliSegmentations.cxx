@@ -2,15 +2,18 @@
 
 #include "MeshSegFileUtilities.h"
 #include "MeshSegFormat.h"
-#include "MeshSegLabelmap.h"
 #include "MeshSegLabelmapSurface.h"
+#include "MeshSegLabelDescriptionFile.h"
 #include "MeshSegMeshIO.h"
+#include "MeshSegSegmentationFile.h"
+#include "MeshSegSegmentations.h"
 #include "MeshSegSurfaceComparison.h"
 #include "MeshSegVolumeIO.h"
 
 #include <itkImage.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -31,11 +34,11 @@ std::vector<double> ValueList(const std::string& option, const std::string& text
   return values;
 }
 
-/// `labelmap MESH... --reference VOLUME --out FILE [--values V,...]`
+/// `labelmap MESH... --reference VOLUME --out FILE [--values V,...] [--label-file F]`
 void LabelmapOfMeshes(const std::vector<std::string>& args)
 {
   std::vector<std::string> meshes;
-  std::string reference, out;
+  std::string reference, out, labelFile;
   std::vector<double> values;
   for (size_t a = 0; a < args.size(); ++a)
   {
@@ -46,6 +49,8 @@ void LabelmapOfMeshes(const std::vector<std::string>& args)
       out = OptionValue(args, a);
     else if (arg == "--values")
       values = ValueList(arg, OptionValue(args, a));
+    else if (arg == "--label-file")
+      labelFile = OptionValue(args, a);
     else if (!arg.empty() && arg[0] == '-')
       throw UsageError("unexpected option '" + arg + "'");
     else
@@ -58,22 +63,60 @@ void LabelmapOfMeshes(const std::vector<std::string>& args)
       values.push_back(static_cast<double>(i + 1));
   if (values.size() != meshes.size())
     throw UsageError("--values needs one value per mesh (" + std::to_string(meshes.size()) + ")");
+  for (double value : values)
+    if (value != std::round(value) || value < 1.0 || value > 16777216.0)
+      throw UsageError("--values are whole numbers from 1 to 16777216, not " + Format("%g", value));
   RequireExistingPath(reference);
   const LoadedVolume grid = ReadVolume(reference);
-  std::vector<SurfaceMesh> read;
-  for (const std::string& path : meshes)
+  std::vector<vtkSmartPointer<vtkMRMLMeshNode>> nodes;
+  for (size_t i = 0; i < meshes.size(); ++i)
   {
-    RequireExistingPath(path);
-    read.push_back(ReadSurfaceMesh(path));
+    RequireExistingPath(meshes[i]);
+    auto node = vtkSmartPointer<vtkMRMLMeshNode>::New();
+    node->SetMesh(ReadSurfaceMesh(meshes[i]));
+    node->SetName(std::filesystem::path(meshes[i]).stem().string());
+    SegmentProperties properties;
+    properties.labelValue = static_cast<int>(values[i]);
+    node->SetSegmentProperties(properties);
+    nodes.push_back(node);
   }
-  std::vector<const SurfaceMesh*> surfaces;
-  for (const SurfaceMesh& mesh : read)
-    surfaces.push_back(&mesh);
-  const FloatImage3Pointer labelmap = MeshesToLabelmap(surfaces, values, *grid.image);
-  const std::string type = LabelComponentType(values);
-  WriteVolume(labelmap, type, out);
-  std::cout << "wrote " << out << " (" << meshes.size() << (meshes.size() == 1 ? " mesh" : " meshes") << ", " << type
-            << ")\n";
+  const std::vector<const vtkMRMLMeshNode*> segments(nodes.begin(), nodes.end());
+  for (const std::string& warning : SaveSegmentation(out, segments, *grid.image, labelFile))
+    std::cerr << "meshseg: warning: " << warning << "\n";
+  std::cout << "wrote " << out << " (" << meshes.size() << (meshes.size() == 1 ? " mesh" : " meshes");
+  if (!IsSegmentationFilePath(out))
+    std::cout << ", " << LabelComponentType(values) << "; labels in "
+              << (labelFile.empty() ? LabelDescriptionPathFor(out) : labelFile);
+  std::cout << ")\n";
+}
+
+/// The surfaces of a .seg.nrrd's segments: `mesh-from-labelmap FILE.seg.nrrd [--label N | --all]`.
+void MeshesOfSegmentationFile(const std::string& input, const std::optional<double>& label, bool all,
+                              const std::string& out, const LabelmapSurfaceSettings& settings)
+{
+  SegmentationRead read = ReadSegmentation(input, nullptr, "", settings);
+  for (const std::string& warning : read.warnings)
+    std::cerr << "meshseg: warning: " << warning << "\n";
+  std::vector<size_t> chosen;
+  for (size_t s = 0; s < read.segments.size(); ++s)
+    if (all || !label || read.segments[s].properties.labelValue == *label)
+      chosen.push_back(s);
+  if (label && chosen.size() != 1)
+    throw std::invalid_argument("'" + input + "' has " + std::to_string(chosen.size()) +
+                                " segments of label value " + Format("%g", *label) + " (one per layer); use --all");
+  if (!all && chosen.size() > 1)
+    throw std::invalid_argument("'" + input + "' has " + std::to_string(chosen.size()) +
+                                " segments: choose one with --label, or --all with --out a folder");
+  if (all)
+    std::filesystem::create_directories(out);
+  for (size_t s : chosen)
+  {
+    const SegmentMesh& segment = read.segments[s];
+    const std::string path = all ? (std::filesystem::path(out) / ("segment_" + std::to_string(s + 1) + ".obj")).string() : out;
+    WriteSurfaceMesh(segment.mesh, path);
+    std::cout << "wrote " << path << " (segment '" << segment.name << "', label " << segment.properties.labelValue
+              << ": " << segment.mesh.n_faces() << " triangles)\n";
+  }
 }
 
 /// `mesh-from-labelmap LABELMAP [--label N | --all] --out FILE [--target-faces N] [...]`
@@ -110,6 +153,8 @@ void MeshesOfLabelmap(const std::vector<std::string>& args)
   if (label && all)
     throw UsageError("--label and --all exclude each other");
   RequireExistingPath(input);
+  if (IsSegmentationFilePath(input))
+    return MeshesOfSegmentationFile(input, label, all, out, settings);
   const LoadedVolume labelmap = ReadVolume(input);
   const std::vector<double> present = LabelsPresent(*labelmap.image);
   if (present.empty())
@@ -142,21 +187,84 @@ void MeshesOfLabelmap(const std::vector<std::string>& args)
 
 void AddSegmentationSubcommands(std::map<std::string, Subcommand>& commands)
 {
-  commands["labelmap"] = { "labelmap MESH... --reference VOLUME --out FILE [--values V1,V2,...]",
-                           "One labelmap on the grid of VOLUME: the voxels whose centres lie inside mesh i get\n"
-                           "value i (1, 2, ...; or --values); where meshes overlap, the later mesh wins. The file\n"
-                           "type follows OUT's extension (.nrrd, .nii, .nii.gz, .mha), its voxel type the values.",
+  commands["labelmap"] = { "labelmap MESH... --reference VOLUME --out FILE [--values V1,V2,...] [--label-file F]",
+                           "The meshes as a segmentation on the grid of VOLUME: the voxels whose centres lie inside\n"
+                           "mesh i get value i (1, 2, ...; or --values). By OUT's extension:\n"
+                           "  .seg.nrrd                 3D Slicer's segmentation, one segment per mesh (named by its\n"
+                           "                            file), overlapping meshes in separate layers;\n"
+                           "  .nrrd .nii .nii.gz .mha   one labelmap (where meshes overlap, the later wins) and its\n"
+                           "                            ITK-SNAP label file (--label-file, or OUT's name.label.txt).",
                            LabelmapOfMeshes };
   commands["mesh-from-labelmap"] = {
     "mesh-from-labelmap LABELMAP [--label N | --all] --out FILE [--target-faces N] [--target-edge-mm E]",
     "The surface of a label as a valid mesh (closed, manifold, no self-intersection) in the labelmap's\n"
     "physical space: discrete flying edges, constrained smoothing, decimation. --label may be left out\n"
     "when the labelmap has one label; with --all, OUT is a folder: OUT/label_<N>.obj for every label.\n"
+    "LABELMAP may be a .seg.nrrd: --label picks the segment of that label value, --all writes\n"
+    "OUT/segment_<n>.obj for every segment that has voxels (in the file's order).\n"
     "Options:\n"
     "  --target-faces N           decimate to about N triangles (20000; 0: keep every one)\n"
     "  --target-edge-mm E         or to a mean edge of E mm\n"
     "  --smoothing-iterations K   constrained recursive-umbrella smoothing (10; 0: the voxel surface)",
     MeshesOfLabelmap };
+}
+
+void SegmentationInfo(const std::string& path, bool json)
+{
+  const SegmentationFile file = ReadSegmentationFile(path);
+  std::vector<size_t> voxels;
+  for (const SegmentDescription& s : file.segments)
+  {
+    size_t count = 0;
+    if (!file.layers.empty() && s.extent[0] <= s.extent[1] && s.extent[2] <= s.extent[3] && s.extent[4] <= s.extent[5])
+    {
+      const FloatImage3& layer = *file.layers[s.layer];
+      const auto size = layer.GetLargestPossibleRegion().GetSize();
+      for (int k = s.extent[4]; k <= s.extent[5]; ++k)
+        for (int j = s.extent[2]; j <= s.extent[3]; ++j)
+        {
+          const float* row = layer.GetBufferPointer() + (size_t(k) * size[1] + size_t(j)) * size[0];
+          count += static_cast<size_t>(std::count(row + s.extent[0], row + s.extent[1] + 1, float(s.labelValue)));
+        }
+    }
+    voxels.push_back(count);
+  }
+  auto quoted = [](const std::string& text) {
+    std::string out = "\"";
+    for (char c : text)
+      out += (c == '"' || c == '\\') ? std::string("\\") + c : (c == '\n' ? std::string("\\n") : std::string(1, c));
+    return out + "\"";
+  };
+  const auto* grid = file.layers.empty() ? nullptr : file.layers.front().GetPointer();
+  const auto size = grid ? grid->GetLargestPossibleRegion().GetSize() : FloatImage3::SizeType{ { 0, 0, 0 } };
+  if (json)
+  {
+    std::cout << "{\"type\": \"segmentation\", \"layers\": " << file.layers.size() << ", \"size\": [" << size[0] << ", "
+              << size[1] << ", " << size[2] << "], \"segments\": [";
+    for (size_t n = 0; n < file.segments.size(); ++n)
+    {
+      const SegmentDescription& s = file.segments[n];
+      std::cout << (n ? ", " : "") << "{\"id\": " << quoted(s.id) << ", \"name\": " << quoted(s.name)
+                << ", \"label_value\": " << s.labelValue << ", \"layer\": " << s.layer << ", \"voxels\": " << voxels[n]
+                << ", \"color\": [" << s.color[0] << ", " << s.color[1] << ", " << s.color[2] << "]}";
+    }
+    std::cout << "]}\n";
+    return;
+  }
+  std::cout << "segmentation:   " << path << "\n"
+            << "size:           " << size[0] << " x " << size[1] << " x " << size[2] << " voxels, " << file.layers.size()
+            << (file.layers.size() == 1 ? " layer\n" : " layers\n");
+  if (grid)
+    std::cout << "spacing (mm):   " << grid->GetSpacing()[0] << " x " << grid->GetSpacing()[1] << " x "
+              << grid->GetSpacing()[2] << "\n";
+  std::cout << "segments:       " << file.segments.size() << "\n";
+  for (size_t n = 0; n < file.segments.size(); ++n)
+  {
+    const SegmentDescription& s = file.segments[n];
+    std::cout << "  " << n << ": " << quoted(s.name) << " (ID " << quoted(s.id) << "), label " << s.labelValue
+              << " in layer " << s.layer << ", " << voxels[n] << " voxels, colour " << Format("%.3g %.3g %.3g", s.color[0], s.color[1], s.color[2])
+              << "\n";
+  }
 }
 
 bool IsComparison(const std::vector<std::string>& args)

@@ -13,6 +13,10 @@ namespace meshseg::cli {
 /// Adds `labelmap` and `mesh-from-labelmap` to \p commands.
 void AddSegmentationSubcommands(std::map<std::string, Subcommand>& commands);
 
+/// `info FILE.seg.nrrd [--json]`: the grid, the layers and every segment (name, ID, label value,
+/// layer, voxels, colour).
+void SegmentationInfo(const std::string& path, bool json);
+
 /// Does `metrics` compare (`--reference`, `--labelmap`, `--reference-labelmap` given)?
 bool IsComparison(const std::vector<std::string>& args);
 /// `metrics A --reference B` (meshes) or `metrics --labelmap L --reference-labelmap R`

@@ -4,6 +4,7 @@
 
 #include "MeshSegCliArguments.h"
 #include "MeshSegCliSegmentations.h"
+#include "MeshSegSegmentationFile.h"
 #include "MeshSegVTKMessageCapture.h"
 #include "MeshSegDemoData.h"
 #include "MeshSegErrors.h"
@@ -424,7 +425,8 @@ std::map<std::string, Subcommand> Subcommands()
   commands["info"] = { "info FILE [--json]",
                        "Describe a volume (NRRD, NIfTI, MetaImage, DICOM folder; 3D or 4D): size, spacing, origin,\n"
                        "direction, pixel type, intensity range. Or a mesh (OBJ, STL, PLY, OFF, VTK, VTP): vertices,\n"
-                       "faces, closed, manifold, Euler characteristic, self-intersections, bounds.\n"
+                       "faces, closed, manifold, Euler characteristic, self-intersections, bounds. Or a .seg.nrrd:\n"
+                       "its grid, layers and segments (name, ID, label value, layer, voxels, colour).\n"
                        "--json prints one JSON object instead.",
                        [](const std::vector<std::string>& args) {
                          std::vector<std::string> files;
@@ -434,7 +436,10 @@ std::map<std::string, Subcommand> Subcommands()
                          if (files.size() != 1)
                            throw UsageError("info takes one FILE");
                          meshseg::RequireExistingPath(files[0]);
-                         IsMeshFile(files[0]) ? MeshInfo(files[0], json) : VolumeInfo(files[0], json);
+                         if (meshseg::IsSegmentationFilePath(files[0]))
+                           meshseg::cli::SegmentationInfo(files[0], json);
+                         else
+                           IsMeshFile(files[0]) ? MeshInfo(files[0], json) : VolumeInfo(files[0], json);
                        } };
   commands["demo-data"] = { "demo-data DIR",
                             "Write the synthetic demo data into DIR: a 3D MR-like brain phantom, a 3D+T beating\n"

@@ -38,8 +38,9 @@ namespace py = pybind11;
 using Vector3 = std::array<double, 3>;
 template <typename T> using Holder = vtkSmartPointer<T>;
 
-/// The labelmap and metrics functions of segmentations (MeshSegPythonSegmentations.cxx).
-void BindSegmentations(py::module_& labelmap, py::module_& metrics);
+/// The labelmap and metrics functions of segmentations, the segment properties of MeshNode and
+/// the Scene's segmentation files (MeshSegPythonSegmentations.cxx).
+void BindSegmentations(py::module_& m, py::module_& labelmap, py::module_& metrics);
 /// The settings of labelmap.to_mesh's keywords (target_edge_mm None: by faces).
 meshseg::LabelmapSurfaceSettings SurfaceSettings(int targetFaces, std::optional<double> targetEdgeMm,
                                                  int smoothingIterations);

@@ -262,7 +262,7 @@ PYBIND11_MODULE(meshseg, m)
      "2 |A and B| / (|A| + |B|) of two labelmaps (VolumeNodes or arrays of one shape; nonzero = inside).");
 
   py::module_ labelmap = m.def_submodule("labelmap", "Labelmaps to meshes and back.");
-  BindSegmentations(labelmap, metrics);
+  BindSegmentations(m, labelmap, metrics);
   labelmap.def("from_mesh", [](vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* reference) {
     if (!mesh || !reference)
       throw py::value_error("from_mesh: needs a mesh and a reference volume");

@@ -1,7 +1,8 @@
 // Meshes to labelmaps (MeshSegLabelmap.h): the scanline rasteriser gives VTK's
 // vtkPolyDataToImageStencil's voxels exactly (the even-odd rule it replaced), on an oblique,
 // anisotropic grid, for spheres and for voxel surfaces whose vertices lie on the rows (the ties
-// the top-left rule decides); several meshes take the last one's value where they overlap. And
+// the top-left rule decides); several meshes take the last one's value where they overlap, or go
+// into separate layers (3D Slicer's segmentation file). And
 // the labelmap surface's self-intersection repair (MeshSegLabelmapSurface.h) on a real label.
 
 #include "MeshSegIcosphere.h"
@@ -20,6 +21,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataToImageStencil.h>
 
+#include <array>
 #include <cmath>
 
 using namespace meshseg;
@@ -164,6 +166,39 @@ TEST(MeshSegLabelmap, SeveralMeshesTakeTheLastValueWhereTheyOverlap)
   EXPECT_THROW(MeshesToLabelmap({ &a, &b }, { 3.0 }, *grid), std::invalid_argument);
   EXPECT_THROW(MeshesToLabelmap({ &a }, { 0.0 }, *grid), std::invalid_argument);
   EXPECT_THROW(MeshesToLabelmap({ &a }, { std::nan("") }, *grid), std::invalid_argument);
+}
+
+TEST(MeshSegLabelmap, LayersKeepOverlappingMeshesAndSharedValuesApart)
+{
+  const FloatImage3Pointer grid = ObliqueGrid();
+  const SurfaceMesh a = MakeIcosphere({ -2.0, 0.0, 0.0 }, 4.0, 4), b = MakeIcosphere({ 2.0, 0.0, 0.0 }, 4.0, 4);
+  const SurfaceMesh far = MakeIcosphere({ 0.0, 0.0, 9.0 }, 2.0, 3), farther = MakeIcosphere({ 0.0, 0.0, -9.0 }, 2.0, 3);
+  // b overlaps a: a second layer; far goes back into the first; farther shares a's value: not the first.
+  const LayeredLabelmap layered = MeshesToLayers({ &a, &b, &far, &farther }, { 1.0, 2.0, 3.0, 1.0 }, *grid);
+  ASSERT_EQ(layered.layers.size(), 2u);
+  EXPECT_EQ(layered.layerOfMesh, (std::vector<int>{ 0, 1, 0, 1 }));
+  const SurfaceMesh* meshes[] = { &a, &b, &far, &farther };
+  const float values[] = { 1.0f, 2.0f, 3.0f, 1.0f };
+  for (int m = 0; m < 4; ++m)
+  {
+    const FloatImage3Pointer alone = MeshToLabelmap(*meshes[m], *grid);
+    const float* layer = layered.layers[layered.layerOfMesh[m]]->GetBufferPointer();
+    std::array<int, 6> extent{ { 60, -1, 50, -1, 24, -1 } };
+    for (int k = 0, v = 0; k < 24; ++k)
+      for (int j = 0; j < 50; ++j)
+        for (int i = 0; i < 60; ++i, ++v)
+          if (alone->GetBufferPointer()[v] != 0.0f)
+          {
+            ASSERT_EQ(layer[v], values[m]) << m << " " << v; // every voxel of the mesh, with its value
+            extent = { std::min(extent[0], i), std::max(extent[1], i), std::min(extent[2], j), std::max(extent[3], j),
+                       std::min(extent[4], k), std::max(extent[5], k) };
+          }
+    ASSERT_GE(extent[1], 0) << m; // the mesh holds voxels of the grid
+    EXPECT_EQ(layered.extentOfMesh[m], extent) << m;
+  }
+  // Runs outside the grid are refused.
+  EXPECT_THROW(RunsToLayers({ { { 0, 0, 60 } } }, { 1.0 }, *grid), std::invalid_argument);
+  EXPECT_THROW(RunsToLabelmap({ { { 50 * 24, 0, 1 } } }, { 1.0 }, *grid), std::invalid_argument);
 }
 
 TEST(MeshSegLabelmapSurface, TheRepairPullsBackWhereALooserSmoothingMakesTheSurfaceCrossItself)

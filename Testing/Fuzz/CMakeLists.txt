@@ -1,5 +1,5 @@
 # libFuzzer targets (configure with clang and -DMESHSEG_FUZZERS=ON; .ci/fuzz does it): the mesh
-# readers, the volume reader, the scene reader and the operation-JSON reader, each on a seed
+# readers, the volume reader, the scene reader, the operation-JSON reader and the .seg.nrrd reader, each on a seed
 # corpus made by Testing/Data/bad/make_bad_corpus.py plus valid files. CTest label "fuzz": a short
 # run of each; docs/reliability.md gives the longer one.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -23,7 +23,7 @@ add_custom_command(OUTPUT ${MESHSEG_FUZZ_SEEDS}/MANIFEST.json
 add_custom_target(MeshSegFuzzSeeds ALL DEPENDS ${MESHSEG_FUZZ_SEEDS}/MANIFEST.json)
 
 set(MESHSEG_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzzer's CTest run")
-foreach(target mesh_reader volume_reader scene_reader operations_json)
+foreach(target mesh_reader volume_reader scene_reader operations_json segmentation_reader)
   add_executable(fuzz_${target} fuzz_${target}.cxx)
   target_link_libraries(fuzz_${target} PRIVATE MeshSegMRML MeshSegFuzzOperations ${ITK_LIBRARIES})
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
@@ -35,7 +35,8 @@ set(seeds_mesh_reader mesh)
 set(seeds_volume_reader volume)
 set(seeds_scene_reader scene)
 set(seeds_operations_json operations)
-foreach(target mesh_reader volume_reader scene_reader operations_json)
+set(seeds_segmentation_reader segmentation)
+foreach(target mesh_reader volume_reader scene_reader operations_json segmentation_reader)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
   add_test(NAME fuzz.${target}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1

@@ -57,6 +57,12 @@ def read(path):
     if reader == "scene":
         meshseg.Scene.load(path)
         return []
+    if reader == "segmentation":
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            scene.add_segmentation_from_file(path)
+        remove_added(count)
+        return [str(w.message) for w in caught]
     if reader == "operations":
         try:  # Python's own parser reads the text; what it refuses never reaches the logic
             with open(path, encoding="utf-8", errors="replace") as f:
@@ -93,6 +99,12 @@ READER_OF_EXTENSION = {".obj": "mesh", ".off": "mesh", ".ply": "mesh", ".stl": "
 DOCUMENTED_ERRORS = {"DataError", "OSError", "FileNotFoundError", "ValueError"}
 
 
+def kind_of(name):
+    """The reader a corpus file is meant for: its folder for segmentation files (NRRD files that
+    are also volumes), else its extension."""
+    return "segmentation" if name.startswith("segmentation/") else READER_OF_EXTENSION[Path(name).suffix]
+
+
 @pytest.fixture(scope="module")
 def corpus(tmp_path_factory):
     folder = tmp_path_factory.mktemp("bad")
@@ -127,18 +139,20 @@ def test_every_corpus_file_through_every_python_reader(corpus, demo):
     folder, manifest = corpus
     tried, wrong = 0, []
     files = sorted(manifest)
-    for reader in ("mesh", "volume", "sequence", "scene", "operations"):
+    for reader in ("mesh", "volume", "sequence", "scene", "operations", "segmentation"):
         report = run_reader(folder, reader, files, demo, rounds=2)
         growth = report["memory"][-1] - report["memory"][0]
         assert growth < 30.0, f"reader {reader}: memory grew {growth:.1f} MB over repeated rounds ({report['memory']})"
         for name, outcome in report["outcomes"].items():
             tried += 1
-            kind = READER_OF_EXTENSION[Path(name).suffix]
+            kind = kind_of(name)
             own = kind == reader or (kind == "volume" and reader == "sequence")
             if own:
                 ok = expected_outcome(manifest[name], outcome)
-            else:  # another kind's file: a documented error, or a valid file of that kind
-                ok = outcome[0] in DOCUMENTED_ERRORS or (outcome[0] == "accepted" and manifest[name] != "DataError")
+            else:  # another kind's file: a documented error, or a valid file of that kind (a
+                # hostile segmentation file is often a valid volume)
+                ok = outcome[0] in DOCUMENTED_ERRORS or (outcome[0] == "accepted" and (
+                    manifest[name] != "DataError" or kind == "segmentation"))
             if outcome[0] != "accepted":
                 ok = ok and clear(outcome[1])
             if not ok:
@@ -151,9 +165,11 @@ def test_every_corpus_file_through_the_command_line(corpus, demo):
     folder, manifest = corpus
     tried, wrong = 0, []
     for name, expected in sorted(manifest.items()):
-        kind = READER_OF_EXTENSION[Path(name).suffix]
+        kind = kind_of(name)
         path = str(folder / name)
-        if kind == "operations":
+        if kind == "segmentation":
+            command = [CLI, "mesh-from-labelmap", path, "--all", "--out", str(folder / "segments")]
+        elif kind == "operations":
             command = [CLI, "replay", path, "--volume", str(demo / "mr_brain.nrrd"), "--mesh",
                        str(demo / "mr_brain_start_sphere.obj"), "--out", str(folder / "replayed.obj")]
         elif kind == "scene":
