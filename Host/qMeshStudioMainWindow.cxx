@@ -107,6 +107,7 @@ public:
   bool isTaskRunning() const override { return this->Window->isTaskRunning(); }
   void cancelTask() override { this->Window->cancelTask(); }
   void showMessage(const QString& message, bool error) override { this->Window->showMessage(message, error); }
+  void addFileMenuActions(const QList<QAction*>& actions) override { this->Window->addFileMenuActions(actions); }
 
 private:
   qMeshStudioMainWindow* Window;
@@ -227,6 +228,13 @@ vtkMeshSegScene* qMeshStudioMainWindow::scene() const
   return this->Scene;
 }
 
+void qMeshStudioMainWindow::addFileMenuActions(const QList<QAction*>& actions)
+{
+  QMenu* file = qobject_cast<QMenu*>(this->ModuleFileActions->parent());
+  file->insertSeparator(this->ModuleFileActions);
+  file->insertActions(this->ModuleFileActions, actions);
+}
+
 qMeshStudioApplication* qMeshStudioMainWindow::application() const
 {
   return this->App.get();
@@ -268,7 +276,7 @@ void qMeshStudioMainWindow::buildMenus()
     if (!mesh.isEmpty())
       this->saveMesh(mesh);
   }, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
-  file->addSeparator();
+  this->ModuleFileActions = file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
   this->updateRecentMenu();
 

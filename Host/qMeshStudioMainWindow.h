@@ -53,6 +53,8 @@ public:
 
   vtkMeshSegScene* scene() const;
   qMeshStudioApplication* application() const;
+  /// A module's entries in the File menu, in a group above Quit (qMeshStudioApplication).
+  void addFileMenuActions(const QList<QAction*>& actions);
   qMeshStudioPluginManager* pluginManager() const { return this->Plugins; }
   qMeshStudioSliceViewWidget* sliceViewWidget(int view) const { return this->SliceViews[view]; }
   qMeshStudioThreeDViewWidget* threeDViewWidget() const { return this->ThreeDView; }
@@ -171,6 +173,7 @@ private:
   QMenu* RecentMenu = nullptr;
   QMenu* PluginsMenu = nullptr;
   QAction* PluginsSeparator = nullptr;
+  QAction* ModuleFileActions = nullptr; ///< the separator above Quit: modules' File entries go before it
   QComboBox* VolumeSelector = nullptr;
   QSlider* ItemSlider = nullptr;
   QLabel* ItemLabel = nullptr;

@@ -9,6 +9,7 @@
 
 #include "MeshStudioModuleInterfaceExport.h"
 
+#include <QList>
 #include <QObject>
 #include <QString>
 #include <QtPlugin>
@@ -16,6 +17,7 @@
 #include <atomic>
 #include <functional>
 
+class QAction;
 class QIcon;
 class QPoint;
 class QPointF;
@@ -27,7 +29,7 @@ class vtkMRMLVolumeSequenceNode;
 class vtkRenderer;
 
 #define MESHSTUDIO_MODULE_INTERFACE_VERSION 2
-#define MESHSTUDIO_MODULE_IID "org.meshsegmentation.MeshStudio.Module/2"
+#define MESHSTUDIO_MODULE_IID "org.meshsegmentation.MeshStudio.Module/3"
 
 /// A render view of the host (a slice view or the 3D view).
 class MESHSTUDIOMODULEINTERFACE_EXPORT qMeshStudioView : public QObject
@@ -95,6 +97,10 @@ public:
 
   /// A message in the status bar (\p error also shows it in a dialog unless the host is headless).
   virtual void showMessage(const QString& message, bool error = false) = 0;
+
+  /// Entries of the module in the host's File menu (e.g. Import Segmentation), above Quit; the
+  /// module owns the actions.
+  virtual void addFileMenuActions(const QList<QAction*>& actions) = 0;
 signals:
   /// The displayed volume changed (another volume, or another item of the sequence).
   void displayedVolumeChanged();

@@ -25,6 +25,7 @@ class QCheckBox;
 class QColor;
 class QComboBox;
 class QSlider;
+class QSpinBox;
 class QToolBar;
 class QDoubleSpinBox;
 class QLabel;
@@ -70,6 +71,15 @@ public slots:
   bool loadMesh(const QString& file);
   /// Save the active mesh (OBJ, STL, PLY, OFF, VTK, VTP; through a temporary file).
   bool saveMesh(const QString& file);
+  /// File > Import Segmentation: a .seg.nrrd (3D Slicer), or a labelmap with its ITK-SNAP label
+  /// file (NAME.label.txt beside it), onto the displayed volume: every segment a mesh with its
+  /// name, colour and label value, made off the GUI thread; the first one becomes the edited mesh.
+  /// False when it could not start (no volume, a task running).
+  bool importSegmentation(const QString& file);
+  /// File > Export Segmentation: the segments (every mesh but other time points' or modalities'
+  /// own) as a .seg.nrrd or a labelmap with its label file (by the extension) on the displayed
+  /// volume's grid, off the GUI thread. False when it could not start.
+  bool exportSegmentation(const QString& file);
   /// A start sphere (20480 triangles) at a point with the panel's radius, made active.
   void addStartSphere(double x, double y, double z);
   /// Edge detection with the area's settings, off the GUI thread.
@@ -82,6 +92,11 @@ public slots:
 
 private:
   void buildMeshArea();
+  /// The module's entries in the host's File menu.
+  void addFileMenuActions();
+  /// The meshes that are segments of the displayed volume: all but the other items' own meshes
+  /// of a 4D data set.
+  std::vector<const vtkMRMLMeshNode*> segmentMeshes() const;
   void buildToolBar();
   /// Make a mesh the one edited on the displayed volume (or item).
   void makeActive(vtkMRMLMeshNode* mesh);
@@ -135,6 +150,7 @@ private:
   QCheckBox* Visible3D = nullptr;
   QCheckBox* Visible2D = nullptr;
   QSlider* Opacity = nullptr;
+  QSpinBox* LabelValue = nullptr; ///< the segment's label value in exported files (0: chosen on export)
   QToolBar* ToolBar = nullptr;
   QToolBar* ModeBar = nullptr;
   std::vector<QAction*> ModeActions;

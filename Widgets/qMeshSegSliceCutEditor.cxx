@@ -5,6 +5,8 @@
 #include "vtkMRMLMeshDisplayNode.h"
 #include "vtkMRMLMeshNode.h"
 #include "vtkMRMLMeshSegVolumeNode.h"
+#include "vtkMRMLVolumeSequenceNode.h"
+#include "vtkMeshSegScene.h"
 #include "vtkSlicerMeshSegmentationLogic.h"
 
 #include <QKeyEvent>
@@ -16,6 +18,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -27,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace {
 
@@ -77,7 +81,28 @@ void AppendCut(const meshseg::SliceCut& cut, const Vec3& n, double offset, vtkPo
   }
 }
 
+/// The plane of slice \p index along \p axis of the volume: its unit normal (the axis' direction)
+/// into \p normal, and its offset n . p.
+double SlicePlane(vtkMRMLMeshSegVolumeNode& volume, int axis, int index, Vec3& normal)
+{
+  const auto d = volume.GetDirection();
+  normal = Vec3(d[0][axis], d[1][axis], d[2][axis]);
+  vtkMRMLMeshSegVolumeNode::Vector3 at{ 0, 0, 0 };
+  at[axis] = index;
+  const auto p = volume.IndexToPhysical(at);
+  return normal[0] * p[0] + normal[1] * p[1] + normal[2] * p[2];
+}
+
 } // namespace
+
+struct qMeshSegSliceCutEditor::SegmentCutter
+{
+  std::string nodeID;
+  unsigned long pointsVersion = 0;
+  int axis = -1;
+  std::shared_ptr<const meshseg::SurfaceMesh> mesh; // the cutter refers to it
+  std::unique_ptr<meshseg::SliceCutter> cutter;
+};
 
 qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* logic, qMeshSegEditSettings* settings,
                                                qMeshSegSliceViewHooks hooks, QObject* parent)
@@ -93,8 +118,10 @@ qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* l
   this->Edges = MakeOverlay(NeighbourCutColour, 1, 3);
   this->Edges->GetProperty()->SetColor(EdgeColour[0], EdgeColour[1], EdgeColour[2]);
   this->GuardMark = MakeOverlay(GuardColour, 2.0, 12);
-  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
-                           this->CentreMark.Get(), this->GuardMark.Get() })
+  this->SegmentCuts = MakeOverlay(CurrentCutColour, 1.5, 1);
+  vtkPolyDataMapper::SafeDownCast(this->SegmentCuts->GetMapper())->ScalarVisibilityOn(); // each in its colour
+  for (vtkActor* actor : { this->SegmentCuts.Get(), this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(),
+                           this->AreaCut.Get(), this->CentreMark.Get(), this->GuardMark.Get() })
     this->Hooks.renderer->AddActor(actor);
   this->Hooks.eventWidget->installEventFilter(this);
 
@@ -115,8 +142,8 @@ qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* l
 qMeshSegSliceCutEditor::~qMeshSegSliceCutEditor()
 {
   this->cancelAll();
-  for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
-                           this->CentreMark.Get(), this->GuardMark.Get() })
+  for (vtkActor* actor : { this->SegmentCuts.Get(), this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(),
+                           this->AreaCut.Get(), this->CentreMark.Get(), this->GuardMark.Get() })
     this->Hooks.renderer->RemoveActor(actor);
 }
 
@@ -153,6 +180,10 @@ void qMeshSegSliceCutEditor::refresh()
   // The view may already show another volume than the logic edits on (its slice range then need
   // not fit): nothing is drawn until the logic follows.
   const bool fits = volume && index >= 0 && index < static_cast<int>(volume->GetDimensions()[axis]);
+  if (this->Enabled && fits)
+    this->drawSegmentCuts(meshNode, volume, axis, index);
+  else
+    this->SegmentCuts->VisibilityOff();
   if (!this->Enabled || !meshNode || !fits || (display && !display->GetVisibility2D()))
   {
     for (vtkActor* actor : { this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
@@ -176,6 +207,65 @@ void qMeshSegSliceCutEditor::refresh()
   this->updateEdgeOverlay();
 }
 
+void qMeshSegSliceCutEditor::drawSegmentCuts(const vtkMRMLMeshNode* edited, vtkMRMLMeshSegVolumeNode* volume, int axis,
+                                             int index)
+{
+  vtkMeshSegScene* scene = this->Logic->GetScene();
+  std::set<const vtkMRMLMeshSegNode*> itemMeshes; // a 4D data set's meshes: only the edited one is drawn
+  for (vtkMRMLMeshSegNode* node : scene->GetNodesByClass("vtkMRMLVolumeSequenceNode"))
+  {
+    auto* sequence = vtkMRMLVolumeSequenceNode::SafeDownCast(node);
+    for (int item = 0; item < sequence->GetNumberOfItems(); ++item)
+      itemMeshes.insert(sequence->GetMesh(item));
+  }
+  Vec3 n;
+  const double offset = SlicePlane(*volume, axis, index, n);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  std::vector<std::unique_ptr<SegmentCutter>> kept;
+  for (vtkMRMLMeshSegNode* node : scene->GetNodesByClass("vtkMRMLMeshNode"))
+  {
+    auto* mesh = vtkMRMLMeshNode::SafeDownCast(node);
+    const vtkMRMLMeshDisplayNode* display = mesh->GetDisplayNode();
+    if (mesh == edited || itemMeshes.count(mesh) || (display && !display->GetVisibility2D()) || mesh->IsLocked())
+      continue;
+    auto found = std::find_if(this->SegmentCutters.begin(), this->SegmentCutters.end(), [&](const auto& c) {
+      return c && c->nodeID == mesh->GetID() && c->pointsVersion == mesh->GetPointsVersion() && c->axis == axis &&
+             c->cutter->GetNormal() == n;
+    });
+    std::unique_ptr<SegmentCutter> cutter;
+    if (found != this->SegmentCutters.end())
+      cutter = std::move(*found);
+    else
+    {
+      cutter = std::make_unique<SegmentCutter>();
+      cutter->nodeID = mesh->GetID();
+      cutter->pointsVersion = mesh->GetPointsVersion();
+      cutter->axis = axis;
+      cutter->mesh = mesh->ShareMesh();
+      cutter->cutter = std::make_unique<meshseg::SliceCutter>(*cutter->mesh, n, volume->GetSpacing()[axis]);
+    }
+    const vtkIdType before = lines->GetNumberOfCells();
+    AppendCut(cutter->cutter->Cut(offset), n, offset, points, lines);
+    const std::array<double, 3> c = display ? display->GetColor() : std::array<double, 3>{ { 1.0, 0.3, 0.75 } };
+    for (vtkIdType cell = before; cell < lines->GetNumberOfCells(); ++cell)
+      colours->InsertNextTuple3(255.0 * c[0], 255.0 * c[1], 255.0 * c[2]);
+    kept.push_back(std::move(cutter));
+  }
+  this->SegmentCutters = std::move(kept);
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  data->GetCellData()->SetScalars(colours);
+  SetPolyData(this->SegmentCuts, data);
+  double towards[3];
+  this->Hooks.renderer->GetActiveCamera()->GetDirectionOfProjection(towards);
+  const double nudge = 0.1 * volume->GetSpacing()[axis];
+  this->SegmentCuts->SetPosition(-nudge * towards[0], -nudge * towards[1], -nudge * towards[2]);
+}
+
 void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLMeshSegVolumeNode* volume, int axis, int index)
 {
   const int slices = static_cast<int>(volume->GetDimensions()[axis]);
@@ -187,12 +277,8 @@ void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLMeshSegV
     for (vtkActor* actor : { this->CurrentCut.Get(), this->NeighbourCuts.Get() })
       actor->GetProperty()->SetOpacity(display->GetOpacity());
   }
-  const auto d = volume->GetDirection();
-  const Vec3 n(d[0][axis], d[1][axis], d[2][axis]);
-  vtkMRMLMeshSegVolumeNode::Vector3 at{ 0, 0, 0 };
-  at[axis] = index;
-  const auto p = volume->IndexToPhysical(at);
-  const double offset = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+  Vec3 n;
+  const double offset = SlicePlane(*volume, axis, index, n);
 
   // Nudge the overlays towards the camera by a tenth of a voxel: on the image, never under it.
   double towards[3];

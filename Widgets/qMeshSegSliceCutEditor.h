@@ -8,6 +8,9 @@
 // mode a right drag translates, rotates or scales the mesh (sec. 5.4.2). Optionally the edge
 // voxels of the slice are overlaid, coloured by class.
 //
+// Every other segment (every other mesh of the scene shown in the slices, but the other time points'
+// or modalities' own meshes) is drawn with its cut in its own colour, thinner than the edited one.
+//
 // The editor knows the view only through qMeshSegSliceViewHooks (Widgets do not know the host).
 // The overlays lie on the slice plane, nudged towards the camera so that the image never hides them.
 
@@ -20,6 +23,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -93,6 +97,8 @@ private:
   bool pressDeformation(const QPoint& pixel, bool right);
   void updatePreview();
   void drawCuts(vtkMRMLMeshNode* mesh, vtkMRMLMeshSegVolumeNode* volume, int axis, int index);
+  /// The cuts of the other segments than \p edited, each in its colour, on this view's slice.
+  void drawSegmentCuts(const vtkMRMLMeshNode* edited, vtkMRMLMeshSegVolumeNode* volume, int axis, int index);
   /// The area shown, its vertex mask, and areaChanged.
   void setArea(std::vector<int> area);
   void updateEdgeOverlay();
@@ -106,7 +112,10 @@ private:
   qMeshSegEditSettings* Settings;
   qMeshSegSliceViewHooks Hooks;
   QTimer* FollowTimer;
-  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges, GuardMark;
+  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges, GuardMark, SegmentCuts;
+  /// The other segments' cutters, kept while their mesh and the slice axis stay the same.
+  struct SegmentCutter;
+  std::vector<std::unique_ptr<SegmentCutter>> SegmentCutters;
   Vec3Array DragCentre{}, LastDrop{};
   std::vector<int> Area;
   std::vector<char> AreaMask; // per mesh vertex: in the area

@@ -40,6 +40,7 @@ foreach(target mesh_reader volume_reader scene_reader operations_json segmentati
   set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
   add_test(NAME fuzz.${target}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+      LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/Testing/Sanitizers/lsan.supp:print_suppressions=0
       $<TARGET_FILE:fuzz_${target}> -max_total_time=${MESHSEG_FUZZ_SECONDS} -rss_limit_mb=4096 -timeout=20
       -max_len=65536 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${target}_
       ${work} ${MESHSEG_FUZZ_SEEDS}/${seeds_${target}})

@@ -47,7 +47,8 @@ set_target_properties(MeshStudioBareStartTest PROPERTIES AUTOMOC ON)
 target_link_libraries(MeshStudioBareStartTest PRIVATE MeshStudioApp MeshSegWidgets MeshSegLogic Qt5::Test VTK::RenderingCore)
 target_compile_definitions(MeshStudioBareStartTest PRIVATE
   MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real"
-  MESHSEG_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  MESHSEG_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  MESHSEG_SEGMENTATION_FIXTURES_DIR="${MESHSEG_SEGMENTATION_FIXTURES_DIR}")
 add_dependencies(MeshStudioBareStartTest qSlicerMeshSegmentationModule)
 foreach(test_function
     aVolumeFromABareStartGetsAFirstSegmentation
@@ -59,12 +60,13 @@ foreach(test_function
     theMeshBoxNamesShowsAndRemovesTheMesh
     operationsSayWhatTheyDidOrWhyNothing
     aScaledBackDropIsExplainedInTheView
+    aSlicerSegmentationIsImportedEditedExportedAndImportedAgain
     theHistoryAndTheAreasAreInSight)
   add_test(NAME gui.bare.${test_function}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:MeshStudioBareStartTest> ${test_function}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(gui.bare.${test_function} PROPERTIES LABELS gui TIMEOUT 300
-    ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}")
+    ENVIRONMENT "${MESHSEG_SANITIZED_GUI_ENVIRONMENT}" FIXTURES_REQUIRED segmentation_fixtures)
 endforeach()
 
 # The one test with real X events (xdotool through the X server, not QTest's synthetic events).

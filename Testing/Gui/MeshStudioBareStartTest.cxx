@@ -2,8 +2,9 @@
 // crop opened first, the panel appears, a start sphere is placed with a click, dragged, undone and
 // saved; a second volume of another size opens as its own and the two are switched; corrupt and
 // mismatched files leave the scene as it was; an exception in an event handler is shown and the
-// window goes on; and the controls users of 3D Slicer and ITK-SNAP reach for (status line,
-// crosshair, window/level numbers, the mesh box, the toolbar, shortcuts) do what they say.
+// window goes on; the controls users of 3D Slicer and ITK-SNAP reach for (status line,
+// crosshair, window/level numbers, the mesh box, the toolbar, shortcuts) do what they say; and a
+// 3D Slicer segmentation is imported, edited in one segment, exported and imported again.
 //
 // The application is MeshStudio's own (qMeshStudioSafeApplication), so that the event loop's net
 // is what is tested.
@@ -11,6 +12,7 @@
 #include "MeshStudioGuiTestUtilities.h"
 #include "MeshSegMeshIO.h"
 #include "MeshSegMeshInvariants.h"
+#include "MeshSegSegmentationFile.h"
 #include "MeshSegSelfIntersection.h"
 #include "qMeshSegEditSettings.h"
 #include "qMeshSegHistoryWidget.h"
@@ -42,11 +44,13 @@
 #include <QRadioButton>
 #include <QScrollArea>
 #include <QSlider>
+#include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 
+#include <itkImage.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
@@ -74,6 +78,32 @@ public:
     return false;
   }
 };
+
+/// The voxels of segment \p n of a segmentation file, as linear indices of its grid.
+std::set<size_t> SegmentVoxels(const meshseg::SegmentationFile& file, size_t n)
+{
+  const meshseg::SegmentDescription& s = file.segments.at(n);
+  const meshseg::FloatImage3& layer = *file.layers.at(static_cast<size_t>(s.layer));
+  const auto size = layer.GetLargestPossibleRegion().GetSize();
+  std::set<size_t> voxels;
+  for (int k = s.extent[4]; k <= s.extent[5]; ++k)
+    for (int j = s.extent[2]; j <= s.extent[3]; ++j)
+      for (int i = s.extent[0]; i <= s.extent[1]; ++i)
+      {
+        const size_t v = (size_t(k) * size[1] + size_t(j)) * size[0] + size_t(i);
+        if (layer.GetBufferPointer()[v] == float(s.labelValue))
+          voxels.insert(v);
+      }
+  return voxels;
+}
+
+QAction* FileMenuAction(QWidget* window, const QString& text)
+{
+  for (QAction* action : window->findChildren<QAction*>())
+    if (action->text() == text)
+      return action;
+  return nullptr;
+}
 
 std::set<std::string> NodeIDs(vtkMeshSegScene* scene)
 {
@@ -533,6 +563,107 @@ private slots:
     QTest::mousePress(this->axial()->renderWidget(), Qt::RightButton, Qt::NoModifier, press);
     QVERIFY(!editor->isGuardMarkShown());
     QTest::keyClick(this->axial()->renderWidget(), Qt::Key_Escape);
+  }
+
+  void aSlicerSegmentationIsImportedEditedExportedAndImportedAgain()
+  {
+    const QString fixtures = MESHSEG_SEGMENTATION_FIXTURES_DIR;
+    const QString original = fixtures + "/three_segments.seg.nrrd";
+    QVERIFY(this->Window->openVolumes({ fixtures + "/reference.nrrd" }));
+    QAction* import = FileMenuAction(this->Window.get(), "&Import Segmentation...");
+    QAction* exportAction = FileMenuAction(this->Window.get(), "E&xport Segmentation...");
+    QVERIFY(import && exportAction);
+    auto answer = [this](const QString& file) {
+      this->whenDialogOpens([file](QWidget* dialog) {
+        auto* files = qobject_cast<QFileDialog*>(dialog);
+        files->findChild<QLineEdit*>("fileNameEdit")->setText(file);
+        QMetaObject::invokeMethod(files, "accept");
+      });
+    };
+
+    // File > Import Segmentation: three named segments, each a valid mesh in its colour.
+    answer(original);
+    import->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(this->meshes().size(), size_t(3), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 20000);
+    QVERIFY2(this->panelStatus().startsWith("Imported 3 segments"), qPrintable(this->panelStatus()));
+    const char* names[] = { "left kidney | upper pole", "Tumour core", "Segment_3" };
+    std::vector<vtkMRMLMeshNode*> segments;
+    for (size_t s = 0; s < 3; ++s)
+    {
+      segments.push_back(vtkMRMLMeshNode::SafeDownCast(this->meshes()[s]));
+      QCOMPARE(QString::fromStdString(segments[s]->GetName()), QString(names[s]));
+      QCOMPARE(QString::fromStdString(meshseg::MeshInvariantViolation(segments[s]->GetMesh(), true)), QString());
+      QCOMPARE(meshseg::CountSelfIntersections(segments[s]->GetMesh()), size_t(0));
+    }
+    // Every segment's cut in its colour, on the axial slice through its middle (fixture centres
+    // k = 5, 9, 11); a tight tolerance, so that no grey of the image counts.
+    const int middle[] = { 5, 9, 11 };
+    for (size_t s = 0; s < 3; ++s)
+    {
+      this->axial()->setSliceIndex(middle[s]);
+      QApplication::processEvents();
+      QTest::qWait(250); // the editors follow, coalesced
+      this->Window->renderAllNow();
+      const auto c = segments[s]->GetDisplayNode()->GetColor();
+      const double colour[3] = { c[0], c[1], c[2] };
+      const int pixels = CountColour(Grab(this->axial()), colour, 12);
+      QVERIFY2(pixels > 20, qPrintable(QString("segment %1: %2 pixels of its colour").arg(s).arg(pixels)));
+    }
+
+    // Edit the tumour: chosen in the mesh box, moved 3 mm to the left by Translate.
+    QComboBox* selector = nullptr;
+    for (QComboBox* box : this->panel()->findChildren<QComboBox*>())
+      if (box->toolTip().startsWith("The mesh being segmented"))
+        selector = box;
+    QVERIFY(selector);
+    const int tumour = selector->findText("Tumour core");
+    selector->setCurrentIndex(tumour);
+    emit selector->activated(tumour);
+    QVERIFY(WaitUntilIdle(this->Window.get()));
+    QCOMPARE(selector->currentText(), QString("Tumour core")); // the box shows the edited mesh
+    QSpinBox* labelValue = nullptr;
+    for (QSpinBox* box : this->panel()->findChildren<QSpinBox*>())
+      if (box->toolTip().startsWith("The segment's label value"))
+        labelValue = box;
+    QVERIFY(labelValue);
+    QCOMPARE(labelValue->value(), 2); // the tumour's label in the file
+    const auto before = Points(segments[1]);
+    FindButton<QRadioButton>(this->panel(), "Translate")->click();
+    QCOMPARE(this->settings()->mode(), qMeshSegEditSettings::Mode::Translate);
+    this->axial()->setSliceIndex(9);
+    QTest::qWait(300); // Sticky Edges' edge detection for the newly edited mesh starts from the event loop
+    QVERIFY(WaitUntilIdle(this->Window.get()));
+    this->Window->renderAllNow();
+    double from[3] = { 0, 0, 0 }, to[3] = { 0, 0, 0 };
+    for (const auto vh : segments[1]->GetMesh().vertices())
+      for (int d = 0; d < 3; ++d)
+        from[d] += segments[1]->GetMesh().point(vh)[d] / double(segments[1]->GetMesh().n_vertices());
+    std::copy(from, from + 3, to);
+    to[0] += 3.0;
+    this->rightDrag(this->axial()->worldToDisplay(from).toPoint(), this->axial()->worldToDisplay(to).toPoint());
+    QVERIFY(MaxDifference(Points(segments[1]), before) > 1.0);
+    QCOMPARE(this->history()->count(), 1);
+
+    // File > Export Segmentation, then import the file again.
+    const QString exported = QDir(this->Work.path()).filePath("edited.seg.nrrd");
+    answer(exported);
+    exportAction->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(exported) && !this->Window->isTaskRunning(), 20000);
+    QVERIFY2(this->panelStatus().startsWith("Exported 3 segments"), qPrintable(this->panelStatus()));
+    const meshseg::SegmentationFile in = meshseg::ReadSegmentationFile(original.toStdString());
+    const meshseg::SegmentationFile out = meshseg::ReadSegmentationFile(exported.toStdString());
+    QCOMPARE(out.segments.size(), size_t(3));
+    for (size_t s = 0; s < 3; ++s)
+      QCOMPARE(QString::fromStdString(out.segments[s].name), QString(names[s]));
+    QVERIFY2(SegmentVoxels(out, 0) == SegmentVoxels(in, 0), "an untouched segment comes back voxel for voxel");
+    QVERIFY2(SegmentVoxels(out, 2) == SegmentVoxels(in, 2), "an untouched segment comes back voxel for voxel");
+    QVERIFY2(SegmentVoxels(out, 1) != SegmentVoxels(in, 1), "the edited segment changed");
+    answer(exported);
+    import->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(this->meshes().size(), size_t(6), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!this->Window->isTaskRunning(), 20000);
+    QCOMPARE(QString::fromStdString(this->meshes()[4]->GetName()), QString("Tumour core"));
   }
 
   void theHistoryAndTheAreasAreInSight()

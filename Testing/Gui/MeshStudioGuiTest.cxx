@@ -185,7 +185,7 @@ private slots:
     QCOMPARE(this->Window->loadPlugins(folder), 0);
     const QStringList refusals = this->Window->pluginManager()->refusals();
     QCOMPARE(refusals.size(), 1);
-    QVERIFY2(refusals[0].contains("Module/0") && refusals[0].contains("Module/2"), qPrintable(refusals[0]));
+    QVERIFY2(refusals[0].contains("Module/0") && refusals[0].contains("Module/3"), qPrintable(refusals[0]));
     QCOMPARE(this->Window->pluginManager()->modules().size(), size_t(1));
   }
 
