@@ -13,6 +13,7 @@
 #include "vtkMRMLMeshNode.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,12 +42,14 @@ struct SegmentationRead
 /// Reads a segmentation: a .seg.nrrd (or any NRRD with segment fields), or a labelmap whose names
 /// and colours come from \p labelFile (when empty: LabelDescriptionPathFor(path) if that file
 /// exists), and makes each segment that has voxels a valid mesh. With a reference volume every
-/// segment must lie inside it. Touches no scene, so it may run on a task's thread. Throws
-/// FileError, DataError (a bad file, no segment with voxels, a segment outside the reference) or
-/// what LabelmapToMesh throws.
+/// segment must lie inside it. Touches no scene, so it may run on a task's thread; \p progress
+/// (when given) is called with the fraction done after each segment, and may throw to stop.
+/// Throws FileError, DataError (a bad file, no segment with voxels, a segment outside the
+/// reference) or what LabelmapToMesh throws.
 MESHSEGLOGIC_EXPORT SegmentationRead ReadSegmentation(const std::string& path, const FloatImage3* reference = nullptr,
                                                      const std::string& labelFile = "",
-                                                     const LabelmapSurfaceSettings& settings = {});
+                                                     const LabelmapSurfaceSettings& settings = {},
+                                                     const std::function<void(double)>& progress = {});
 
 /// Adds the segments in one scene batch, each a mesh node with its display node; returns them.
 MESHSEGLOGIC_EXPORT std::vector<vtkMRMLMeshNode*> AddSegmentation(vtkMeshSegScene* scene, const SegmentationRead& read);

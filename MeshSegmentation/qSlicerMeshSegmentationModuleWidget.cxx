@@ -1070,10 +1070,20 @@ bool qSlicerMeshSegmentationModuleWidget::importSegmentation(const QString& file
   auto read = std::make_shared<meshseg::SegmentationRead>();
   const bool started = this->App->runTask(
     "Import segmentation",
-    [path, grid, read](const std::atomic<bool>&, const std::function<void(double)>&) {
-      *read = meshseg::ReadSegmentation(path, grid);
+    [path, grid, read](const std::atomic<bool>& cancelled, const std::function<void(double)>& progress) {
+      // Cancel stops after the segment being made; nothing is added to the scene then.
+      *read = meshseg::ReadSegmentation(path, grid, "", {}, [&](double done) {
+        if (cancelled)
+          throw std::runtime_error("Cancelled");
+        progress(done);
+      });
     },
     [this, file, read](const QString& error) {
+      if (error == "Cancelled")
+      {
+        this->showStatus("Import cancelled: nothing was added", false);
+        return;
+      }
       if (!error.isEmpty())
       {
         this->showStatus(QString("Cannot import %1: %2").arg(file, error), true);
