@@ -338,6 +338,10 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
   this->FollowTimer->setSingleShot(true);
   this->FollowTimer->setInterval(50);
   connect(this->FollowTimer, &QTimer::timeout, this, [this] { this->refreshAll(); });
+  this->SyncTimer = new QTimer(this);
+  this->SyncTimer->setSingleShot(true);
+  this->SyncTimer->setInterval(0);
+  connect(this->SyncTimer, &QTimer::timeout, this, [this] { this->syncActive(); });
   this->SceneObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->SceneObserver->SetClientData(this);
   this->SceneObserver->SetCallback(&qSlicerMeshSegmentationModuleWidget::SceneCallback);
@@ -850,11 +854,11 @@ void qSlicerMeshSegmentationModuleWidget::onSceneEvent(unsigned long event, void
                       vtkMRMLEdgeMapNode::SafeDownCast(mrmlNode)))
       this->FollowTimer->start();
     if (vtkMRMLVolumeSequenceNode::SafeDownCast(mrmlNode))
-      QTimer::singleShot(0, this, [this] { this->syncActive(); });
+      this->SyncTimer->start();
     return;
   }
   if (vtkMRMLMeshNode::SafeDownCast(mrmlNode) || event == vtkMeshSegScene::NodeRemovedEvent)
-    QTimer::singleShot(0, this, [this] { this->syncActive(); }); // after the scene's batch has finished
+    this->SyncTimer->start(); // after the scene's batch has finished: once for all the nodes it added
 }
 
 void qSlicerMeshSegmentationModuleWidget::setEditingEnabled(bool enabled)

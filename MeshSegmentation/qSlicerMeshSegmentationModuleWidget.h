@@ -158,6 +158,7 @@ private:
   QAction* UndoAction = nullptr;
   QAction* RedoAction = nullptr;
   QTimer* FollowTimer = nullptr;
+  QTimer* SyncTimer = nullptr; ///< syncActive once after a burst of nodes added or removed (an import of hundreds)
   bool Syncing = false;
   unsigned long RefreshTurn = 0;
   QString EdgeUpdateAttempt; ///< the mesh state whose edges were last updated (or tried)
