@@ -175,8 +175,10 @@ SegmentDescription ReadSegment(const std::map<std::string, std::string>& fields,
     throw f.Wrong("Layer", "is not a whole number");
   const int layerCount = static_cast<int>(std::max<size_t>(layers.size(), 1));
   if (segment.layer < 0 || segment.layer >= layerCount)
-    throw DataError(what + ": Segment" + std::to_string(index) + "_Layer is " + std::to_string(segment.layer) +
-                    " but the file has " + std::to_string(layerCount) + " layer" + (layerCount == 1 ? "" : "s"));
+    throw DataError(what + ": Segment" + std::to_string(index) +
+                    (f.Has("Layer") ? "_Layer is " : " has no _Layer field, so its layer is its number, ") +
+                    std::to_string(segment.layer) + ", but the file has " + std::to_string(layerCount) + " layer" +
+                    (layerCount == 1 ? "" : "s"));
   if (f.Has("LabelValue") && !ParseNumbers(f.Text("LabelValue"), &segment.labelValue, 1))
     throw f.Wrong("LabelValue", "is not a whole number");
   if (segment.labelValue <= 0 || segment.labelValue > 16777216)
