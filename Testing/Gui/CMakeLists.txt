@@ -44,7 +44,7 @@ endforeach()
 # From a bare start, on the real MRI crops of Testing/Data/real and the shared MRI.
 add_executable(MeshStudioBareStartTest MeshStudioBareStartTest.cxx)
 set_target_properties(MeshStudioBareStartTest PROPERTIES AUTOMOC ON)
-target_link_libraries(MeshStudioBareStartTest PRIVATE MeshStudioApp MeshSegWidgets MeshSegLogic Qt5::Test VTK::RenderingCore)
+target_link_libraries(MeshStudioBareStartTest PRIVATE MeshStudioApp MeshSegWidgets MeshSegLogic Qt5::Test VTK::RenderingCore ITKCommon)
 target_compile_definitions(MeshStudioBareStartTest PRIVATE
   MESHSEG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/real"
   MESHSEG_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
