@@ -647,6 +647,7 @@ private slots:
 
     // File > Export Segmentation, then import the file again.
     const QString exported = QDir(this->Work.path()).filePath("edited.seg.nrrd");
+    QVERIFY(WaitUntilIdle(this->Window.get())); // Sticky Edges' edges after the drop: one task at a time
     answer(exported);
     exportAction->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(exported) && !this->Window->isTaskRunning(), 20000);
@@ -659,6 +660,7 @@ private slots:
     QVERIFY2(SegmentVoxels(out, 0) == SegmentVoxels(in, 0), "an untouched segment comes back voxel for voxel");
     QVERIFY2(SegmentVoxels(out, 2) == SegmentVoxels(in, 2), "an untouched segment comes back voxel for voxel");
     QVERIFY2(SegmentVoxels(out, 1) != SegmentVoxels(in, 1), "the edited segment changed");
+    QVERIFY(WaitUntilIdle(this->Window.get()));
     answer(exported);
     import->trigger();
     QTRY_COMPARE_WITH_TIMEOUT(this->meshes().size(), size_t(6), 20000);
