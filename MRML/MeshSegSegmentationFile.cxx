@@ -319,26 +319,6 @@ bool IsSegmentationFilePath(const std::string& path)
   return name.size() > 9 && name.compare(name.size() - 9, 9, ".seg.nrrd") == 0;
 }
 
-std::array<int, 6> LabelExtent(const FloatImage3& layer, int labelValue)
-{
-  const auto size = SizeOf(layer);
-  std::array<int, 6> extent{ { int(size[0]), -1, int(size[1]), -1, int(size[2]), -1 } };
-  const float* voxel = layer.GetBufferPointer();
-  const float label = static_cast<float>(labelValue);
-  for (size_t k = 0; k < size[2]; ++k)
-    for (size_t j = 0; j < size[1]; ++j)
-      for (size_t i = 0; i < size[0]; ++i, ++voxel)
-        if (*voxel == label)
-        {
-          extent[0] = std::min(extent[0], int(i)), extent[1] = std::max(extent[1], int(i));
-          extent[2] = std::min(extent[2], int(j)), extent[3] = std::max(extent[3], int(j));
-          extent[4] = std::min(extent[4], int(k)), extent[5] = std::max(extent[5], int(k));
-        }
-  if (extent[1] < 0)
-    return { 0, -1, 0, -1, 0, -1 };
-  return extent;
-}
-
 SegmentationFile ReadSegmentationFile(const std::string& path)
 {
   const std::string what = "'" + path + "'";

@@ -71,8 +71,4 @@ MESHSEGMRML_EXPORT void WriteSegmentationFile(const SegmentationFile& file, cons
 /// A colour for segment \p index that comes without one (0..1), distinct from its neighbours'.
 MESHSEGMRML_EXPORT std::array<double, 3> DefaultSegmentColor(int index);
 
-/// The segment's voxel extent in \p layer (the voxels equal to \p labelValue), empty (max < min)
-/// when there is none.
-MESHSEGMRML_EXPORT std::array<int, 6> LabelExtent(const FloatImage3& layer, int labelValue);
-
 } // namespace meshseg

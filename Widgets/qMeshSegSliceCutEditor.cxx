@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace {
@@ -183,7 +184,10 @@ void qMeshSegSliceCutEditor::refresh()
   if (this->Enabled && fits)
     this->drawSegmentCuts(meshNode, volume, axis, index);
   else
+  {
     this->SegmentCuts->VisibilityOff();
+    this->SegmentCutsDrawnFrom.clear(); // drawn again when shown again
+  }
   if (!this->Enabled || !meshNode || !fits || (display && !display->GetVisibility2D()))
   {
     for (vtkActor* actor : { this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(), this->CentreMark.Get() })
@@ -220,17 +224,30 @@ void qMeshSegSliceCutEditor::drawSegmentCuts(const vtkMRMLMeshNode* edited, vtkM
   }
   Vec3 n;
   const double offset = SlicePlane(*volume, axis, index, n);
+  std::vector<vtkMRMLMeshNode*> segments;
+  std::vector<unsigned long> drawnFrom{ static_cast<unsigned long>(axis), static_cast<unsigned long>(index),
+                                        reinterpret_cast<uintptr_t>(edited), volume->GetMTime() };
+  for (vtkMRMLMeshSegNode* node : scene->GetNodesByClass("vtkMRMLMeshNode"))
+  {
+    auto* mesh = vtkMRMLMeshNode::SafeDownCast(node);
+    vtkMRMLMeshDisplayNode* display = mesh->GetDisplayNode();
+    if (mesh == edited || itemMeshes.count(mesh) || (display && !display->GetVisibility2D()) || mesh->IsLocked())
+      continue;
+    segments.push_back(mesh);
+    drawnFrom.insert(drawnFrom.end(), { reinterpret_cast<uintptr_t>(mesh), mesh->GetPointsVersion(),
+                                        display ? display->GetMTime() : 0 });
+  }
+  if (drawnFrom == this->SegmentCutsDrawnFrom)
+    return; // nothing they show changed
+  this->SegmentCutsDrawnFrom = drawnFrom;
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   std::vector<std::unique_ptr<SegmentCutter>> kept;
-  for (vtkMRMLMeshSegNode* node : scene->GetNodesByClass("vtkMRMLMeshNode"))
+  for (vtkMRMLMeshNode* mesh : segments)
   {
-    auto* mesh = vtkMRMLMeshNode::SafeDownCast(node);
     const vtkMRMLMeshDisplayNode* display = mesh->GetDisplayNode();
-    if (mesh == edited || itemMeshes.count(mesh) || (display && !display->GetVisibility2D()) || mesh->IsLocked())
-      continue;
     auto found = std::find_if(this->SegmentCutters.begin(), this->SegmentCutters.end(), [&](const auto& c) {
       return c && c->nodeID == mesh->GetID() && c->pointsVersion == mesh->GetPointsVersion() && c->axis == axis &&
              c->cutter->GetNormal() == n;

@@ -116,6 +116,9 @@ private:
   /// The other segments' cutters, kept while their mesh and the slice axis stay the same.
   struct SegmentCutter;
   std::vector<std::unique_ptr<SegmentCutter>> SegmentCutters;
+  /// What the segment cuts were drawn from (slice, edited mesh, every mesh's points version and
+  /// display time): a refresh where none changed (every mouse move of a drag) draws them not again.
+  std::vector<unsigned long> SegmentCutsDrawnFrom;
   Vec3Array DragCentre{}, LastDrop{};
   std::vector<int> Area;
   std::vector<char> AreaMask; // per mesh vertex: in the area

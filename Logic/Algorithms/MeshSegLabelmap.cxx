@@ -182,16 +182,6 @@ FloatImage3Pointer MeshesToLabelmap(const std::vector<const SurfaceMesh*>& meshe
   return image;
 }
 
-LayeredLabelmap MeshesToLayers(const std::vector<const SurfaceMesh*>& meshes, const std::vector<double>& values,
-                               const FloatImage3& reference)
-{
-  CheckMeshesAndValues(meshes, values, "MeshesToLayers");
-  std::vector<std::vector<VoxelRun>> runs;
-  for (size_t m = 0; m < meshes.size(); ++m)
-    runs.push_back(RunsInside(*meshes[m], reference, "MeshesToLayers: mesh " + std::to_string(m + 1)));
-  return RunsToLayers(runs, values, reference);
-}
-
 FloatImage3Pointer RunsToLabelmap(const std::vector<std::vector<VoxelRun>>& runs, const std::vector<double>& values,
                                   const FloatImage3& reference)
 {

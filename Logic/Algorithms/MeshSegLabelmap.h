@@ -52,8 +52,10 @@ MESHSEGALGORITHMS_EXPORT FloatImage3Pointer MeshesToLabelmap(const std::vector<c
                                                             const std::vector<double>& values,
                                                             const FloatImage3& reference);
 
-/// Voxel runs (one list per segment, on \p reference's grid) in as few layers as keep them apart,
-/// as MeshesToLayers places meshes. Throws std::invalid_argument for a run outside the grid.
+/// Voxel runs (one list per segment, on \p reference's grid; InsideVoxelRuns of each mesh) in as
+/// few layers as keep them apart (3D Slicer's segmentation file): segment i, in list order, goes
+/// into the first layer where none of its voxels is taken and no segment has \p values[i], else
+/// into a new layer. Throws std::invalid_argument for a run outside the grid or a value 0.
 MESHSEGALGORITHMS_EXPORT LayeredLabelmap RunsToLayers(const std::vector<std::vector<VoxelRun>>& runs,
                                                      const std::vector<double>& values,
                                                      const FloatImage3& reference);
@@ -62,12 +64,5 @@ MESHSEGALGORITHMS_EXPORT LayeredLabelmap RunsToLayers(const std::vector<std::vec
 MESHSEGALGORITHMS_EXPORT FloatImage3Pointer RunsToLabelmap(const std::vector<std::vector<VoxelRun>>& runs,
                                                           const std::vector<double>& values,
                                                           const FloatImage3& reference);
-
-/// Several meshes in as few layers as keep them apart (3D Slicer's segmentation file): mesh i, in
-/// list order, goes into the first layer where none of its voxels is taken and no mesh has
-/// \p values[i], else into a new layer. Throws as MeshesToLabelmap does.
-MESHSEGALGORITHMS_EXPORT LayeredLabelmap MeshesToLayers(const std::vector<const SurfaceMesh*>& meshes,
-                                                       const std::vector<double>& values,
-                                                       const FloatImage3& reference);
 
 } // namespace meshseg

@@ -174,7 +174,9 @@ TEST(MeshSegLabelmap, LayersKeepOverlappingMeshesAndSharedValuesApart)
   const SurfaceMesh a = MakeIcosphere({ -2.0, 0.0, 0.0 }, 4.0, 4), b = MakeIcosphere({ 2.0, 0.0, 0.0 }, 4.0, 4);
   const SurfaceMesh far = MakeIcosphere({ 0.0, 0.0, 9.0 }, 2.0, 3), farther = MakeIcosphere({ 0.0, 0.0, -9.0 }, 2.0, 3);
   // b overlaps a: a second layer; far goes back into the first; farther shares a's value: not the first.
-  const LayeredLabelmap layered = MeshesToLayers({ &a, &b, &far, &farther }, { 1.0, 2.0, 3.0, 1.0 }, *grid);
+  const LayeredLabelmap layered = RunsToLayers({ InsideVoxelRuns(a, *grid), InsideVoxelRuns(b, *grid),
+                                                 InsideVoxelRuns(far, *grid), InsideVoxelRuns(farther, *grid) },
+                                               { 1.0, 2.0, 3.0, 1.0 }, *grid);
   ASSERT_EQ(layered.layers.size(), 2u);
   EXPECT_EQ(layered.layerOfMesh, (std::vector<int>{ 0, 1, 0, 1 }));
   const SurfaceMesh* meshes[] = { &a, &b, &far, &farther };
