@@ -15,6 +15,7 @@ add_library(MeshSegLogic
   Editing/MeshSegMeshTransaction.cxx
   Editing/MeshSegOperation.cxx
   Editing/MeshSegOptimisationEdits.cxx
+  Editing/MeshSegOutlineEdit.cxx
   Editing/MeshSegPropagation.cxx
   Editing/MeshSegTransformRecords.cxx
   Editing/MeshSegUndoHistory.cxx
@@ -26,6 +27,8 @@ add_library(MeshSegLogic
   vtkSlicerMeshSegmentationLogic.cxx
   vtkSlicerMeshSegmentationLogicEdges.cxx
   vtkSlicerMeshSegmentationLogicFourD.cxx
+  vtkSlicerMeshSegmentationLogicGrow.cxx
+  vtkSlicerMeshSegmentationLogicOutline.cxx
 )
 target_compile_options(MeshSegLogic PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>) # as the algorithms (Algorithms/CMakeLists.txt)
 generate_export_header(MeshSegLogic EXPORT_FILE_NAME MeshSegLogicExport.h EXPORT_MACRO_NAME MESHSEGLOGIC_EXPORT)

@@ -50,4 +50,14 @@ std::string LogicReplay::Interpolate(int vertex, const std::vector<int>& samplin
   return this->Logic.Interpolate(vertex, samplingVertices).label;
 }
 
+std::string LogicReplay::DeformToOutline(const OperationRecord& r)
+{
+  std::vector<Vec3> points;
+  for (const OperationRecord::Point& p : r.outline)
+    points.push_back(VecOf(p));
+  return this->Logic
+    .DeformToOutline(r.sliceAxis, r.sliceIndex, points, r.closed, r.kernelSize, AttenuationFromName(r.attenuation), r.strength)
+    .label;
+}
+
 } // namespace meshseg

@@ -22,6 +22,7 @@ public:
   std::string Subdivide(const std::vector<int>& faces, bool uniform) override;
   std::string Decimate(double threshold) override;
   std::string Interpolate(int vertex, const std::vector<int>& samplingVertices) override;
+  std::string DeformToOutline(const OperationRecord& record) override;
 
 protected:
   vtkSlicerMeshSegmentationLogic& Logic;

@@ -4,6 +4,7 @@
 #include "MeshSegDeformationRecord.h"
 #include "MeshSegDropStages.h"
 #include "MeshSegFormat.h"
+#include "MeshSegKernelSize.h"
 #include "MeshSegLogicReplay.h"
 #include "MeshSegOptimisationEdits.h"
 #include "MeshSegSceneLoading.h"
@@ -279,6 +280,7 @@ vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::End
   meshseg::DeformationFrame& frame = drag->press.frame;
   DeformResult result;
   result.centre = frame.centre;
+  result.kernelSize = frame.settings.kernelSize;
   result.moved = meshseg::MovedSincePress(mesh->GetMesh(), frame);
   if (result.moved == 0)
   {
@@ -331,6 +333,11 @@ void vtkSlicerMeshSegmentationLogic::CancelDrag()
   drag->transaction->Rollback();
   d.Cutters.VerticesMoved(mesh, drag->transaction->Moved());
   d.Session.RememberVersion(mesh);
+}
+
+double vtkSlicerMeshSegmentationLogic::AutoKernelSize(std::optional<double> dragLength) const
+{
+  return meshseg::AutoKernelSize(this->Internal->RequireActiveMesh()->GetMesh(), dragLength);
 }
 
 vtkSlicerMeshSegmentationLogic::DeformResult vtkSlicerMeshSegmentationLogic::Deform(

@@ -125,6 +125,7 @@ public:
     bool selfIntersectionsPrevented = false; ///< the guard scaled a stage of the drop back
     double scaledTo = 1.0;        ///< the fraction of the drag vector kept by the guard
     int refinementSplits = 0;     ///< edges the resolution keeping split (MeshSegAreaRefinement.h)
+    double kernelSize = 0.0;      ///< k, mm: the settings' or the automatic one
   };
   /// With settings.stickyEdges, EndDrag runs Sticky Edges (computing the edges first when the
   /// volume has none yet); with settings.autoSmooth it then smooths the area's vertices whose
@@ -147,10 +148,37 @@ public:
   };
   AreaPreview PreviewDragArea(int axis, int index, const Vec3& press, const meshseg::DeformationSettings& settings);
 
+  /// The kernel size the tool proposes for a drag of the active mesh (MeshSegKernelSize.h: it
+  /// follows the mesh's size, and the drag's length when known). Throws std::logic_error without
+  /// an active mesh, std::invalid_argument for a mesh that encloses no volume.
+  double AutoKernelSize(std::optional<double> dragLength = std::nullopt) const;
   /// One-shot deformation: BeginDrag, UpdateDrag(release), EndDrag.
   DeformResult Deform(int axis, int index, const Vec3& press, const Vec3& release,
                       const meshseg::DeformationSettings& settings);
 
+  /// An outline drawn on slice (axis, index) (MeshSegOutlineDeformation.h, beyond the thesis): the
+  /// mesh's cut there follows the drawn points (closed: the whole loop nearest to them; open: the
+  /// part of it between the line's ends), the surface around it following with the kernel's
+  /// falloff (\p kernelSize mm; none: AutoOutlineKernelSize for the largest move). One undo step through
+  /// the commit path (the moved vertices guarded), recorded and propagated as a drag is (the
+  /// propagation's weight scales the displacement and the kernel). Throws, changing nothing, for
+  /// fewer than 2 points (3 closed), points that are not finite, a slice the mesh does not cross.
+  /// \p strength in [0, 1]: the share of the displacement (a weighted replay's).
+  struct OutlineResult
+  {
+    std::string label;            ///< empty when nothing moved
+    int moved = 0;
+    int matched = 0;              ///< cut points that follow the line
+    int constrained = 0;          ///< vertices held by the cut
+    double kernelSize = 0.0;      ///< mm, the one given or the automatic one
+    double largestMove = 0.0;     ///< mm, of a cut point
+    bool selfIntersectionsPrevented = false;
+    double scaledTo = 1.0;
+    bool edgesRecomputed = false;
+  };
+  OutlineResult DeformToOutline(int axis, int index, const std::vector<Vec3>& points, bool closed = true,
+                                std::optional<double> kernelSize = std::nullopt,
+                                meshseg::Attenuation attenuation = meshseg::Attenuation::Gauss, double strength = 1.0);
   /// Transformations of the whole active mesh (sec. 4.7); the centre defaults to the mesh's.
   std::string Translate(const Vec3& vector);
   std::string Rotate(const Vec3& axis, double angleDegrees, const std::optional<Vec3>& centre = std::nullopt);
@@ -197,6 +225,16 @@ public:
   std::string SetMeshFromLabelmap(vtkMRMLMeshSegVolumeNode* labelmap, double label,
                                   const meshseg::LabelmapSurfaceSettings& settings = {});
 
+  /// A start grown from one click (MeshSegRegionGrowing.h, beyond the thesis): the region of the
+  /// active volume connected to \p point whose intensities are like the click's, within a box of
+  /// \p radius mm (none: 10, 20, 40 mm until the region stays inside), turned into a valid mesh
+  /// as a labelmap is (LabelmapToMesh). With an active mesh, that mesh is replaced, one undo step
+  /// ("Grow from click ..."); in a bare start (SetActiveVolume) a new mesh node "Grown" is added
+  /// and made active, as placing a start sphere adds one. Returns the mesh node. Throws, changing
+  /// nothing: std::logic_error without an active volume or during a drag, std::invalid_argument
+  /// for a point outside the volume or a bad radius, std::runtime_error when the region leaks past
+  /// its box (the message says so and what to do).
+  vtkMRMLMeshNode* GrowFromClick(const Vec3& point, std::optional<double> radius = std::nullopt);
   struct EdgeResult
   {
     size_t edgeVoxels = 0;

@@ -23,6 +23,7 @@
 #include "vtkSlicerMeshSegmentationLogic.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QActionGroup>
 #include <QCheckBox>
 #include <QColorDialog>
@@ -169,6 +170,7 @@ qSlicerMeshSegmentationModuleWidget::qSlicerMeshSegmentationModuleWidget(qMeshSt
     });
     connect(editor, &qMeshSegSliceCutEditor::message, this, &qSlicerMeshSegmentationModuleWidget::showStatus);
     connect(editor, &qMeshSegSliceCutEditor::sphereRequested, this, &qSlicerMeshSegmentationModuleWidget::addStartSphere);
+    connect(editor, &qMeshSegSliceCutEditor::growRequested, this, &qSlicerMeshSegmentationModuleWidget::growStart);
   }
   qMeshStudioView* threeD = app->threeDView();
   this->ThreeDEditor = new qMeshSegThreeDEditor(this->Logic, this->Settings, threeD->renderWidget(), threeD->renderer(),
@@ -376,6 +378,13 @@ void qSlicerMeshSegmentationModuleWidget::buildToolBar()
   sphere->setToolTip("Place start sphere (p): the next left click in a slice view puts it there; Escape stops");
   sphere->setObjectName("Place start sphere");
   connect(sphere, &QAction::triggered, this, [this] { this->Settings->setPlacingSphere(!this->Settings->isPlacingSphere()); });
+  QAction* grow = this->ToolBar->addAction("Grow");
+  grow->setShortcut(QKeySequence(Qt::Key_G));
+  grow->setShortcutContext(Qt::WindowShortcut);
+  grow->setToolTip("Grow from click (g): the next left click in a slice view grows a start mesh from the image there; "
+                   "Escape stops");
+  grow->setObjectName("Grow from click");
+  connect(grow, &QAction::triggered, this, [this] { this->Settings->setGrowing(!this->Settings->isGrowing()); });
   // The modes of the Transform / Deform area, one key each (keys 1 to 6).
   auto* modes = new QActionGroup(this);
   const struct
@@ -446,6 +455,11 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   this->PlaceSphere = new QPushButton("Place start sphere", box);
   this->PlaceSphere->setCheckable(true);
   this->PlaceSphere->setToolTip("Then click in a slice view: a start sphere is placed at that point (p; Escape stops)");
+  this->GrowStart = new QPushButton("Grow from click", box);
+  this->GrowStart->setCheckable(true);
+  this->GrowStart->setToolTip("Then click on the structure in a slice view: the region of similar intensity around "
+                              "the click, within 10 to 40 mm, becomes the start mesh (g; Escape stops). It replaces "
+                              "the active mesh (one undo step), or is a new mesh in a bare start");
   grid->addWidget(this->MeshSelector, 0, 0, 1, 4);
   grid->addWidget(rename, 1, 0, 1, 2);
   grid->addWidget(this->DeleteButton, 1, 2, 1, 2);
@@ -457,13 +471,14 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   grid->addWidget(this->Opacity, 3, 3);
   grid->addWidget(this->SphereRadius, 4, 0, 1, 2);
   grid->addWidget(this->PlaceSphere, 4, 2, 1, 2);
+  grid->addWidget(this->GrowStart, 5, 2, 1, 2);
   this->LabelValue = new QSpinBox(box);
   this->LabelValue->setRange(0, 16777216);
   this->LabelValue->setSpecialValueText("auto");
   this->LabelValue->setToolTip("The segment's label value in exported labelmaps and .seg.nrrd files (auto: the "
                                "smallest free one on export)");
-  grid->addWidget(new QLabel("Label value", box), 5, 0, 1, 2);
-  grid->addWidget(this->LabelValue, 5, 2, 1, 2);
+  grid->addWidget(new QLabel("Label value", box), 6, 0, 1, 2);
+  grid->addWidget(this->LabelValue, 6, 2, 1, 2);
   connect(this->LabelValue, QOverload<int>::of(&QSpinBox::valueChanged), this, [this](int value) {
     if (vtkMRMLMeshNode* mesh = this->chosenMesh())
     {
@@ -530,6 +545,8 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   });
   connect(this->PlaceSphere, &QPushButton::toggled, this->Settings, &qMeshSegEditSettings::setPlacingSphere);
   connect(this->Settings, &qMeshSegEditSettings::placingSphereChanged, this->PlaceSphere, &QPushButton::setChecked);
+  connect(this->GrowStart, &QPushButton::toggled, this->Settings, &qMeshSegEditSettings::setGrowing);
+  connect(this->Settings, &qMeshSegEditSettings::growingChanged, this->GrowStart, &QPushButton::setChecked);
   connect(this->MeshSelector, QOverload<int>::of(&QComboBox::activated), this, [this](int) {
     // The user's choice: it becomes the displayed volume's mesh.
     this->makeActive(this->chosenMesh());
@@ -732,6 +749,16 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
 
 void qSlicerMeshSegmentationModuleWidget::updateHistory()
 {
+  // After every operation and change of the active mesh: the kernel that follows its size.
+  if (this->Settings->kernelFollowsMesh() && this->Logic->GetActiveMesh() && !this->App->isTaskRunning())
+    try
+    {
+      this->Settings->setAutomaticKernelSize(this->Logic->AutoKernelSize());
+    }
+    catch (const std::exception&)
+    {
+      // a mesh that encloses no volume: the kernel stays as it is
+    }
   this->History->setHistory(this->Logic->GetHistoryLabels(), this->Logic->GetRedoLabels());
   this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->App->isTaskRunning());
   this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->App->isTaskRunning());
@@ -1143,6 +1170,40 @@ bool qSlicerMeshSegmentationModuleWidget::exportSegmentation(const QString& file
   if (!started)
     this->showStatus("Another task is running", true);
   return started;
+}
+
+void qSlicerMeshSegmentationModuleWidget::growStart(double x, double y, double z)
+{
+  this->Settings->setGrowing(false);
+  if (this->App->isTaskRunning())
+  {
+    this->showStatus("Another task is running", true);
+    return;
+  }
+  vtkMRMLMeshSegVolumeNode* volume = this->App->displayedVolume();
+  if (!volume)
+    return;
+  try
+  {
+    if (!this->Logic->GetActiveMesh() && this->Logic->GetActiveVolume() != volume)
+      this->Logic->SetActiveVolume(volume);
+    const bool replaces = this->Logic->GetActiveMesh() != nullptr;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    vtkMRMLMeshNode* mesh = this->Logic->GrowFromClick({ x, y, z });
+    QApplication::restoreOverrideCursor();
+    this->makeActive(mesh);
+    this->showStatus(QString("%1 (%2 triangles)%3")
+                       .arg(replaces ? QString::fromStdString(this->Logic->GetHistoryLabels().back())
+                                     : QString("Grown from the click at (%1, %2, %3) mm").arg(x, 0, 'f', 1).arg(y, 0, 'f', 1).arg(z, 0, 'f', 1))
+                       .arg(mesh->GetMesh().n_faces())
+                       .arg(replaces ? "; it replaced the mesh (ctrl+z brings it back)" : ""),
+                     false);
+  }
+  catch (const std::exception& e)
+  {
+    QApplication::restoreOverrideCursor();
+    this->showStatus(e.what(), true);
+  }
 }
 
 void qSlicerMeshSegmentationModuleWidget::addStartSphere(double x, double y, double z)

@@ -82,6 +82,8 @@ public slots:
   bool exportSegmentation(const QString& file);
   /// A start sphere (20480 triangles) at a point with the panel's radius, made active.
   void addStartSphere(double x, double y, double z);
+  /// Grow from click (vtkSlicerMeshSegmentationLogic::GrowFromClick) at a slice view's click.
+  void growStart(double x, double y, double z);
   /// Edge detection with the area's settings, off the GUI thread.
   void detectEdges();
   /// The chosen mesh (the Mesh box) renamed, deleted from the scene, or coloured; false (with a
@@ -143,6 +145,7 @@ private:
   QComboBox* MeshSelector = nullptr;
   QDoubleSpinBox* SphereRadius = nullptr;
   QPushButton* PlaceSphere = nullptr;
+  QPushButton* GrowStart = nullptr;
   QPushButton* RenameButton = nullptr;
   QPushButton* SaveButton = nullptr;
   QPushButton* DeleteButton = nullptr;

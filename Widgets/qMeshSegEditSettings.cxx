@@ -40,7 +40,20 @@ void qMeshSegEditSettings::setKernelSize(double millimetres)
 {
   if (!std::isfinite(millimetres))
     return;
+  this->setKernelFollowsMesh(false);
   millimetres = std::clamp(millimetres, MinimumKernelSize, MaximumKernelSize);
+  if (millimetres == this->KernelSize)
+    return;
+  this->KernelSize = millimetres;
+  emit this->kernelSizeChanged(millimetres);
+}
+
+void qMeshSegEditSettings::setAutomaticKernelSize(double millimetres)
+{
+  if (!this->KernelFollows || !std::isfinite(millimetres))
+    return;
+  // To the tenth of a millimetre the slider and the spin box show.
+  millimetres = std::clamp(std::round(millimetres * 10.0) / 10.0, MinimumKernelSize, MaximumKernelSize);
   if (millimetres == this->KernelSize)
     return;
   this->KernelSize = millimetres;
@@ -85,12 +98,32 @@ void qMeshSegEditSettings::clearCentre()
   emit this->centreChanged();
 }
 
+void qMeshSegEditSettings::setKernelFollowsMesh(bool on)
+{
+  if (on == this->KernelFollows)
+    return;
+  this->KernelFollows = on;
+  emit this->kernelFollowsMeshChanged(on);
+}
+
 void qMeshSegEditSettings::setPlacingSphere(bool on)
 {
   if (on == this->PlacingSphere)
     return;
+  if (on)
+    this->setGrowing(false);
   this->PlacingSphere = on;
   emit this->placingSphereChanged(on);
+}
+
+void qMeshSegEditSettings::setGrowing(bool on)
+{
+  if (on == this->Growing)
+    return;
+  if (on)
+    this->setPlacingSphere(false);
+  this->Growing = on;
+  emit this->growingChanged(on);
 }
 
 void qMeshSegEditSettings::toggleFace(int face, bool add)

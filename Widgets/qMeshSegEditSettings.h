@@ -1,6 +1,7 @@
 #pragma once
 // What the user chose for editing in the Mesh Segmentation panel (figure 5.6, area 2) and in the
-// views: the kernel size, the mode (a transformation or a deformation method), the attenuation,
+// views: the kernel size (by default it follows the mesh's size, MeshSegKernelSize.h, until the
+// user sets one), the mode (a transformation or a deformation method), the attenuation,
 // Sticky Edges, the deformation centre clicked in a slice view, and the marked triangles and
 // interpolation vertex (sec. 5.4.5). Shared by the panel's areas and the view editors, so that the
 // kernel slider and shift+wheel in a slice view are one value.
@@ -55,14 +56,23 @@ public:
 
   /// The next left click in a slice view places a start sphere there (figure 5.6, area 1).
   bool isPlacingSphere() const { return this->PlacingSphere; }
+  /// The next left click in a slice view grows a start from the image there (beyond the thesis;
+  /// vtkSlicerMeshSegmentationLogic::GrowFromClick). Placing a sphere and growing exclude each other.
+  bool isGrowing() const { return this->Growing; }
+  /// Does the kernel follow the mesh's size (the panel's Auto, on by default)?
+  bool kernelFollowsMesh() const { return this->KernelFollows; }
 
   const std::set<int>& markedFaces() const { return this->Marked; }
   int interpolationVertex() const { return this->InterpolationVertex; }
 
 public slots:
   void setMode(Mode mode);
-  /// Clamped to [MinimumKernelSize, MaximumKernelSize].
+  /// The user's kernel, clamped to [MinimumKernelSize, MaximumKernelSize]: it no longer follows the mesh.
   void setKernelSize(double millimetres);
+  /// The kernel that follows the mesh's size, taken only while kernelFollowsMesh(), to 0.1 mm.
+  void setAutomaticKernelSize(double millimetres);
+  void setKernelFollowsMesh(bool on);
+  void setGrowing(bool on);
   void setAttenuation(meshseg::Attenuation attenuation);
   void setStickyEdges(bool on);
   void setAutoSmooth(bool on);
@@ -82,6 +92,8 @@ signals:
   void centreChanged();
   void marksChanged();
   void placingSphereChanged(bool on);
+  void growingChanged(bool on);
+  void kernelFollowsMeshChanged(bool on);
 
 private:
   Mode CurrentMode = Mode::Navigate;
@@ -91,6 +103,8 @@ private:
   bool AutoSmooth = true;
   std::optional<Centre> Clicked;
   bool PlacingSphere = false;
+  bool Growing = false;
+  bool KernelFollows = true;
   std::set<int> Marked;
   int InterpolationVertex = -1;
 };

@@ -19,6 +19,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -120,9 +121,10 @@ qMeshSegSliceCutEditor::qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* l
   this->Edges->GetProperty()->SetColor(EdgeColour[0], EdgeColour[1], EdgeColour[2]);
   this->GuardMark = MakeOverlay(GuardColour, 2.0, 12);
   this->SegmentCuts = MakeOverlay(CurrentCutColour, 1.5, 1);
+  this->OutlineMark = MakeOverlay(AreaColour, 2.0, 1);
   vtkPolyDataMapper::SafeDownCast(this->SegmentCuts->GetMapper())->ScalarVisibilityOn(); // each in its colour
   for (vtkActor* actor : { this->SegmentCuts.Get(), this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(),
-                           this->AreaCut.Get(), this->CentreMark.Get(), this->GuardMark.Get() })
+                           this->AreaCut.Get(), this->CentreMark.Get(), this->GuardMark.Get(), this->OutlineMark.Get() })
     this->Hooks.renderer->AddActor(actor);
   this->Hooks.eventWidget->installEventFilter(this);
 
@@ -144,7 +146,7 @@ qMeshSegSliceCutEditor::~qMeshSegSliceCutEditor()
 {
   this->cancelAll();
   for (vtkActor* actor : { this->SegmentCuts.Get(), this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(),
-                           this->AreaCut.Get(), this->CentreMark.Get(), this->GuardMark.Get() })
+                           this->AreaCut.Get(), this->CentreMark.Get(), this->GuardMark.Get(), this->OutlineMark.Get() })
     this->Hooks.renderer->RemoveActor(actor);
 }
 
@@ -302,7 +304,7 @@ void qMeshSegSliceCutEditor::drawCuts(vtkMRMLMeshNode* meshNode, vtkMRMLMeshSegV
   this->Hooks.renderer->GetActiveCamera()->GetDirectionOfProjection(towards);
   const double nudge = 0.1 * volume->GetSpacing()[axis];
   for (vtkActor* actor : { this->Edges.Get(), this->NeighbourCuts.Get(), this->CurrentCut.Get(), this->AreaCut.Get(),
-                           this->CentreMark.Get(), this->GuardMark.Get() })
+                           this->CentreMark.Get(), this->GuardMark.Get(), this->OutlineMark.Get() })
     actor->SetPosition(-nudge * towards[0], -nudge * towards[1], -nudge * towards[2]);
 
   const meshseg::SliceCut cut = this->Logic->CutSlice(axis, index);
@@ -540,9 +542,20 @@ bool qMeshSegSliceCutEditor::pressDeformation(const QPoint& pixel, bool right)
   {
     if (!right)
     {
-      // Sec. 5.4.3: the cut point nearest to the click becomes the centre, the area is shown.
-      const auto preview = this->Logic->PreviewDragArea(axis, index, Vec3(world[0], world[1], world[2]), settings);
-      this->Settings->setCentre(axis, index, { preview.centre[0], preview.centre[1], preview.centre[2] });
+      // A left drag draws an outline; a left click (no drag) sets the centre (sec. 5.4.3: the cut
+      // point nearest to the click, the area shown), and says why when it cannot.
+      this->DrawingOutline = true;
+      this->Outline = { { world[0], world[1], world[2] } };
+      this->PressMessage.clear();
+      try
+      {
+        const auto preview = this->Logic->PreviewDragArea(axis, index, Vec3(world[0], world[1], world[2]), settings);
+        this->Settings->setCentre(axis, index, { preview.centre[0], preview.centre[1], preview.centre[2] });
+      }
+      catch (const std::exception& e)
+      {
+        this->PressMessage = QString::fromUtf8(e.what());
+      }
       return true;
     }
     // The right press starts the drag at the clicked centre (or at the cut point under the mouse).
@@ -610,8 +623,77 @@ void qMeshSegSliceCutEditor::finishDrag()
     emit this->guardScaledBack(scaledBack); // after the step's label: the panel adds why
 }
 
+void qMeshSegSliceCutEditor::showOutline()
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(this->Outline.size()));
+  for (const Vec3Array& p : this->Outline)
+    lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  SetPolyData(this->OutlineMark, data);
+}
+
+void qMeshSegSliceCutEditor::finishOutline()
+{
+  this->DrawingOutline = false;
+  const std::vector<Vec3Array> drawn = std::move(this->Outline);
+  this->Outline.clear();
+  this->OutlineMark->VisibilityOff();
+  vtkMRMLMeshSegVolumeNode* volume = this->Logic->GetActiveVolume();
+  const int axis = this->Hooks.axis(), index = this->Hooks.sliceIndex();
+  double length = 0.0;
+  for (size_t i = 1; i < drawn.size(); ++i)
+    length += std::sqrt(vtkMath::Distance2BetweenPoints(drawn[i - 1].data(), drawn[i].data()));
+  const auto spacing = volume ? volume->GetSpacing() : vtkMRMLMeshSegVolumeNode::Vector3{ 1.0, 1.0, 1.0 };
+  const double voxel = *std::min_element(spacing.begin(), spacing.end());
+  if (!volume || drawn.size() < 3 || length < OutlineMinimumVoxels * voxel)
+  {
+    // A click: the centre was set at the press (or the press says why not).
+    if (!this->PressMessage.isEmpty())
+      emit this->message(this->PressMessage, false);
+    this->Hooks.renderNow();
+    return;
+  }
+  // Closed when it ends near where it began: within 3 voxels or a sixth of its length.
+  const double gap = std::sqrt(vtkMath::Distance2BetweenPoints(drawn.front().data(), drawn.back().data()));
+  const bool closed = gap < std::max(3.0 * voxel, length / 6.0);
+  std::vector<Vec3> points;
+  for (const Vec3Array& p : drawn)
+    points.emplace_back(p[0], p[1], p[2]);
+  QString label;
+  double scaledTo = 1.0;
+  try
+  {
+    const auto result = this->Logic->DeformToOutline(axis, index, points, closed);
+    label = QString::fromStdString(result.label);
+    if (result.selfIntersectionsPrevented && result.scaledTo < 1.0)
+      scaledTo = result.scaledTo;
+    if (label.isEmpty())
+      emit this->message("The outline moves nothing: the cut already follows it", false);
+  }
+  catch (const std::exception& e)
+  {
+    emit this->message(QString("Outline: %1").arg(QString::fromUtf8(e.what())), true);
+  }
+  this->Settings->clearCentre();
+  this->setArea({});
+  this->refresh();
+  emit this->operationFinished(label);
+  if (scaledTo < 1.0)
+    emit this->guardScaledBack(scaledTo);
+}
+
 void qMeshSegSliceCutEditor::cancelAll()
 {
+  if (this->DrawingOutline)
+  {
+    this->DrawingOutline = false;
+    this->Outline.clear();
+    this->OutlineMark->VisibilityOff();
+  }
   if (this->Dragging)
     this->Logic->CancelDrag();
   if (this->Transforming)
@@ -643,6 +725,25 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
     {
       this->Settings->setPlacingSphere(false);
       emit this->message("Placing the start sphere: stopped", false);
+      return true;
+    }
+  }
+  if (this->Settings->isGrowing() && !this->isDragging())
+  {
+    if (event->type() == QEvent::MouseButtonPress && static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton &&
+        !(static_cast<QMouseEvent*>(event)->modifiers() & Qt::ControlModifier))
+    {
+      double world[3];
+      if (this->Hooks.displayToSlice(static_cast<QMouseEvent*>(event)->pos(), world))
+        emit this->growRequested(world[0], world[1], world[2]);
+      else
+        emit this->message("Open a volume first: the start is grown from its image", true);
+      return true;
+    }
+    if (event->type() == QEvent::KeyPress && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape)
+    {
+      this->Settings->setGrowing(false);
+      emit this->message("Grow from click: stopped", false);
       return true;
     }
   }
@@ -685,9 +786,24 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
     }
     case QEvent::MouseMove:
     {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (this->DrawingOutline && (mouse->buttons() & Qt::LeftButton))
+      {
+        double at[3];
+        vtkMRMLMeshSegVolumeNode* volume = this->Logic->GetActiveVolume();
+        const auto spacing = volume->GetSpacing();
+        const double step = 0.5 * *std::min_element(spacing.begin(), spacing.end());
+        if (this->Hooks.displayToSlice(mouse->pos(), at) &&
+            vtkMath::Distance2BetweenPoints(at, this->Outline.back().data()) >= step * step)
+        {
+          this->Outline.push_back({ at[0], at[1], at[2] });
+          this->showOutline();
+          this->Hooks.renderNow();
+        }
+        return true;
+      }
       if (!this->isDragging())
         return false;
-      auto* mouse = static_cast<QMouseEvent*>(event);
       double world[3];
       if (!this->Hooks.displayToSlice(mouse->pos(), world))
         return true;
@@ -718,6 +834,11 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
         this->finishDrag();
         return true;
       }
+      if (mouse->button() == Qt::LeftButton && this->DrawingOutline)
+      {
+        this->finishOutline();
+        return true;
+      }
       return this->isDragging();
     }
     case QEvent::Wheel:
@@ -734,7 +855,7 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
     case QEvent::KeyPress:
     {
       auto* key = static_cast<QKeyEvent*>(event);
-      if (key->key() == Qt::Key_Escape && this->isDragging())
+      if (key->key() == Qt::Key_Escape && (this->isDragging() || this->DrawingOutline))
       {
         this->cancelAll();
         this->setArea({});

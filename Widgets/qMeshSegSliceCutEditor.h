@@ -8,6 +8,13 @@
 // mode a right drag translates, rotates or scales the mesh (sec. 5.4.2). Optionally the edge
 // voxels of the slice are overlaid, coloured by class.
 //
+// Beyond the thesis: in a deformation mode a left drag draws an outline (shown in yellow while it
+// is drawn); at the release the mesh's cut follows it (vtkSlicerMeshSegmentationLogic::
+// DeformToOutline, the automatic kernel), closed when the line ends near where it began, else
+// the part of the cut between its ends. A left press without a drag stays the click that sets
+// the centre. When growing is on (qMeshSegEditSettings::isGrowing) a left click asks for a start
+// grown from the image there.
+//
 // Every other segment (every other mesh of the scene shown in the slices, but the other time points'
 // or modalities' own meshes) is drawn with its cut in its own colour, thinner than the edited one.
 //
@@ -20,6 +27,7 @@
 
 #include <QObject>
 #include <QPoint>
+#include <QString>
 
 #include <array>
 #include <functional>
@@ -59,6 +67,8 @@ public:
   static constexpr double GuardColour[3] = { 1.0, 0.55, 0.0 };      ///< orange: where a scaled-back drop stopped
   /// The cuts shown on each side of the current slice (figure 5.9: two above, two below).
   static constexpr int NeighbourSlices = 2;
+  /// A left drag shorter than this (voxels) is a click, not an outline.
+  static constexpr double OutlineMinimumVoxels = 3.0;
 
   qMeshSegSliceCutEditor(vtkSlicerMeshSegmentationLogic* logic, qMeshSegEditSettings* settings,
                          qMeshSegSliceViewHooks hooks, QObject* parent = nullptr);
@@ -85,6 +95,7 @@ signals:
   void operationFinished(const QString& label);
   void areaChanged(const std::vector<int>& vertices);
   void sphereRequested(double x, double y, double z);
+  void growRequested(double x, double y, double z);
   /// The self-intersection guard kept only \p scaledTo of the drag (< 1); the view shows where.
   void guardScaledBack(double scaledTo);
   void message(const QString& text, bool error);
@@ -103,6 +114,9 @@ private:
   void setArea(std::vector<int> area);
   void updateEdgeOverlay();
   void finishDrag();
+  /// The outline drawn with the left button: the cut follows it, or it was a click.
+  void finishOutline();
+  void showOutline();
   /// The orange mark from where the scaled-back drop stopped to where the user dropped.
   void showGuardMark(const Vec3Array& stopped, const Vec3Array& dropped);
   void hideGuardMark();
@@ -112,7 +126,7 @@ private:
   qMeshSegEditSettings* Settings;
   qMeshSegSliceViewHooks Hooks;
   QTimer* FollowTimer;
-  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges, GuardMark, SegmentCuts;
+  vtkSmartPointer<vtkActor> CurrentCut, NeighbourCuts, AreaCut, CentreMark, Edges, GuardMark, SegmentCuts, OutlineMark;
   /// The other segments' cutters, kept while their mesh and the slice axis stay the same.
   struct SegmentCutter;
   std::vector<std::unique_ptr<SegmentCutter>> SegmentCutters;
@@ -125,6 +139,10 @@ private:
   bool Enabled = true;
   bool Dragging = false;
   bool Transforming = false;
+  /// The outline being drawn (left button held in a deformation mode), on the slice.
+  bool DrawingOutline = false;
+  std::vector<Vec3Array> Outline;
+  QString PressMessage; // why the left press set no centre, said if it stays a click
   bool ShowEdges = false, EdgesByClass = false;
   int EdgesShownFor = -1;       // slice index of the edge overlay
   const void* EdgesOf = nullptr; // edge map node of the overlay

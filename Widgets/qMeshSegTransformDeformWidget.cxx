@@ -45,8 +45,12 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
                             "mouse wheel in a slice view.";
   this->KernelSlider->setToolTip(kernelTip);
   this->KernelSpinBox->setToolTip(kernelTip);
+  this->KernelAutoBox = new QCheckBox("Auto", box);
+  this->KernelAutoBox->setToolTip("The kernel follows the mesh's size (half its thickness scale 3V/A, a sphere's "
+                                  "radius); setting a kernel turns this off");
   kernelRow->addWidget(this->KernelSlider, 1);
   kernelRow->addWidget(this->KernelSpinBox);
+  kernelRow->addWidget(this->KernelAutoBox);
   auto* form = new QFormLayout;
   form->addRow("Kernel size", kernelRow);
   boxLayout->addLayout(form);
@@ -136,6 +140,10 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
     if (!this->Updating)
       this->Settings->setKernelSize(value);
   });
+  connect(this->KernelAutoBox, &QCheckBox::toggled, this, [this](bool on) {
+    if (!this->Updating)
+      this->Settings->setKernelFollowsMesh(on);
+  });
   connect(this->Modes, QOverload<int>::of(&QButtonGroup::idClicked), this, [this](int id) {
     if (!this->Updating)
       this->Settings->setMode(static_cast<Mode>(id));
@@ -153,6 +161,7 @@ qMeshSegTransformDeformWidget::qMeshSegTransformDeformWidget(qMeshSegEditSetting
       this->Settings->setAutoSmooth(on);
   });
   connect(settings, &qMeshSegEditSettings::kernelSizeChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
+  connect(settings, &qMeshSegEditSettings::kernelFollowsMeshChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
   connect(settings, &qMeshSegEditSettings::modeChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
   connect(settings, &qMeshSegEditSettings::deformationOptionsChanged, this, &qMeshSegTransformDeformWidget::updateFromSettings);
   this->updateFromSettings();
@@ -193,6 +202,7 @@ void qMeshSegTransformDeformWidget::updateFromSettings()
   const double k = this->Settings->kernelSize();
   this->KernelSlider->setValue(static_cast<int>(std::lround(k / SliderStep)));
   this->KernelSpinBox->setValue(k);
+  this->KernelAutoBox->setChecked(this->Settings->kernelFollowsMesh());
   this->ModeButtons.at(this->Settings->mode())->setChecked(true);
   this->AttenuationBox->setCurrentIndex(this->Settings->attenuation() == meshseg::Attenuation::Gauss ? 0 : 1);
   this->StickyBox->setChecked(this->Settings->stickyEdges());

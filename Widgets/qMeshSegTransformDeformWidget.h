@@ -1,6 +1,6 @@
 #pragma once
 // The Transform/Deform area of the Mesh Segmentation panel (figure 5.6, area 2): the kernel size
-// slider (mm), the transformation and deformation modes, the attenuation function, Sticky Edges
+// slider (mm) and its Auto (the kernel follows the mesh's size), the transformation and deformation modes, the attenuation function, Sticky Edges
 // and the automatic smoothing after a drop. It edits a qMeshSegEditSettings and follows it (the
 // kernel size also changes with shift+wheel in a slice view). Below them the 4D buttons of
 // figure 5.6 (sec. 5.4.4): Set Mesh..., Prop. Start, Prop. End and Weight Deform, enabled for a
@@ -30,6 +30,7 @@ public:
 
   QSlider* kernelSlider() const { return this->KernelSlider; }
   QDoubleSpinBox* kernelSpinBox() const { return this->KernelSpinBox; }
+  QCheckBox* kernelAutoCheckBox() const { return this->KernelAutoBox; }
   QAbstractButton* modeButton(qMeshSegEditSettings::Mode mode) const;
   QComboBox* attenuationComboBox() const { return this->AttenuationBox; }
   QCheckBox* stickyEdgesCheckBox() const { return this->StickyBox; }
@@ -58,6 +59,7 @@ private:
   qMeshSegEditSettings* Settings;
   QSlider* KernelSlider;
   QDoubleSpinBox* KernelSpinBox;
+  QCheckBox* KernelAutoBox;
   QButtonGroup* Modes;
   std::map<qMeshSegEditSettings::Mode, QAbstractButton*> ModeButtons;
   QComboBox* AttenuationBox;

@@ -14,13 +14,16 @@ add_library(MeshSegAlgorithms
   MeshSegEdgeDetection.cxx
   MeshSegIcosphere.cxx
   MeshSegInterpolation.cxx
+  MeshSegKernelSize.cxx
   MeshSegLabelmap.cxx
   MeshSegLabelmapSurface.cxx
   MeshSegMeshEdges.cxx
   MeshSegMeshInvariants.cxx
   MeshSegMotionTracking.cxx
   MeshSegNoiseEstimate.cxx
+  MeshSegOutlineDeformation.cxx
   MeshSegQualityMetrics.cxx
+  MeshSegRegionGrowing.cxx
   MeshSegSelfIntersection.cxx
   MeshSegSliceCut.cxx
   MeshSegSliceDrag.cxx

@@ -31,6 +31,15 @@ void DeformationAreaFinder::FindAroundVertex(const SurfaceMesh& mesh, int vertex
   this->Search(mesh, &seed, 1, kernelSize, area);
 }
 
+void DeformationAreaFinder::FindAroundVertices(const SurfaceMesh& mesh, const std::vector<AreaVertex>& seeds,
+                                               double kernelSize, std::vector<AreaVertex>& area)
+{
+  for (const AreaVertex& seed : seeds)
+    if (seed.vertex < 0 || seed.vertex >= static_cast<int>(mesh.n_vertices()))
+      throw std::invalid_argument("Vertex " + std::to_string(seed.vertex) + " is not a vertex of the mesh");
+  this->Search(mesh, seeds.data(), static_cast<int>(seeds.size()), kernelSize, area);
+}
+
 void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const AreaVertex* seeds, int seedCount,
                                    double kernelSize, std::vector<AreaVertex>& area)
 {

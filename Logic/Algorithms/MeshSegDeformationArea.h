@@ -32,6 +32,10 @@ public:
   std::vector<AreaVertex> Find(const SurfaceMesh& mesh, int centreEdge, const Vec3& centre, double kernelSize);
   /// The same around a vertex (distance 0 at the vertex), into \p area (reused between calls).
   void FindAroundVertex(const SurfaceMesh& mesh, int vertex, double kernelSize, std::vector<AreaVertex>& area);
+  /// The same from several seeds, each at its start distance (a curve's vertices: the outline
+  /// deformation, MeshSegOutlineDeformation.h): the distance to the nearest seed.
+  void FindAroundVertices(const SurfaceMesh& mesh, const std::vector<AreaVertex>& seeds, double kernelSize,
+                          std::vector<AreaVertex>& area);
 
 private:
   void Search(const SurfaceMesh& mesh, const AreaVertex* seeds, int seedCount, double kernelSize,

@@ -6,6 +6,7 @@
 #include "MeshSegErrors.h"
 #include "MeshSegMeshTransaction.h"
 #include "MeshSegOptimisationEdits.h"
+#include "MeshSegOutlineEdit.h"
 #include "MeshSegSliceDrag.h"
 #include "MeshSegTransforms.h"
 
@@ -275,6 +276,16 @@ std::string ItemEditor::Interpolate(int vertex, const std::vector<int>& sampling
     [&](MeshTransaction& t, OperationRecord& r) {
       r.label = InterpolateEdit(t, this->AreaFinder, vertex, samplingVertices).label;
     },
+    Guarding::MovedVertices);
+}
+
+std::string ItemEditor::DeformToOutline(const OperationRecord& op)
+{
+  // The same outline on the item's own cut of the recorded slice (MeshSegOutlineEdit.h).
+  const SlicePlane plane = PlaneOfSlice(this->Image, op.sliceAxis, op.sliceIndex);
+  const SliceCut cut = this->CutterFor(op.sliceAxis, plane).Cut(plane.offset);
+  return this->Run(
+    op, [&](MeshTransaction& t, OperationRecord& r) { OutlineEdit(t, cut, plane, r, this->AreaFinder); },
     Guarding::MovedVertices);
 }
 

@@ -50,6 +50,7 @@ public:
   std::string Subdivide(const std::vector<int>& faces, bool uniform) override;
   std::string Decimate(double threshold) override;
   std::string Interpolate(int vertex, const std::vector<int>& samplingVertices) override;
+  std::string DeformToOutline(const OperationRecord& record) override;
 
   std::shared_ptr<const SurfaceMesh> Mesh() const { return this->Current; }
   /// The item's edges, and whether the editor detected or recomputed them.

@@ -106,6 +106,10 @@ OperationRecord RecordFromJson(const Json& json)
     r.uniform = json.value("uniform", false);
     r.threshold = json.value("threshold", 0.0);
     r.vertex = IntValue(json, "vertex", -1);
+    if (json.contains("outline"))
+      r.outline = json.at("outline").get<std::vector<OperationRecord::Point>>();
+    r.closed = json.value("closed", true);
+    r.strength = json.value("strength", 1.0);
     ValidateOperation(r);
     return r;
   }
@@ -124,18 +128,24 @@ OperationRecord::Point Scaled(const OperationRecord::Point& p, double w) { retur
 
 // The rows' parts, one function per kind and part.
 
-void ValidateDeform(const OperationRecord& r)
+/// A drag's or an outline's slice, kernel and attenuation.
+void ValidateSliceEdit(const OperationRecord& r, const char* what)
 {
   if (r.sliceAxis < 0 || r.sliceAxis > 2 || r.sliceIndex < 0)
-    throw std::invalid_argument("a deformation needs slice_axis 0, 1 or 2 and a slice_index >= 0");
-  if (!r.press || !r.release)
-    throw std::invalid_argument("a deformation needs its press and release positions");
+    throw std::invalid_argument(std::string(what) + " needs slice_axis 0, 1 or 2 and a slice_index >= 0");
   if (!(r.kernelSize > 0.0))
     throw std::invalid_argument("the kernel size must be positive");
-  if (r.method != "simple" && r.method != "normals")
-    throw std::invalid_argument("unknown deformation method '" + r.method + "' (simple or normals)");
   if (r.attenuation != "gauss" && r.attenuation != "cubic")
     throw std::invalid_argument("unknown attenuation '" + r.attenuation + "' (gauss or cubic)");
+}
+
+void ValidateDeform(const OperationRecord& r)
+{
+  ValidateSliceEdit(r, "a deformation");
+  if (!r.press || !r.release)
+    throw std::invalid_argument("a deformation needs its press and release positions");
+  if (r.method != "simple" && r.method != "normals")
+    throw std::invalid_argument("unknown deformation method '" + r.method + "' (simple or normals)");
 }
 
 void WriteDeform(Json& json, const OperationRecord& r)
@@ -158,6 +168,30 @@ void WeightDeform(OperationRecord& r, double w)
   const OperationRecord::Point d{ (*r.release)[0] - from[0], (*r.release)[1] - from[1], (*r.release)[2] - from[2] };
   const OperationRecord::Point scaled = Scaled(d, w);
   r.release = OperationRecord::Point{ from[0] + scaled[0], from[1] + scaled[1], from[2] + scaled[2] };
+  r.kernelSize *= w;
+}
+
+void ValidateOutline(const OperationRecord& r)
+{
+  ValidateSliceEdit(r, "an outline");
+  if (r.outline.size() < (r.closed ? 3u : 2u))
+    throw std::invalid_argument(std::string("an outline needs at least ") + (r.closed ? "3 points (closed)" : "2 points"));
+  if (!(r.strength >= 0.0 && r.strength <= 1.0))
+    throw std::invalid_argument("an outline's strength must be in [0, 1]");
+}
+
+void WriteOutline(Json& json, const OperationRecord& r)
+{
+  json["outline"] = r.outline;
+  json["closed"] = r.closed;
+  json["strength"] = r.strength;
+  json["attenuation"] = r.attenuation;
+  json["kernel_size"] = r.kernelSize;
+}
+
+void WeightOutline(OperationRecord& r, double w)
+{
+  r.strength *= w;
   r.kernelSize *= w;
 }
 
@@ -263,10 +297,13 @@ const OperationRow Rows[] = {
     [](const OperationRecord& r, Target& t) { return t.Decimate(r.threshold); } },
   { OperationKind::Interpolate, "interpolate", ValidateInterpolate, WriteInterpolate, nullptr,
     [](const OperationRecord& r, Target& t) { return t.Interpolate(r.vertex, r.vertices); } },
+  { OperationKind::DeformToOutline, "deform_to_outline", ValidateOutline, WriteOutline, WeightOutline,
+    [](const OperationRecord& r, Target& t) { return t.DeformToOutline(r); } },
   { OperationKind::SetMesh, "set_mesh", nullptr, nullptr, nullptr, nullptr },
   { OperationKind::Propagate, "propagate", nullptr, nullptr, nullptr, nullptr },
   { OperationKind::TrackMesh, "track_mesh", nullptr, nullptr, nullptr, nullptr },
   { OperationKind::MeshFromLabelmap, "mesh_from_labelmap", nullptr, nullptr, nullptr, nullptr },
+  { OperationKind::GrowFromClick, "grow_from_click", nullptr, nullptr, nullptr, nullptr },
 };
 
 const OperationRow& RowOf(OperationKind kind)
@@ -300,7 +337,8 @@ void ValidateOperation(const OperationRecord& r)
     throw std::invalid_argument(std::string("'") + row.name + "' changes several meshes and is not replayed");
   if (!Finite(r.press) || !Finite(r.release) || !Finite(r.vector) || !Finite(r.axis) || !Finite(r.center) ||
       !Finite(r.gradientDirection) || !std::isfinite(r.kernelSize) || !std::isfinite(r.angleDegrees) ||
-      !std::isfinite(r.factor) || !std::isfinite(r.threshold))
+      !std::isfinite(r.factor) || !std::isfinite(r.threshold) || !std::isfinite(r.strength) ||
+      !std::all_of(r.outline.begin(), r.outline.end(), [](const OperationRecord::Point& p) { return Finite(p); }))
     throw std::invalid_argument(std::string("a number of the ") + row.name + " operation is not finite");
   auto negative = [](int i) { return i < 0; };
   if (std::any_of(r.vertices.begin(), r.vertices.end(), negative) || std::any_of(r.faces.begin(), r.faces.end(), negative))

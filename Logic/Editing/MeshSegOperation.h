@@ -23,9 +23,10 @@
 
 namespace meshseg {
 
-/// What an operation does. The first eight are recorded and replayed; the next three change the
-/// meshes of several items of a 4D data set, and the last replaces a mesh by a labelmap's surface:
-/// they name their undo steps only.
+/// What an operation does. The first eight and the outline deformation are recorded and replayed;
+/// SetMesh, Propagate and TrackMesh change the meshes of several items of a 4D data set, and
+/// MeshFromLabelmap and GrowFromClick replace a mesh by a labelmap's surface or by a region grown
+/// in the image: they name their undo steps only.
 enum class OperationKind
 {
   Deform,
@@ -40,6 +41,8 @@ enum class OperationKind
   Propagate,
   TrackMesh,
   MeshFromLabelmap,
+  GrowFromClick,
+  DeformToOutline,
 };
 
 struct OperationRecord
@@ -60,6 +63,10 @@ struct OperationRecord
   bool autoSmooth = false;
   bool keepResolution = false;
   std::optional<Point> gradientDirection;
+  // Outline deformations (MeshSegOutlineDeformation.h; slice, kernel and attenuation as above)
+  std::vector<Point> outline; ///< the drawn points
+  bool closed = true;         ///< a closed outline, or an open line that replaces part of the cut
+  double strength = 1.0;      ///< the share of the outline's displacement (a propagation's weight)
   // Transformations from numbers
   std::optional<Point> vector; ///< translation
   std::optional<Point> axis;   ///< rotation axis
@@ -81,7 +88,7 @@ struct OperationRecord
 MESHSEGLOGIC_EXPORT const char* OperationName(OperationKind kind);
 /// Throws std::invalid_argument for a name no kind has.
 MESHSEGLOGIC_EXPORT OperationKind OperationKindFromName(const std::string& name);
-/// Is the kind recorded, replayed and propagated (the first eight)?
+/// Is the kind recorded, replayed and propagated (the first eight and the outline deformation)?
 MESHSEGLOGIC_EXPORT bool IsReplayable(OperationKind kind);
 /// Does the propagation weight scale it (sec. 4.14: a deformation, translation, rotation or
 /// scaling)? Optimisations replay unweighted.
@@ -98,7 +105,8 @@ MESHSEGLOGIC_EXPORT void ValidateOperation(const OperationRecord& record);
 MESHSEGLOGIC_EXPORT const std::vector<std::string>& OperationTypes();
 
 /// The record scaled by w in [0, 1] (sec. 4.14): a translation, a rotation angle and a scale's
-/// change (factor - 1), a deformation's vector and its kernel size; other kinds unchanged.
+/// change (factor - 1), a deformation's vector and its kernel size, an outline's strength and its
+/// kernel size; other kinds unchanged.
 MESHSEGLOGIC_EXPORT OperationRecord WeightOperation(const OperationRecord& record, double weight);
 
 /// What a recorded operation is replayed on: the facade's active mesh, or the mesh of a 4D item
@@ -118,6 +126,8 @@ public:
   virtual std::string Subdivide(const std::vector<int>& faces, bool uniform) = 0;
   virtual std::string Decimate(double threshold) = 0;
   virtual std::string Interpolate(int vertex, const std::vector<int>& samplingVertices) = 0;
+  /// The outline in slice (axis, index) with the record's kernel, attenuation and strength.
+  virtual std::string DeformToOutline(const OperationRecord& record) = 0;
 };
 
 /// Replays a record on a target through its kind's row; returns the label. Throws

@@ -150,9 +150,24 @@ meshseg::DeformationSettings Settings(double kernelSize, const std::string& meth
   return settings;
 }
 
+double KernelSizeArgument(const vtkSlicerMeshSegmentationLogic& logic, const py::object& kernelSize,
+                          std::optional<double> dragLength)
+{
+  if (py::isinstance<py::str>(kernelSize))
+  {
+    if (kernelSize.cast<std::string>() != "auto")
+      throw py::value_error("kernel_size must be a number of mm or 'auto', got '" + kernelSize.cast<std::string>() + "'");
+    return logic.AutoKernelSize(dragLength);
+  }
+  if (!py::isinstance<py::float_>(kernelSize) && !py::isinstance<py::int_>(kernelSize))
+    throw py::value_error("kernel_size must be a number of mm or 'auto'");
+  return kernelSize.cast<double>();
+}
+
 py::dict DeformResultToDict(const vtkSlicerMeshSegmentationLogic::DeformResult& result)
 {
   py::dict d;
+  d["kernel_size"] = result.kernelSize;
   d["moved"] = result.moved;
   d["label"] = result.label;
   d["centre"] = FromVec3(result.centre);

@@ -62,6 +62,10 @@ meshseg::Vec3 ToVec3(const Vector3& v);
 Vector3 FromVec3(const meshseg::Vec3& v);
 meshseg::DeformationSettings Settings(double kernelSize, const std::string& method, const std::string& attenuation,
                                      bool stickyEdges, bool autoSmooth, bool keepResolution);
+/// A kernel_size argument: a number (mm, > 0) or "auto", the logic's AutoKernelSize for the
+/// drag's length (unknown at a press). Throws ValueError for anything else.
+double KernelSizeArgument(const vtkSlicerMeshSegmentationLogic& logic, const py::object& kernelSize,
+                          std::optional<double> dragLength);
 py::dict DeformResultToDict(const vtkSlicerMeshSegmentationLogic::DeformResult& result);
 py::dict OptimisationResultToDict(const vtkSlicerMeshSegmentationLogic::OptimisationResult& result);
 py::dict SummaryToDict(const meshseg::Summary& s);

@@ -288,6 +288,8 @@ PYBIND11_MODULE(meshseg, m)
         l.SetActive(mesh, volume.cast<vtkMRMLMeshSegVolumeNode*>());
     }, py::arg("mesh"), py::arg("volume"), py::arg("item") = 0,
        "Edit mesh on a volume, or on item `item` of a sequence (items without a mesh get a copy).")
+    .def("set_active_volume", [](Logic& l, vtkMRMLMeshSegVolumeNode* volume) { l.SetActiveVolume(volume); },
+         py::arg("volume"), "A bare start: the volume becomes active with no mesh yet (then grow_from_click adds one).")
     .def_property_readonly("active_mesh", [](Logic& l) { return Holder<vtkMRMLMeshNode>(l.GetActiveMesh()); })
     .def_property_readonly("active_volume", [](Logic& l) { return Holder<vtkMRMLMeshSegVolumeNode>(l.GetActiveVolume()); })
     .def("slice_cut", [](Logic& l, int axis, int index) {
@@ -305,27 +307,61 @@ PYBIND11_MODULE(meshseg, m)
       }
       return polylines;
     }, py::arg("axis"), py::arg("index"), "Ordered polylines of the cut, (K, 3) arrays; closed ones repeat no point.")
-    .def("deform", [](Logic& l, int axis, int index, const Vector3& press, const Vector3& release, double kernelSize,
+    .def("deform", [](Logic& l, int axis, int index, const Vector3& press, const Vector3& release, const py::object& kernel,
                       const std::string& method, const std::string& attenuation, bool stickyEdges, bool autoSmooth,
                       bool keepResolution) {
+      const double kernelSize = KernelSizeArgument(l, kernel, (ToVec3(release) - ToVec3(press)).norm());
       return DeformResultToDict(l.Deform(axis, index, ToVec3(press), ToVec3(release),
                                          Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution)));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("release"), py::arg("kernel_size"),
        py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true,
        py::arg("auto_smooth") = true, py::arg("keep_resolution") = false,
        "One deformation: the cut point nearest to press is the centre, dropped at release (sec. 4.7, 5.4.3);\n"
+       "kernel_size in mm, or 'auto' (it follows the mesh's size and the drag's length, as kernel_size()).\n"
        "then Sticky Edges (sec. 4.8; the edges are detected first if the volume has none yet), the\n"
        "automatic smoothing of the area's vertices whose curvature normal exceeds 0.3 /mm (sec. 4.15.1)\n"
        "and the refinement of the area's stretched triangles (keep_resolution). Every stage passes the\n"
        "self-intersection guard. -> dict(moved, label, centre, snapped, smoothing_passes, edges_recomputed,\n"
-       "self_intersections_prevented, scaled_to, refinement_splits)")
-    .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, double kernelSize, const std::string& method,
+       "self_intersections_prevented, scaled_to, refinement_splits, kernel_size)")
+    .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, const py::object& kernel, const std::string& method,
                           const std::string& attenuation, bool stickyEdges, bool autoSmooth, bool keepResolution) {
+      const double kernelSize = KernelSizeArgument(l, kernel, std::nullopt);
       l.BeginDrag(axis, index, ToVec3(press),
                   Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("kernel_size"), py::arg("method") = "simple",
        py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true, py::arg("auto_smooth") = true,
        py::arg("keep_resolution") = false)
+    .def("deform_to_outline", [](Logic& l, int axis, int index, const std::vector<Vector3>& points, const py::object& kernel,
+                                 bool closed, const std::string& attenuation) {
+      std::vector<meshseg::Vec3> outline;
+      for (const Vector3& p : points)
+        outline.push_back(ToVec3(p));
+      std::optional<double> kernelSize;
+      if (!(py::isinstance<py::str>(kernel) && kernel.cast<std::string>() == "auto"))
+        kernelSize = KernelSizeArgument(l, kernel, std::nullopt);
+      const auto result = l.DeformToOutline(axis, index, outline, closed, kernelSize, meshseg::AttenuationFromName(attenuation));
+      py::dict d;
+      d["label"] = result.label;
+      d["moved"] = result.moved;
+      d["matched"] = result.matched;
+      d["constrained"] = result.constrained;
+      d["kernel_size"] = result.kernelSize;
+      d["largest_move"] = result.largestMove;
+      d["self_intersections_prevented"] = result.selfIntersectionsPrevented;
+      d["scaled_to"] = result.scaledTo;
+      d["edges_recomputed"] = result.edgesRecomputed;
+      return d;
+    }, py::arg("axis"), py::arg("index"), py::arg("points"), py::arg("kernel_size") = "auto", py::arg("closed") = true,
+       py::arg("attenuation") = "gauss",
+       "The cut of slice (axis, index) follows the drawn polyline (points: (K, 3) positions, projected onto the\n"
+       "slice): closed, the whole loop nearest to it; open, the part between the line's ends. The surface around\n"
+       "follows with the kernel's falloff (kernel_size mm, or 'auto': from the mesh's size and the largest move).\n"
+       "One undo step, guarded, recorded and propagated as a drag. -> dict(label, moved, matched, constrained,\n"
+       "kernel_size, largest_move, self_intersections_prevented, scaled_to, edges_recomputed)")
+    .def("kernel_size", [](Logic& l, std::optional<double> dragLength) { return l.AutoKernelSize(dragLength); },
+         py::arg("drag_length") = py::none(),
+         "The kernel (mm) that kernel_size='auto' takes for a drag of this length on the active mesh: it follows\n"
+         "the mesh's thickness scale R = 3V/A, clamp(2.5 * drag, 0.35 R, R), and 0.5 R without a drag.")
     .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); }, py::arg("release"))
     .def("end_drag", [](Logic& l) { return DeformResultToDict(l.EndDrag()); })
     .def("detect_edges", [](Logic& l, const std::string& method, int kernelSize, double sigma, double zeroCrossing,
@@ -382,6 +418,14 @@ PYBIND11_MODULE(meshseg, m)
        py::arg("target_edge_mm") = py::none(), py::arg("smoothing_iterations") = 10,
        "Replace the active mesh by the surface of a label (as labelmap.to_mesh makes it): one undo step;\n"
        "returns its label.")
+    .def("grow_from_click", [](Logic& l, const Vector3& point, std::optional<double> radius) {
+      return Holder<vtkMRMLMeshNode>(l.GrowFromClick(ToVec3(point), radius));
+    }, py::arg("point"), py::arg("radius") = py::none(),
+       "A start mesh grown in the active volume from the clicked point (LPS, mm): the connected region whose\n"
+       "intensities are like the click's (ITK's confidence-connected growing) within a box of `radius` mm (None:\n"
+       "10, 20, 40 mm until the region stays inside), as a valid mesh. Replaces the active mesh (one undo step),\n"
+       "or in a bare start adds a mesh node 'Grown' and makes it active. -> MeshNode. ValueError for a point\n"
+       "outside the volume, RuntimeError when the region leaks past its box.")
     .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
     .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {
       return l.Rotate(ToVec3(axis), angle, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);

@@ -44,6 +44,7 @@ meshseg_add_test_executable(MeshSegLogicTests
     MeshSegSliceCutTest.cxx
     MeshSegSmoothingTest.cxx
     MeshSegSqrt3SubdivisionTest.cxx
+    MeshSegStartsAndOutlinesTest.cxx
     MeshSegStickyEdgesTest.cxx
     MeshSegUndoHistoryTest.cxx
     vtkSlicerMeshSegmentationLogicTest.cxx

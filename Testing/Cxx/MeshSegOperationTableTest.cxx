@@ -16,7 +16,8 @@ namespace {
 const OperationKind AllKinds[] = { OperationKind::Deform,    OperationKind::Translate, OperationKind::Rotate,
                                    OperationKind::Scale,     OperationKind::Smooth,    OperationKind::Subdivide,
                                    OperationKind::Decimate,  OperationKind::Interpolate, OperationKind::SetMesh,
-                                   OperationKind::Propagate, OperationKind::TrackMesh, OperationKind::MeshFromLabelmap };
+                                   OperationKind::Propagate, OperationKind::TrackMesh, OperationKind::MeshFromLabelmap,
+                                   OperationKind::GrowFromClick, OperationKind::DeformToOutline };
 
 struct MeshState
 {
@@ -42,10 +43,11 @@ TEST(MeshSegOperationTable, NamesRoundTripAndOnlyTheSingleMeshKindsReplay)
   EXPECT_THROW(OperationName(static_cast<OperationKind>(99)), std::invalid_argument);
 
   const std::vector<std::string> replayable{ "deform", "translate", "rotate", "scale",
-                                             "smooth", "subdivide", "decimate", "interpolate" };
+                                             "smooth", "subdivide", "decimate", "interpolate", "deform_to_outline" };
   EXPECT_EQ(OperationTypes(), replayable);
   for (OperationKind kind :
-       { OperationKind::SetMesh, OperationKind::Propagate, OperationKind::TrackMesh, OperationKind::MeshFromLabelmap })
+       { OperationKind::SetMesh, OperationKind::Propagate, OperationKind::TrackMesh, OperationKind::MeshFromLabelmap,
+         OperationKind::GrowFromClick })
   {
     EXPECT_FALSE(IsReplayable(kind)) << OperationName(kind);
     OperationRecord record;
@@ -54,7 +56,8 @@ TEST(MeshSegOperationTable, NamesRoundTripAndOnlyTheSingleMeshKindsReplay)
   }
   for (OperationKind kind : AllKinds)
     EXPECT_EQ(IsMotion(kind), kind == OperationKind::Deform || kind == OperationKind::Translate ||
-                                kind == OperationKind::Rotate || kind == OperationKind::Scale)
+                                kind == OperationKind::Rotate || kind == OperationKind::Scale ||
+                                kind == OperationKind::DeformToOutline)
       << OperationName(kind);
 }
 
@@ -79,6 +82,11 @@ TEST(MeshSegOperationTable, EveryRowReplaysWhatTheLogicRecorded)
   recorded.logic->StartRecording();
   std::vector<MeshState> after;
   recorded.logic->Deform(2, 32, Vec3(20.0, 0.0, 0.5), Vec3(23.0, 1.0, 0.5), settings);
+  after.push_back(StateOf(recorded));
+  std::vector<Vec3> ellipse; // an outline on the same slice, with the automatic kernel
+  for (int i = 0; i < 24; ++i)
+    ellipse.emplace_back(22.0 * std::cos(i * M_PI / 12.0), 19.0 * std::sin(i * M_PI / 12.0), 0.5);
+  recorded.logic->DeformToOutline(2, 32, ellipse);
   after.push_back(StateOf(recorded));
   recorded.logic->Translate(Vec3(0.5, -0.25, 1.0));
   after.push_back(StateOf(recorded));
@@ -142,6 +150,11 @@ TEST(MeshSegOperationTable, ReplayCallsTheTargetWithTheRecordedNumbers)
     {
       return Log("interpolate " + std::to_string(vertex) + " " + std::to_string(sampling.size()));
     }
+    std::string DeformToOutline(const OperationRecord& r) override
+    {
+      return Log("outline " + std::to_string(r.outline.size()) + (r.closed ? " closed" : " open") + " s=" +
+                 std::to_string(r.strength));
+    }
     std::string Log(const std::string& call)
     {
       this->log.push_back(call);
@@ -157,13 +170,16 @@ TEST(MeshSegOperationTable, ReplayCallsTheTargetWithTheRecordedNumbers)
     {"type": "smooth", "smoothing": "barycentre", "iterations": 3, "vertices": [4, 5]},
     {"type": "subdivide", "faces": [], "uniform": true},
     {"type": "decimate", "threshold": 0.25},
-    {"type": "interpolate", "vertex": 7, "vertices": [1, 2, 3]}])";
+    {"type": "interpolate", "vertex": 7, "vertices": [1, 2, 3]},
+    {"type": "deform_to_outline", "slice_axis": 2, "slice_index": 3, "outline": [[0, 0, 0], [1, 0, 0]],
+     "closed": false, "strength": 0.5, "attenuation": "gauss", "kernel_size": 4}])";
   for (const OperationRecord& record : OperationsFromJson(json))
     ReplayOperation(record, target);
   const std::vector<std::string> expected{ "deform k=6.000000",     "translate 2.000000",
                                            "rotate 1.000000 15.000000 about", "scale 1.500000",
                                            "smooth barycentre 3 2", "subdivide 0 uniform",
-                                           "decimate 0.250000",     "interpolate 7 3" };
+                                           "decimate 0.250000",     "interpolate 7 3",
+                                           "outline 2 open s=0.500000" };
   EXPECT_EQ(target.log, expected);
   OperationRecord multiMesh;
   multiMesh.kind = OperationKind::Propagate;

@@ -139,7 +139,7 @@ def from_sphere(name, method, sticky):
 
 def evaluate(out, structures=None, users=USERS, failures=FAILURES):
     Path(out).mkdir(parents=True, exist_ok=True)
-    names = structures or list(json.loads((FIXTURE / "structures.json").read_text()))
+    names = structures or simulated_user.structure_names()
     corrections = [correct(n, f, m, s, out) for n in names for f in failures for m, s in users]
     spheres = [from_sphere(n, m, s) for n in names for m, s in users]
     return corrections, spheres

@@ -35,6 +35,16 @@ DRAGS = 40
 STARTS = ((0.0, 0.0, 0.0), (0.5, 0.5, 0.0), (-0.5, 0.0, 0.5))
 
 
+def structure_names(shape=None, voxel_mm=None, large=False):
+    """The fixture's structures (structures.json), in its order: by default the five small ones at
+    0.5 mm (0.5 to 0.9 cm^3) that the drag evaluation and the correction evaluation use; large=True
+    the atlas' largest labels (2 to 4.3 cm^3); voxel_mm 0.5 or 1.0 picks a grid."""
+    index = json.loads((FIXTURE / "structures.json").read_text())
+    return [n for n, e in index.items()
+            if (e["shape"] == "large") == large and (voxel_mm is None or e["voxel_mm"] == voxel_mm)
+            and (shape is None or e["shape"] == shape) and (large or voxel_mm is not None or e["voxel_mm"] == 0.5)]
+
+
 class Truth:
     """The expert label, and per slice its signed distance (mm, negative inside) in the slice plane,
     which is what the user sees and drags to."""
@@ -231,8 +241,7 @@ def segment(name, method, sticky, drags=DRAGS, guard=True, keep_resolution=False
 
 def evaluate(structures=None, methods=("simple", "normals"), sticky=(False, True), drags=DRAGS, keep_meshes=False,
              starts=STARTS):
-    index = json.loads((FIXTURE / "structures.json").read_text())
-    names = structures or list(index)
+    names = structures or structure_names()
     return [segment(n, m, s, drags, keep_mesh=keep_meshes, offset=offset)
             for n in names for m in methods for s in sticky for offset in starts]
 

@@ -26,6 +26,8 @@ foreach(test_function
     thePanelAndTheViewsFollowAChangeMadeOutside
     edgeOverlayShowsTheDetectedEdges
     aStartSphereIsPlacedWhereTheUserClicks
+    aLeftDragDrawsAnOutlineThatTheCutFollows
+    growFromClickReplacesTheStartAsTheLogicDoes
     aStartSphereOnAFourDDataSetIsTheDisplayedItemsMesh
     aClickInTheHistoryGoesBackToThatStep
     aFourDDataSetSwitchesVolumesWithTheArrowKeys

@@ -9,6 +9,7 @@
 #include "MeshSegMeshInvariants.h"
 #include "MeshSegSceneLoading.h"
 #include "MeshSegSelfIntersection.h"
+#include "MeshSegSliceCut.h"
 #include "qMeshSegEditSettings.h"
 #include "qMeshSegSetMeshDialog.h"
 #include "qMeshSegSliceCutEditor.h"
@@ -46,6 +47,7 @@
 #include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkCamera.h>
+#include <vtkMath.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkImageData.h>
@@ -206,7 +208,9 @@ private slots:
     auto* editor = this->Panel->findChildren<qMeshSegSliceCutEditor*>().at(0);
     QVERIFY(!editor->areaVertices().empty());
 
-    // Right drag 24 pixels to the right in 6 moves.
+    // Right drag 24 pixels to the right in 6 moves, with the kernel of the press (it follows the
+    // mesh's size afterwards).
+    const meshseg::DeformationSettings settings = this->settings()->deformationSettings();
     QTest::mousePress(widget, Qt::RightButton, Qt::NoModifier, start);
     QPoint end = start;
     for (int step = 1; step <= 6; ++step)
@@ -221,7 +225,6 @@ private slots:
     QVERIFY(view->displayToSlice(end, release));
 
     // The same drag through the logic.
-    meshseg::DeformationSettings settings = this->settings()->deformationSettings();
     const auto result = ref->logic->Deform(view->axis(), view->sliceIndex(), Vec3(centre[0], centre[1], centre[2]),
                                            Vec3(release[0], release[1], release[2]), settings);
     const auto after = Points(this->mesh());
@@ -528,6 +531,87 @@ private slots:
     QVERIFY(selector);
     QCOMPARE(selector->currentText(), QString("Sphere"));
     QVERIFY(!FindButton<QPushButton>(this->Panel, "Place start sphere")->isChecked());
+  }
+
+  void aLeftDragDrawsAnOutlineThatTheCutFollows()
+  {
+    auto ref = this->reference();
+    this->chooseMode("Simple deformation");
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    QWidget* widget = view->renderWidget();
+    const int axis = view->axis(), index = view->sliceIndex();
+    // A circle 2 mm outside the sphere's cut, about the cut's centre, drawn in 36 mouse moves.
+    const meshseg::SliceCut cut = ref->logic->CutSlice(axis, index);
+    Vec3 centre(0, 0, 0);
+    for (const auto& p : cut.points)
+      centre += p.position;
+    centre /= static_cast<double>(cut.points.size());
+    const double radius = (cut.points[0].position - centre).norm() + 2.0;
+    std::vector<QPoint> pixels;
+    for (int i = 0; i <= 36; ++i)
+    {
+      const double a = 2.0 * M_PI * i / 36.0;
+      const double world[3] = { centre[0] + radius * std::cos(a), centre[1] + radius * std::sin(a), centre[2] };
+      pixels.push_back(view->worldToDisplay(world).toPoint());
+    }
+    const auto before = Points(this->mesh());
+    QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, pixels.front());
+    for (const QPoint& pixel : pixels)
+      SendMove(widget, pixel, Qt::LeftButton);
+    QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, pixels.back());
+    QCOMPARE(this->historyList()->count(), 1);
+    QVERIFY2(this->historyList()->item(0)->text().startsWith("Outline (closed"), qPrintable(this->historyList()->item(0)->text()));
+    // The cut now runs along the drawn circle, to a pixel (the mouse positions are whole pixels).
+    QCOMPARE(axis, 2); // the axial view of the demo volume (identity directions): the plane z = centre's
+    double origin[3], right[3];
+    QVERIFY(view->displayToSlice(QPoint(0, 0), origin) && view->displayToSlice(QPoint(1, 0), right));
+    const double pixelMm = std::sqrt(vtkMath::Distance2BetweenPoints(origin, right));
+    meshseg::SliceCutter cutter(this->mesh()->GetMesh(), Vec3(0, 0, 1), 1.0);
+    const meshseg::SliceCut moved = cutter.Cut(centre[2]);
+    QCOMPARE(moved.polylines.size(), size_t(1));
+    for (const auto& p : moved.points)
+    {
+      const double off = std::abs(Vec3(p.position[0] - centre[0], p.position[1] - centre[1], 0.0).norm() - radius);
+      QVERIFY2(off < 1.5 * pixelMm + 0.1, qPrintable(QString("%1 mm off the drawn circle").arg(off)));
+    }
+    QCOMPARE(meshseg::CountSelfIntersections(this->mesh()->GetMesh()), size_t(0));
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0);
+  }
+
+  void growFromClickReplacesTheStartAsTheLogicDoes()
+  {
+    auto ref = this->reference();
+    qMeshStudioSliceViewWidget* view = this->Window->sliceViewWidget(0);
+    // The click at structure a of the demo phantom (-21, -2, -1 mm): its axial slice first.
+    const double world[3] = { -21.0, -2.0, -1.0 };
+    vtkMRMLMeshSegVolumeNode* volume = this->Window->displayedVolume();
+    view->setSliceIndex(static_cast<int>(std::lround(volume->PhysicalToIndex({ world[0], world[1], world[2] })[2])));
+    double onSlice[3];
+    const QPoint pixel = view->worldToDisplay(world).toPoint();
+    QVERIFY(view->displayToSlice(pixel, onSlice));
+    const size_t faces = this->mesh()->GetMesh().n_faces();
+    FindButton<QPushButton>(this->Panel, "Grow from click")->click();
+    QVERIFY(this->settings()->isGrowing());
+    QTest::mouseClick(view->renderWidget(), Qt::LeftButton, Qt::NoModifier, pixel);
+    QVERIFY(!this->settings()->isGrowing());
+    QCOMPARE(this->historyList()->count(), 1);
+    QVERIFY2(this->historyList()->item(0)->text().startsWith("Grow from click"), qPrintable(this->historyList()->item(0)->text()));
+    ref->logic->GrowFromClick(Vec3(onSlice[0], onSlice[1], onSlice[2]));
+    QCOMPARE(MaxDifference(Points(this->mesh()), Points(ref->mesh)), 0.0);
+    QCOMPARE(QString::fromStdString(meshseg::MeshInvariantViolation(this->mesh()->GetMesh(), true)), QString());
+    // The kernel follows the grown mesh (Auto), until the user sets one.
+    QVERIFY(this->settings()->kernelFollowsMesh());
+    QCOMPARE(this->settings()->kernelSize(), std::round(ref->logic->AutoKernelSize() * 10.0) / 10.0);
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(this->mesh()->GetMesh().n_faces(), faces);
+    this->settings()->setKernelSize(7.0);
+    QVERIFY(!this->settings()->kernelFollowsMesh());
+    QCheckBox* automatic = nullptr;
+    for (QCheckBox* box : this->Panel->findChildren<QCheckBox*>())
+      if (box->text() == "Auto")
+        automatic = box;
+    QVERIFY(automatic && !automatic->isChecked());
   }
 
   void aClickInTheHistoryGoesBackToThatStep()

@@ -5,7 +5,7 @@ set(MESHSEG_PYTEST_ENVIRONMENT
   "MESHSEG_CLI=$<TARGET_FILE:meshseg>"
   "MESHSEG_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data"
   "PYTHONDONTWRITEBYTECODE=1")
-foreach(test_file test_bindings test_cli test_logic test_propagation test_segmentations test_segmentation_files test_hostile_inputs test_bad_corpus
+foreach(test_file test_bindings test_cli test_fewer_interactions test_logic test_propagation test_segmentations test_segmentation_files test_hostile_inputs test_bad_corpus
     test_soak)
   add_test(NAME python_${test_file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py)

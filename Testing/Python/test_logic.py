@@ -7,17 +7,6 @@ import pytest
 import meshseg
 
 
-@pytest.fixture
-def setup(demo):
-    scene = meshseg.Scene()
-    vol = scene.add_volume_from_file(str(demo / "mr_brain.nrrd"))
-    # A sphere on the tumour; axial slice 27 is at z = -47 + 2 * 27 = 7 mm.
-    mesh = scene.add_icosphere(center=(0.0, 36.0, 8.0), radius=9.0, subdivisions=4)
-    logic = meshseg.Logic(scene)
-    logic.set_active(mesh, vol)
-    return scene, vol, mesh, logic
-
-
 def test_slice_cut_is_a_closed_circle(setup):
     scene, vol, mesh, logic = setup
     lines = logic.slice_cut(2, 27)

@@ -1,0 +1,156 @@
+#include "MeshSegRegionGrowing.h"
+
+#include "MeshSegFormat.h"
+
+#include <itkConfidenceConnectedImageFilter.h>
+#include <itkImage.h>
+#include <itkRegionOfInterestImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace meshseg {
+
+namespace {
+
+using Region = FloatImage3::RegionType;
+
+Region BoxAround(const FloatImage3& image, const FloatImage3::IndexType& seed, double radius)
+{
+  const Region whole = image.GetLargestPossibleRegion();
+  FloatImage3::IndexType lo;
+  FloatImage3::SizeType size;
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    const auto reach = static_cast<itk::IndexValueType>(std::ceil(radius / image.GetSpacing()[a]));
+    const auto first = std::max(whole.GetIndex()[a], seed[a] - reach);
+    const auto last = std::min(whole.GetIndex()[a] + static_cast<itk::IndexValueType>(whole.GetSize()[a]) - 1, seed[a] + reach);
+    lo[a] = first;
+    size[a] = static_cast<itk::SizeValueType>(last - first + 1);
+  }
+  return Region(lo, size);
+}
+
+/// Background voxels not connected (6-neighbours) to the box's faces become inside; returns
+/// whether the region itself reaches a face of the box (the image's border included: a region
+/// that fills a crop to its border cannot be told from a leak).
+bool FillCavitiesAndCheckFaces(FloatImage3& box)
+{
+  const auto size = box.GetLargestPossibleRegion().GetSize();
+  const size_t nx = size[0], ny = size[1], nz = size[2];
+  float* v = box.GetBufferPointer();
+  std::vector<unsigned char> outside(nx * ny * nz, 0);
+  std::vector<size_t> stack;
+  bool reachesFace = false;
+  for (size_t z = 0; z < nz; ++z)
+    for (size_t y = 0; y < ny; ++y)
+      for (size_t x = 0; x < nx; ++x)
+      {
+        if (x != 0 && x + 1 != nx && y != 0 && y + 1 != ny && z != 0 && z + 1 != nz)
+          continue;
+        const size_t i = x + nx * (y + ny * z);
+        if (v[i] != 0.0f)
+          reachesFace = true;
+        else if (!outside[i])
+        {
+          outside[i] = 1;
+          stack.push_back(i);
+        }
+      }
+  while (!stack.empty())
+  {
+    const size_t i = stack.back();
+    stack.pop_back();
+    const size_t x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
+    const size_t next[6] = { x > 0 ? i - 1 : i, x + 1 < nx ? i + 1 : i, y > 0 ? i - nx : i,
+                             y + 1 < ny ? i + nx : i, z > 0 ? i - nx * ny : i, z + 1 < nz ? i + nx * ny : i };
+    for (const size_t n : next)
+      if (!outside[n] && v[n] == 0.0f)
+      {
+        outside[n] = 1;
+        stack.push_back(n);
+      }
+  }
+  for (size_t i = 0; i < outside.size(); ++i)
+    v[i] = outside[i] ? 0.0f : 1.0f;
+  return reachesFace;
+}
+
+GrownRegion GrowInBox(const FloatImage3& image, const FloatImage3::IndexType& seed, double radius,
+                      const RegionGrowingSettings& settings, bool& leaked)
+{
+  const Region box = BoxAround(image, seed, radius);
+  auto crop = itk::RegionOfInterestImageFilter<FloatImage3, FloatImage3>::New();
+  crop->SetInput(&image);
+  crop->SetRegionOfInterest(box);
+  auto grow = itk::ConfidenceConnectedImageFilter<FloatImage3, FloatImage3>::New();
+  grow->SetInput(crop->GetOutput());
+  grow->SetMultiplier(settings.multiplier);
+  grow->SetNumberOfIterations(static_cast<unsigned>(settings.iterations));
+  grow->SetInitialNeighborhoodRadius(static_cast<unsigned>(settings.neighbourhoodRadius));
+  grow->SetReplaceValue(1.0f);
+  // The crop's index starts at 0 (its origin moves to the box's first voxel).
+  FloatImage3::IndexType seedInBox;
+  for (unsigned a = 0; a < 3; ++a)
+    seedInBox[a] = seed[a] - box.GetIndex()[a];
+  grow->SetSeed(seedInBox);
+  grow->Update();
+  GrownRegion region;
+  region.labelmap = grow->GetOutput();
+  region.labelmap->DisconnectPipeline();
+  region.radius = radius;
+  leaked = FillCavitiesAndCheckFaces(*region.labelmap);
+  const float* v = region.labelmap->GetBufferPointer();
+  region.voxels = static_cast<size_t>(std::count(v, v + region.labelmap->GetLargestPossibleRegion().GetNumberOfPixels(), 1.0f));
+  return region;
+}
+
+} // namespace
+
+GrownRegion GrowRegion(const FloatImage3& image, const Vec3& seed, const RegionGrowingSettings& settings)
+{
+  if (settings.radius && !(std::isfinite(*settings.radius) && *settings.radius > 0.0))
+    throw std::invalid_argument("The growing radius must be a positive number of mm");
+  if (!(std::isfinite(settings.multiplier) && settings.multiplier > 0.0))
+    throw std::invalid_argument("The growing multiplier must be positive");
+  if (settings.iterations < 0 || settings.neighbourhoodRadius < 0)
+    throw std::invalid_argument("The growing iterations and neighbourhood radius must be >= 0");
+  if (!(std::isfinite(seed[0]) && std::isfinite(seed[1]) && std::isfinite(seed[2])))
+    throw std::invalid_argument("The seed must be finite");
+  FloatImage3::PointType point;
+  for (unsigned a = 0; a < 3; ++a)
+    point[a] = seed[a];
+  FloatImage3::IndexType index;
+  if (!image.TransformPhysicalPointToIndex(point, index))
+    throw std::invalid_argument("The seed " + Format("(%.1f, %.1f, %.1f)", seed[0], seed[1], seed[2]) +
+                                " mm lies outside the image");
+  std::vector<double> radii;
+  if (settings.radius)
+    radii = { *settings.radius };
+  else
+    for (double r = SmallestGrowingBox; r <= LargestGrowingBox; r *= 2.0)
+      radii.push_back(r);
+  GrownRegion region;
+  bool leaked = true;
+  for (const double radius : radii)
+  {
+    region = GrowInBox(image, index, radius, settings, leaked);
+    if (!leaked)
+      break;
+  }
+  if (leaked)
+    throw std::runtime_error("The region grown from " + Format("(%.1f, %.1f, %.1f)", seed[0], seed[1], seed[2]) +
+                             " mm leaks past its box (" + Format("%g", region.radius) +
+                             " mm around the click): its intensities continue into the surroundings. Click nearer the "
+                             "structure's centre, give a larger radius if the structure is larger, or start from a sphere");
+  const int n = 2 * settings.neighbourhoodRadius + 1;
+  if (region.voxels <= static_cast<size_t>(n * n * n))
+    throw std::runtime_error("The region grown from " + Format("(%.1f, %.1f, %.1f)", seed[0], seed[1], seed[2]) +
+                             " mm holds only the click's neighbourhood (" + std::to_string(region.voxels) +
+                             " voxels): the image is flat or too noisy there");
+  return region;
+}
+
+} // namespace meshseg
