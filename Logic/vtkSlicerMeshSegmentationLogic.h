@@ -20,6 +20,7 @@
 #include "MeshSegLogicExport.h"
 #include "MeshSegMotionTracking.h"
 #include "MeshSegOperation.h"
+#include "MeshSegRegionGrowing.h"
 #include "MeshSegSmoothing.h"
 #include "MeshSegUndoHistory.h"
 
@@ -234,7 +235,9 @@ public:
   /// nothing: std::logic_error without an active volume or during a drag, std::invalid_argument
   /// for a point outside the volume or a bad radius, std::runtime_error when the region leaks past
   /// its box (the message says so and what to do).
-  vtkMRMLMeshNode* GrowFromClick(const Vec3& point, std::optional<double> radius = std::nullopt);
+  /// \p method: confidence-connected growing (the default) or a geodesic active contour.
+  vtkMRMLMeshNode* GrowFromClick(const Vec3& point, std::optional<double> radius = std::nullopt,
+                                 meshseg::GrowingMethod method = meshseg::GrowingMethod::ConfidenceConnected);
   struct EdgeResult
   {
     size_t edgeVoxels = 0;

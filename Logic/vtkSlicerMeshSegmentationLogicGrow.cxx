@@ -18,7 +18,8 @@ using meshseg::EditSession;
 using meshseg::OperationRecord;
 using meshseg::SurfaceMesh;
 
-vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::GrowFromClick(const Vec3& point, std::optional<double> radius)
+vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::GrowFromClick(const Vec3& point, std::optional<double> radius,
+                                                               meshseg::GrowingMethod method)
 {
   vtkInternal& d = *this->Internal;
   vtkMRMLMeshSegVolumeNode* volume = d.ActiveVolume();
@@ -33,6 +34,7 @@ vtkMRMLMeshNode* vtkSlicerMeshSegmentationLogic::GrowFromClick(const Vec3& point
   d.Stage("grow from click");
   meshseg::RegionGrowingSettings growing;
   growing.radius = radius;
+  growing.method = method;
   const meshseg::GrownRegion region = meshseg::GrowRegion(*volume->GetImage(), point, growing);
   d.Stage("labelmap to mesh");
   meshseg::LabelmapSurface surface = meshseg::LabelmapToMesh(*region.labelmap, 1.0);

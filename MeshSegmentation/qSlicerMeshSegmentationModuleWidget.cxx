@@ -1192,12 +1192,14 @@ void qSlicerMeshSegmentationModuleWidget::growStart(double x, double y, double z
     vtkMRMLMeshNode* mesh = this->Logic->GrowFromClick({ x, y, z });
     QApplication::restoreOverrideCursor();
     this->makeActive(mesh);
-    this->showStatus(QString("%1 (%2 triangles)%3")
-                       .arg(replaces ? QString::fromStdString(this->Logic->GetHistoryLabels().back())
-                                     : QString("Grown from the click at (%1, %2, %3) mm").arg(x, 0, 'f', 1).arg(y, 0, 'f', 1).arg(z, 0, 'f', 1))
-                       .arg(mesh->GetMesh().n_faces())
-                       .arg(replaces ? "; it replaced the mesh (ctrl+z brings it back)" : ""),
-                     false);
+    if (replaces)
+      this->showStatus(QString::fromStdString(this->Logic->GetHistoryLabels().back()) +
+                         "; it replaced the mesh (ctrl+z brings it back)",
+                       false);
+    else
+      this->showStatus(QString("Grown from the click at (%1, %2, %3) mm: %4 triangles")
+                         .arg(x, 0, 'f', 1).arg(y, 0, 'f', 1).arg(z, 0, 'f', 1).arg(mesh->GetMesh().n_faces()),
+                       false);
   }
   catch (const std::exception& e)
   {

@@ -638,7 +638,8 @@ void qMeshSegSliceCutEditor::showOutline()
 
 void qMeshSegSliceCutEditor::finishOutline()
 {
-  this->DrawingOutline = false;
+  const bool clicked = this->ClickingOutline;
+  this->DrawingOutline = this->ClickingOutline = false;
   const std::vector<Vec3Array> drawn = std::move(this->Outline);
   this->Outline.clear();
   this->OutlineMark->VisibilityOff();
@@ -649,17 +650,20 @@ void qMeshSegSliceCutEditor::finishOutline()
     length += std::sqrt(vtkMath::Distance2BetweenPoints(drawn[i - 1].data(), drawn[i].data()));
   const auto spacing = volume ? volume->GetSpacing() : vtkMRMLMeshSegVolumeNode::Vector3{ 1.0, 1.0, 1.0 };
   const double voxel = *std::min_element(spacing.begin(), spacing.end());
-  if (!volume || drawn.size() < 3 || length < OutlineMinimumVoxels * voxel)
+  if (!volume || drawn.size() < (clicked ? 2u : 3u) || length < OutlineMinimumVoxels * voxel)
   {
     // A click: the centre was set at the press (or the press says why not).
-    if (!this->PressMessage.isEmpty())
+    if (clicked)
+      emit this->message("An outline needs two points or more, 3 voxels long: shift+click them, then Enter", false);
+    else if (!this->PressMessage.isEmpty())
       emit this->message(this->PressMessage, false);
     this->Hooks.renderNow();
     return;
   }
-  // Closed when it ends near where it began: within 3 voxels or a sixth of its length.
+  // Closed when it ends near where it began: a drawn line within 3 voxels or a sixth of its
+  // length, a clicked one when its last click is within 3 voxels of its first.
   const double gap = std::sqrt(vtkMath::Distance2BetweenPoints(drawn.front().data(), drawn.back().data()));
-  const bool closed = gap < std::max(3.0 * voxel, length / 6.0);
+  const bool closed = gap < (clicked ? 3.0 * voxel : std::max(3.0 * voxel, length / 6.0));
   std::vector<Vec3> points;
   for (const Vec3Array& p : drawn)
     points.emplace_back(p[0], p[1], p[2]);
@@ -688,9 +692,9 @@ void qMeshSegSliceCutEditor::finishOutline()
 
 void qMeshSegSliceCutEditor::cancelAll()
 {
-  if (this->DrawingOutline)
+  if (this->DrawingOutline || this->ClickingOutline)
   {
-    this->DrawingOutline = false;
+    this->DrawingOutline = this->ClickingOutline = false;
     this->Outline.clear();
     this->OutlineMark->VisibilityOff();
   }
@@ -760,6 +764,20 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
         return false; // ctrl + click: the host's crosshair
       if (!this->Logic->GetActiveMesh())
         return false;
+      if (this->Settings->isDeformationMode() && mouse->button() == Qt::LeftButton &&
+          (mouse->modifiers() & Qt::ShiftModifier))
+      {
+        // Shift+clicks lay an outline point by point; Enter ends it.
+        double world[3];
+        if (this->Hooks.displayToSlice(mouse->pos(), world))
+        {
+          this->ClickingOutline = true;
+          this->Outline.push_back({ world[0], world[1], world[2] });
+          this->showOutline();
+          this->Hooks.renderNow();
+        }
+        return true;
+      }
       if (this->Settings->isDeformationMode() && (mouse->button() == Qt::LeftButton || mouse->button() == Qt::RightButton))
         return this->pressDeformation(mouse->pos(), mouse->button() == Qt::RightButton) || mouse->button() == Qt::RightButton;
       if (this->Settings->isTransformMode() && mouse->button() == Qt::RightButton)
@@ -855,7 +873,12 @@ bool qMeshSegSliceCutEditor::eventFilter(QObject* watched, QEvent* event)
     case QEvent::KeyPress:
     {
       auto* key = static_cast<QKeyEvent*>(event);
-      if (key->key() == Qt::Key_Escape && (this->isDragging() || this->DrawingOutline))
+      if ((key->key() == Qt::Key_Return || key->key() == Qt::Key_Enter) && this->ClickingOutline)
+      {
+        this->finishOutline();
+        return true;
+      }
+      if (key->key() == Qt::Key_Escape && (this->isDragging() || this->DrawingOutline || this->ClickingOutline))
       {
         this->cancelAll();
         this->setArea({});

@@ -12,7 +12,7 @@
 // is drawn); at the release the mesh's cut follows it (vtkSlicerMeshSegmentationLogic::
 // DeformToOutline, the automatic kernel), closed when the line ends near where it began, else
 // the part of the cut between its ends. A left press without a drag stays the click that sets
-// the centre. When growing is on (qMeshSegEditSettings::isGrowing) a left click asks for a start
+// the centre. Shift+left clicks lay an outline point by point instead, Enter ends it. When growing is on (qMeshSegEditSettings::isGrowing) a left click asks for a start
 // grown from the image there.
 //
 // Every other segment (every other mesh of the scene shown in the slices, but the other time points'
@@ -139,8 +139,10 @@ private:
   bool Enabled = true;
   bool Dragging = false;
   bool Transforming = false;
-  /// The outline being drawn (left button held in a deformation mode), on the slice.
+  /// The outline being drawn (left button held in a deformation mode), or laid by shift+clicks
+  /// until Enter, on the slice.
   bool DrawingOutline = false;
+  bool ClickingOutline = false;
   std::vector<Vec3Array> Outline;
   QString PressMessage; // why the left press set no centre, said if it stays a click
   bool ShowEdges = false, EdgesByClass = false;

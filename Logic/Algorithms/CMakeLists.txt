@@ -12,6 +12,7 @@ add_library(MeshSegAlgorithms
   MeshSegEdgeBox.cxx
   MeshSegEdgeClassification.cxx
   MeshSegEdgeDetection.cxx
+  MeshSegGeodesicContour.cxx
   MeshSegIcosphere.cxx
   MeshSegInterpolation.cxx
   MeshSegKernelSize.cxx

@@ -1,6 +1,7 @@
 #include "MeshSegRegionGrowing.h"
 
 #include "MeshSegFormat.h"
+#include "MeshSegGeodesicContour.h"
 
 #include <itkConfidenceConnectedImageFilter.h>
 #include <itkImage.h>
@@ -85,21 +86,27 @@ GrownRegion GrowInBox(const FloatImage3& image, const FloatImage3::IndexType& se
   auto crop = itk::RegionOfInterestImageFilter<FloatImage3, FloatImage3>::New();
   crop->SetInput(&image);
   crop->SetRegionOfInterest(box);
-  auto grow = itk::ConfidenceConnectedImageFilter<FloatImage3, FloatImage3>::New();
-  grow->SetInput(crop->GetOutput());
-  grow->SetMultiplier(settings.multiplier);
-  grow->SetNumberOfIterations(static_cast<unsigned>(settings.iterations));
-  grow->SetInitialNeighborhoodRadius(static_cast<unsigned>(settings.neighbourhoodRadius));
-  grow->SetReplaceValue(1.0f);
+  crop->Update();
   // The crop's index starts at 0 (its origin moves to the box's first voxel).
   FloatImage3::IndexType seedInBox;
   for (unsigned a = 0; a < 3; ++a)
     seedInBox[a] = seed[a] - box.GetIndex()[a];
-  grow->SetSeed(seedInBox);
-  grow->Update();
   GrownRegion region;
-  region.labelmap = grow->GetOutput();
-  region.labelmap->DisconnectPipeline();
+  if (settings.method == GrowingMethod::GeodesicActiveContour)
+    region.labelmap = GeodesicContourRegion(*crop->GetOutput(), seedInBox);
+  else
+  {
+    auto grow = itk::ConfidenceConnectedImageFilter<FloatImage3, FloatImage3>::New();
+    grow->SetInput(crop->GetOutput());
+    grow->SetMultiplier(settings.multiplier);
+    grow->SetNumberOfIterations(static_cast<unsigned>(settings.iterations));
+    grow->SetInitialNeighborhoodRadius(static_cast<unsigned>(settings.neighbourhoodRadius));
+    grow->SetReplaceValue(1.0f);
+    grow->SetSeed(seedInBox);
+    grow->Update();
+    region.labelmap = grow->GetOutput();
+    region.labelmap->DisconnectPipeline();
+  }
   region.radius = radius;
   leaked = FillCavitiesAndCheckFaces(*region.labelmap);
   const float* v = region.labelmap->GetBufferPointer();
@@ -108,6 +115,15 @@ GrownRegion GrowInBox(const FloatImage3& image, const FloatImage3::IndexType& se
 }
 
 } // namespace
+
+GrowingMethod GrowingMethodFromName(const std::string& name)
+{
+  if (name == "confidence")
+    return GrowingMethod::ConfidenceConnected;
+  if (name == "geodesic")
+    return GrowingMethod::GeodesicActiveContour;
+  throw std::invalid_argument("The growing method must be 'confidence' or 'geodesic', got '" + name + "'");
+}
 
 GrownRegion GrowRegion(const FloatImage3& image, const Vec3& seed, const RegionGrowingSettings& settings)
 {

@@ -8,7 +8,7 @@
 // 2. ITK's confidence-connected growing (itk::ConfidenceConnectedImageFilter): the seed's
 //    neighbourhood gives a mean and a standard deviation; the voxels connected to the seed within
 //    mean +- multiplier * deviation form the region; its own statistics give the next interval,
-//    `iterations` times.
+//    `iterations` times. Or a geodesic active contour from the click (MeshSegGeodesicContour.h).
 // 3. The region's cavities filled (background not connected to the box's faces becomes inside),
 //    so that noise inside a structure leaves no inner surface.
 // 4. A region that reaches the box's faces (the image's border included: a region that fills a crop
@@ -26,11 +26,22 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 
 namespace meshseg {
 
+enum class GrowingMethod
+{
+  ConfidenceConnected,   ///< step 2 above (the default)
+  GeodesicActiveContour, ///< a snake from the click instead (MeshSegGeodesicContour.h)
+};
+
+/// "confidence" or "geodesic"; throws std::invalid_argument otherwise.
+MESHSEGALGORITHMS_EXPORT GrowingMethod GrowingMethodFromName(const std::string& name);
+
 struct RegionGrowingSettings
 {
+  GrowingMethod method = GrowingMethod::ConfidenceConnected;
   std::optional<double> radius; ///< mm, the box's half size; none: 10, 20, 40 mm until it holds the region
   double multiplier = 2.5;      ///< of the standard deviation (ITK's default)
   int iterations = 4;

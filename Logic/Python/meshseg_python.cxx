@@ -418,13 +418,14 @@ PYBIND11_MODULE(meshseg, m)
        py::arg("target_edge_mm") = py::none(), py::arg("smoothing_iterations") = 10,
        "Replace the active mesh by the surface of a label (as labelmap.to_mesh makes it): one undo step;\n"
        "returns its label.")
-    .def("grow_from_click", [](Logic& l, const Vector3& point, std::optional<double> radius) {
-      return Holder<vtkMRMLMeshNode>(l.GrowFromClick(ToVec3(point), radius));
-    }, py::arg("point"), py::arg("radius") = py::none(),
+    .def("grow_from_click", [](Logic& l, const Vector3& point, std::optional<double> radius, const std::string& method) {
+      return Holder<vtkMRMLMeshNode>(l.GrowFromClick(ToVec3(point), radius, meshseg::GrowingMethodFromName(method)));
+    }, py::arg("point"), py::arg("radius") = py::none(), py::arg("method") = "confidence",
        "A start mesh grown in the active volume from the clicked point (LPS, mm): the connected region whose\n"
        "intensities are like the click's (ITK's confidence-connected growing) within a box of `radius` mm (None:\n"
        "10, 20, 40 mm until the region stays inside), as a valid mesh. Replaces the active mesh (one undo step),\n"
-       "or in a bare start adds a mesh node 'Grown' and makes it active. -> MeshNode. ValueError for a point\n"
+       "or in a bare start adds a mesh node 'Grown' and makes it active. method 'geodesic': a geodesic active\n"
+       "contour from the click instead. -> MeshNode. ValueError for a point\n"
        "outside the volume, RuntimeError when the region leaks past its box.")
     .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
     .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {

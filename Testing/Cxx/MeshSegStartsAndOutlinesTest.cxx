@@ -144,6 +144,18 @@ TEST(MeshSegRegionGrowing, GrowsTheBrightBallFromItsCentreAndRefusesALeak)
   EXPECT_THROW(GrowRegion(*image, Vec3(0.0, 0.0, 0.0), small), std::invalid_argument);
 }
 
+TEST(MeshSegRegionGrowing, AGeodesicContourFromTheClickStopsAtTheBallsEdge)
+{
+  const FloatImage3Pointer image = BallImage();
+  RegionGrowingSettings settings;
+  settings.method = GrowingMethod::GeodesicActiveContour;
+  const GrownRegion region = GrowRegion(*image, Vec3(1.0, -2.0, 0.5), settings);
+  EXPECT_NEAR(static_cast<double>(region.voxels), 4189.0, 0.1 * 4189.0);
+  EXPECT_EQ(MeshInvariantViolation(LabelmapToMesh(*region.labelmap, 1.0).mesh, true), "");
+  EXPECT_EQ(GrowingMethodFromName("geodesic"), GrowingMethod::GeodesicActiveContour);
+  EXPECT_THROW(GrowingMethodFromName("watershed"), std::invalid_argument);
+}
+
 TEST(MeshSegRegionGrowing, FillsTheCavitiesOfTheRegion)
 {
   // A dark core of radius 4 mm inside the ball: the region is the whole ball, no inner surface.

@@ -42,3 +42,7 @@ set_tests_properties(evaluation_interactions PROPERTIES
   LABELS evaluation
   TIMEOUT ${MESHSEG_EVALUATION_TIMEOUT}
   ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHON_OUTPUT_DIRECTORY};MESHSEG_EVALUATION_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Evaluation;PYTHONDONTWRITEBYTECODE=1;${MESHSEG_SANITIZED_PYTHON_ENVIRONMENT}")
+# The two longest tests start first (a fresh build has no cost data), so that ctest -j2 runs the
+# rest beside them instead of after them.
+set_tests_properties(evaluation_interactions PROPERTIES COST 1000)
+set_tests_properties(evaluation_simulated_user PROPERTIES COST 900)

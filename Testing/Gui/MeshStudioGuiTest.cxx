@@ -577,6 +577,17 @@ private slots:
     QCOMPARE(meshseg::CountSelfIntersections(this->mesh()->GetMesh()), size_t(0));
     QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0);
+
+    // The same circle laid by shift+clicks (every third point, the last on the first), Enter ends it.
+    for (size_t i = 0; i < pixels.size(); i += 3)
+      QTest::mouseClick(widget, Qt::LeftButton, Qt::ShiftModifier, pixels[i]);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::ShiftModifier, pixels.back());
+    QCOMPARE(MaxDifference(Points(this->mesh()), before), 0.0); // nothing moves before Enter
+    QTest::keyClick(widget, Qt::Key_Return);
+    QCOMPARE(this->historyList()->count(), 1);
+    QVERIFY2(this->historyList()->item(0)->text().startsWith("Outline (closed, 14 points"),
+             qPrintable(this->historyList()->item(0)->text()));
+    QVERIFY(MaxDifference(Points(this->mesh()), before) > 1.0);
   }
 
   void growFromClickReplacesTheStartAsTheLogicDoes()
