@@ -31,7 +31,7 @@ find_package(VTK 9 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral ImagingStencil IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
 find_package(ITK 5 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOGDCM ITKImageGrid ITKSmoothing ITKImageFeature ITKAnisotropicSmoothing
-  ITKPDEDeformableRegistration)
+  ITKPDEDeformableRegistration ITKRegionGrowing ITKLevelSets ITKLabelMap ITKMathematicalMorphology)
 include(${ITK_USE_FILE})
 
 option(MESHSEG_FUZZERS "Build only the readers and their libFuzzer targets (clang; see .ci/fuzz)" OFF)

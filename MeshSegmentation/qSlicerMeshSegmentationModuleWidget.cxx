@@ -546,6 +546,13 @@ void qSlicerMeshSegmentationModuleWidget::buildMeshArea()
   connect(this->PlaceSphere, &QPushButton::toggled, this->Settings, &qMeshSegEditSettings::setPlacingSphere);
   connect(this->Settings, &qMeshSegEditSettings::placingSphereChanged, this->PlaceSphere, &QPushButton::setChecked);
   connect(this->GrowStart, &QPushButton::toggled, this->Settings, &qMeshSegEditSettings::setGrowing);
+  connect(this->Settings, &qMeshSegEditSettings::kernelFollowsMeshChanged, this, [this](bool on) {
+    if (on) // Auto ticked again: the mesh's kernel now, not at the next operation
+    {
+      this->AutoKernelFrom = {};
+      this->updateAutomaticKernel();
+    }
+  });
   connect(this->Settings, &qMeshSegEditSettings::growingChanged, this->GrowStart, &QPushButton::setChecked);
   connect(this->MeshSelector, QOverload<int>::of(&QComboBox::activated), this, [this](int) {
     // The user's choice: it becomes the displayed volume's mesh.
@@ -713,8 +720,8 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
     try
     {
       this->Logic->SetActiveVolume(volume);
-      this->showStatus("No mesh yet: press Place start sphere (p) and click on the structure in a slice view, "
-                       "or Load... a mesh",
+      this->showStatus("No mesh yet: press Place start sphere (p) or Grow from click (g) and click on the "
+                       "structure in a slice view, or Load... a mesh",
                        false);
     }
     catch (const std::exception& e)
@@ -747,18 +754,30 @@ void qSlicerMeshSegmentationModuleWidget::syncActive()
   this->refreshAll();
 }
 
+void qSlicerMeshSegmentationModuleWidget::updateAutomaticKernel()
+{
+  vtkMRMLMeshNode* mesh = this->Logic->GetActiveMesh();
+  if (!this->Settings->kernelFollowsMesh() || !mesh || this->App->isTaskRunning())
+    return;
+  // Measured again only when the mesh changed (a pass over the whole mesh).
+  const std::tuple<std::string, unsigned long, unsigned long> version{ mesh->GetID(), mesh->GetPointsVersion(),
+                                                                        mesh->GetTopologyVersion() };
+  if (version == this->AutoKernelFrom)
+    return;
+  this->AutoKernelFrom = version;
+  try
+  {
+    this->Settings->setAutomaticKernelSize(this->Logic->AutoKernelSize());
+  }
+  catch (const std::exception&)
+  {
+    // a mesh that encloses no volume: the kernel stays as it is
+  }
+}
+
 void qSlicerMeshSegmentationModuleWidget::updateHistory()
 {
-  // After every operation and change of the active mesh: the kernel that follows its size.
-  if (this->Settings->kernelFollowsMesh() && this->Logic->GetActiveMesh() && !this->App->isTaskRunning())
-    try
-    {
-      this->Settings->setAutomaticKernelSize(this->Logic->AutoKernelSize());
-    }
-    catch (const std::exception&)
-    {
-      // a mesh that encloses no volume: the kernel stays as it is
-    }
+  this->updateAutomaticKernel(); // after every operation and change of the active mesh
   this->History->setHistory(this->Logic->GetHistoryLabels(), this->Logic->GetRedoLabels());
   this->UndoAction->setEnabled(this->Logic->CanUndo() && !this->App->isTaskRunning());
   this->RedoAction->setEnabled(this->Logic->CanRedo() && !this->App->isTaskRunning());

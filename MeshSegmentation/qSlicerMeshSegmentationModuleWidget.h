@@ -18,6 +18,8 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <string>
+#include <tuple>
 #include <vector>
 
 class QAction;
@@ -84,6 +86,8 @@ public slots:
   void addStartSphere(double x, double y, double z);
   /// Grow from click (vtkSlicerMeshSegmentationLogic::GrowFromClick) at a slice view's click.
   void growStart(double x, double y, double z);
+  /// The kernel that follows the active mesh's size (the panel's Auto), when the mesh changed.
+  void updateAutomaticKernel();
   /// Edge detection with the area's settings, off the GUI thread.
   void detectEdges();
   /// The chosen mesh (the Mesh box) renamed, deleted from the scene, or coloured; false (with a
@@ -146,6 +150,7 @@ private:
   QDoubleSpinBox* SphereRadius = nullptr;
   QPushButton* PlaceSphere = nullptr;
   QPushButton* GrowStart = nullptr;
+  std::tuple<std::string, unsigned long, unsigned long> AutoKernelFrom; ///< mesh ID and versions of the automatic kernel
   QPushButton* RenameButton = nullptr;
   QPushButton* SaveButton = nullptr;
   QPushButton* DeleteButton = nullptr;

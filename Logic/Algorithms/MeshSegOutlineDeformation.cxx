@@ -204,8 +204,8 @@ OutlineMatch MatchOutline(const SliceCut& cut, const SlicePlane& plane, const st
 namespace {
 
 /// Conjugate gradients on the area's graph Laplacian for one component: the free vertices'
-/// values given the constrained ones. Returns the iterations taken.
-int SolveMembrane(const std::vector<std::vector<int>>& neighbours, const std::vector<char>& fixed,
+/// values given the constrained ones.
+void SolveMembrane(const std::vector<std::vector<int>>& neighbours, const std::vector<char>& fixed,
                   std::vector<double>& x)
 {
   const size_t n = x.size();
@@ -236,7 +236,7 @@ int SolveMembrane(const std::vector<std::vector<int>>& neighbours, const std::ve
       x[i] = 0.0;
     }
   if (bNorm == 0.0)
-    return 0;
+    return;
   r = b;
   p = r;
   double rr = bNorm;
@@ -265,7 +265,6 @@ int SolveMembrane(const std::vector<std::vector<int>>& neighbours, const std::ve
       p[i] = fixed[i] ? 0.0 : r[i] + beta * p[i];
     ++iteration;
   }
-  return iteration;
 }
 
 } // namespace
@@ -341,7 +340,7 @@ OutlineField SpreadOutlineMotion(const SurfaceMesh& mesh, const SliceCut& cut, c
     }
   }
   for (auto& v : values)
-    field.solverIterations = std::max(field.solverIterations, SolveMembrane(neighbours, fixed, v));
+    SolveMembrane(neighbours, fixed, v);
   for (size_t i = 0; i < area.size(); ++i)
   {
     const double w = settings.strength * AttenuationWeight(settings.attenuation, area[i].distance, settings.kernelSize);

@@ -58,7 +58,6 @@ struct OutlineField
   std::vector<int> vertices;
   std::vector<Vec3> displacements; ///< per entry of vertices
   int constrained = 0;             ///< vertices held by the cut
-  int solverIterations = 0;        ///< of the membrane's conjugate gradients (the largest of x, y, z)
 };
 
 /// Throws std::invalid_argument for a kernel <= 0 or a strength outside [0, 1].

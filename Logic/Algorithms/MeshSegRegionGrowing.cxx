@@ -3,8 +3,10 @@
 #include "MeshSegFormat.h"
 #include "MeshSegGeodesicContour.h"
 
+#include <itkBinaryFillholeImageFilter.h>
 #include <itkConfidenceConnectedImageFilter.h>
 #include <itkImage.h>
+#include <itkImageRegionConstIteratorWithIndex.h>
 #include <itkRegionOfInterestImageFilter.h>
 
 #include <algorithm>
@@ -20,63 +22,34 @@ using Region = FloatImage3::RegionType;
 
 Region BoxAround(const FloatImage3& image, const FloatImage3::IndexType& seed, double radius)
 {
-  const Region whole = image.GetLargestPossibleRegion();
-  FloatImage3::IndexType lo;
+  FloatImage3::IndexType first;
   FloatImage3::SizeType size;
   for (unsigned a = 0; a < 3; ++a)
   {
     const auto reach = static_cast<itk::IndexValueType>(std::ceil(radius / image.GetSpacing()[a]));
-    const auto first = std::max(whole.GetIndex()[a], seed[a] - reach);
-    const auto last = std::min(whole.GetIndex()[a] + static_cast<itk::IndexValueType>(whole.GetSize()[a]) - 1, seed[a] + reach);
-    lo[a] = first;
-    size[a] = static_cast<itk::SizeValueType>(last - first + 1);
+    first[a] = seed[a] - reach;
+    size[a] = static_cast<itk::SizeValueType>(2 * reach + 1);
   }
-  return Region(lo, size);
+  Region box(first, size);
+  box.Crop(image.GetLargestPossibleRegion());
+  return box;
 }
 
-/// Background voxels not connected (6-neighbours) to the box's faces become inside; returns
-/// whether the region itself reaches a face of the box (the image's border included: a region
-/// that fills a crop to its border cannot be told from a leak).
-bool FillCavitiesAndCheckFaces(FloatImage3& box)
+/// Does the region reach a face of the box (the image's border included: a region that fills a
+/// crop to its border cannot be told from a leak)?
+bool ReachesFaces(const FloatImage3& box)
 {
-  const auto size = box.GetLargestPossibleRegion().GetSize();
-  const size_t nx = size[0], ny = size[1], nz = size[2];
-  float* v = box.GetBufferPointer();
-  std::vector<unsigned char> outside(nx * ny * nz, 0);
-  std::vector<size_t> stack;
-  bool reachesFace = false;
-  for (size_t z = 0; z < nz; ++z)
-    for (size_t y = 0; y < ny; ++y)
-      for (size_t x = 0; x < nx; ++x)
-      {
-        if (x != 0 && x + 1 != nx && y != 0 && y + 1 != ny && z != 0 && z + 1 != nz)
-          continue;
-        const size_t i = x + nx * (y + ny * z);
-        if (v[i] != 0.0f)
-          reachesFace = true;
-        else if (!outside[i])
-        {
-          outside[i] = 1;
-          stack.push_back(i);
-        }
-      }
-  while (!stack.empty())
+  const Region region = box.GetLargestPossibleRegion();
+  for (itk::ImageRegionConstIteratorWithIndex<FloatImage3> it(&box, region); !it.IsAtEnd(); ++it)
   {
-    const size_t i = stack.back();
-    stack.pop_back();
-    const size_t x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
-    const size_t next[6] = { x > 0 ? i - 1 : i, x + 1 < nx ? i + 1 : i, y > 0 ? i - nx : i,
-                             y + 1 < ny ? i + nx : i, z > 0 ? i - nx * ny : i, z + 1 < nz ? i + nx * ny : i };
-    for (const size_t n : next)
-      if (!outside[n] && v[n] == 0.0f)
-      {
-        outside[n] = 1;
-        stack.push_back(n);
-      }
+    if (it.Get() == 0.0f)
+      continue;
+    for (unsigned a = 0; a < 3; ++a)
+      if (it.GetIndex()[a] == region.GetIndex()[a] ||
+          it.GetIndex()[a] == region.GetIndex()[a] + static_cast<itk::IndexValueType>(region.GetSize()[a]) - 1)
+        return true;
   }
-  for (size_t i = 0; i < outside.size(); ++i)
-    v[i] = outside[i] ? 0.0f : 1.0f;
-  return reachesFace;
+  return false;
 }
 
 GrownRegion GrowInBox(const FloatImage3& image, const FloatImage3::IndexType& seed, double radius,
@@ -108,7 +81,14 @@ GrownRegion GrowInBox(const FloatImage3& image, const FloatImage3::IndexType& se
     region.labelmap->DisconnectPipeline();
   }
   region.radius = radius;
-  leaked = FillCavitiesAndCheckFaces(*region.labelmap);
+  leaked = ReachesFaces(*region.labelmap);
+  // Step 3: the cavities filled (ITK's fill-hole: background not connected to the box's border).
+  auto fill = itk::BinaryFillholeImageFilter<FloatImage3>::New();
+  fill->SetInput(region.labelmap);
+  fill->SetForegroundValue(1.0f);
+  fill->Update();
+  region.labelmap = fill->GetOutput();
+  region.labelmap->DisconnectPipeline();
   const float* v = region.labelmap->GetBufferPointer();
   region.voxels = static_cast<size_t>(std::count(v, v + region.labelmap->GetLargestPossibleRegion().GetNumberOfPixels(), 1.0f));
   return region;

@@ -59,7 +59,7 @@ def table(names):
 
 
 if __name__ == "__main__":
-    names = simulated_user.structure_names() + simulated_user.structure_names(large=True, voxel_mm=0.5)
+    names = simulated_user.structure_names() + simulated_user.structure_names(large=True)
     text = table(names)
     if len(sys.argv) > 1:
         with open(sys.argv[1], "w") as f:

@@ -57,7 +57,7 @@ TARGETS = (0.85, 0.90)
 
 def structure_set(full):
     """The CI subset covers every kind (small, large, both voxel sizes); --full is every structure."""
-    small, large = simulated_user.structure_names(), simulated_user.structure_names(large=True, voxel_mm=0.5)
+    small, large = simulated_user.structure_names(), simulated_user.structure_names(large=True)
     small_1mm = simulated_user.structure_names(voxel_mm=1.0)
     large_1mm = simulated_user.structure_names(large=True, voxel_mm=1.0)
     if full:
@@ -356,8 +356,7 @@ def reached(values):
 def write_report(runs, out):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    keys = [k for k in runs[0] if k not in ("vertices", "faces_array")]
-    (out / "interactions.json").write_text(json.dumps([{k: r[k] for k in keys} for r in runs], indent=1))
+    simulated_user.write_runs_json(runs, out / "interactions.json")
     index = json.loads((FIXTURE / "structures.json").read_text())
     summary = summarise(runs)
     lines = ["| structure | cm^3 | voxel mm | start | hand | Dice start | to 0.85 | to 0.90 | Dice 20 (sd) | Dice 40 (sd) | "

@@ -35,14 +35,18 @@ DRAGS = 40
 STARTS = ((0.0, 0.0, 0.0), (0.5, 0.5, 0.0), (-0.5, 0.0, 0.5))
 
 
-def structure_names(shape=None, voxel_mm=None, large=False):
-    """The fixture's structures (structures.json), in its order: by default the five small ones at
-    0.5 mm (0.5 to 0.9 cm^3) that the drag evaluation and the correction evaluation use; large=True
-    the atlas' largest labels (2 to 4.3 cm^3); voxel_mm 0.5 or 1.0 picks a grid."""
+def structure_names(large=False, voxel_mm=0.5):
+    """The fixture's structures (structures.json) on one grid (0.5 or 1.0 mm), in its order: the five
+    small ones (0.5 to 0.9 cm^3; at 0.5 mm those of the drag and the correction evaluations), or
+    with large=True the atlas' largest labels (2 to 4.3 cm^3)."""
     index = json.loads((FIXTURE / "structures.json").read_text())
-    return [n for n, e in index.items()
-            if (e["shape"] == "large") == large and (voxel_mm is None or e["voxel_mm"] == voxel_mm)
-            and (shape is None or e["shape"] == shape) and (large or voxel_mm is not None or e["voxel_mm"] == 0.5)]
+    return [n for n, e in index.items() if (e["shape"] == "large") == large and e["voxel_mm"] == voxel_mm]
+
+
+def write_runs_json(runs, path):
+    """The runs as JSON, without their meshes."""
+    keys = [k for k in runs[0] if k not in ("vertices", "faces_array")]
+    Path(path).write_text(json.dumps([{k: r[k] for k in keys} for r in runs], indent=1))
 
 
 class Truth:
@@ -268,8 +272,7 @@ def summarise(runs):
 def write_report(runs, out):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    keys = [k for k in runs[0] if k not in ("vertices", "faces_array")]
-    (out / "evaluation.json").write_text(json.dumps([{k: r[k] for k in keys} for r in runs], indent=1))
+    write_runs_json(runs, out / "evaluation.json")
     index = json.loads((FIXTURE / "structures.json").read_text())
     summary = summarise(runs)
     lines = ["| structure | shape | method | Sticky Edges | Dice start | Dice end (mean of starts) | range | "
