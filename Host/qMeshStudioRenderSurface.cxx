@@ -1,10 +1,36 @@
 #include "qMeshStudioRenderSurface.h"
 
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPoint>
 #include <QTimer>
 #include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkGenericOpenGLRenderWindow.h>
+
+namespace {
+
+/// Whether OpenGL here is a software rasteriser (Mesa's llvmpipe or softpipe, as on most remote
+/// desktops and virtual machines, or Windows' GDI renderer), asked once of a context of Qt's.
+bool SoftwareOpenGL()
+{
+  static const bool software = [] {
+    QOffscreenSurface surface;
+    surface.create();
+    QOpenGLContext context;
+    if (!context.create() || !context.makeCurrent(&surface))
+      return false;
+    const auto* renderer = reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+    const QString name = QString::fromLatin1(renderer ? renderer : "").toLower();
+    context.doneCurrent();
+    return name.contains("llvmpipe") || name.contains("softpipe") || name.contains("software") ||
+      name.contains("gdi generic");
+  }();
+  return software;
+}
+
+} // namespace
 
 qMeshStudioRenderSurface::qMeshStudioRenderSurface(QWidget* widgetParent, QObject* parent)
   : QObject(parent)
@@ -13,6 +39,11 @@ qMeshStudioRenderSurface::qMeshStudioRenderSurface(QWidget* widgetParent, QObjec
   this->Widget->setMinimumSize(160, 120);
   this->Widget->setFocusPolicy(Qt::StrongFocus);
   this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  // VTK's default of 8 samples per pixel costs a software rasteriser 8 times the fill: at 800 x
+  // 600 under llvmpipe a slice view's render took 18.4 ms with them and 3.7 ms without (FXAA
+  // instead: 15.5 ms); hardware keeps them (docs/performance.md).
+  if (SoftwareOpenGL())
+    this->Window->SetMultiSamples(0);
   this->Widget->setRenderWindow(this->Window);
   this->Renderer = vtkSmartPointer<vtkRenderer>::New();
   this->Window->AddRenderer(this->Renderer);

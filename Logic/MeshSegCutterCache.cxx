@@ -47,14 +47,20 @@ SliceCutter& CutterCache::CutterFor(vtkMRMLMeshNode* mesh, int axis, const Slice
 
 void CutterCache::VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices)
 {
+  this->PatchBuilder.Build(mesh->GetMesh(), vertices, this->Patch);
+  this->VerticesMoved(mesh, this->Patch);
+}
+
+void CutterCache::VerticesMoved(vtkMRMLMeshNode* mesh, const VertexPatch& patch)
+{
   const unsigned long before = mesh->GetPointsVersion();
-  mesh->PointsModified(vertices);
+  mesh->PointsModified(patch);
   for (auto& entry : this->Entries)
     if (entry && entry->meshID == mesh->GetID() && entry->pointsVersion == before &&
         entry->topologyVersion == mesh->GetTopologyVersion())
     {
       entry->cutter->Rebind(mesh->GetMesh()); // the node's copy of a mesh it shared
-      entry->cutter->VerticesMoved(vertices);
+      entry->cutter->VerticesMoved(patch);
       entry->pointsVersion = mesh->GetPointsVersion();
     }
 }

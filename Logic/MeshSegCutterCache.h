@@ -25,11 +25,15 @@ public:
   SliceCutter& CutterFor(vtkMRMLMeshNode* mesh, int axis, const SlicePlane& plane);
   /// Tells the mesh node (its one event) and the cutters in sync with it which vertices moved.
   void VerticesMoved(vtkMRMLMeshNode* mesh, const std::vector<int>& vertices);
+  /// The same for the patch's moved vertices (built for the mesh's topology).
+  void VerticesMoved(vtkMRMLMeshNode* mesh, const VertexPatch& patch);
   void Clear();
 
 private:
   struct Entry;
   std::array<std::unique_ptr<Entry>, 3> Entries; // one per slice axis
+  VertexPatchBuilder PatchBuilder;               // for VerticesMoved(mesh, vertices)
+  VertexPatch Patch;
 };
 
 } // namespace meshseg

@@ -231,6 +231,7 @@ void vtkSlicerMeshSegmentationLogic::BeginDrag(int axis, int index, const Vec3& 
   d.Session.ForgetIfChangedOutside(mesh);
   drag->transaction = std::make_unique<meshseg::MeshTransaction>(mesh->GetMutableMesh());
   drag->transaction->WillMove(drag->press.frame.vertices);
+  d.PatchBuilder.Build(mesh->GetMesh(), drag->press.frame.vertices, drag->patch);
   mesh->Lock("a drag in progress");
   d.Drag = std::move(drag);
 }
@@ -247,8 +248,7 @@ vtkSlicerMeshSegmentationLogic::AreaPreview vtkSlicerMeshSegmentationLogic::Prev
 int vtkSlicerMeshSegmentationLogic::UpdateDrag(const Vec3& release)
 {
   const int moved = this->Internal->MoveDrag(release);
-  this->Internal->Cutters.VerticesMoved(this->Internal->MeshNode(this->Internal->Drag->meshID),
-                                        this->Internal->Drag->press.frame.vertices);
+  this->Internal->Cutters.VerticesMoved(this->Internal->MeshNode(this->Internal->Drag->meshID), this->Internal->Drag->patch);
   return moved;
 }
 
@@ -331,7 +331,10 @@ void vtkSlicerMeshSegmentationLogic::CancelDrag()
   vtkMRMLMeshNode* mesh = d.MeshNode(drag->meshID);
   mesh->Unlock();
   drag->transaction->Rollback();
-  d.Cutters.VerticesMoved(mesh, drag->transaction->Moved());
+  if (drag->transaction->Moved() == drag->patch.movedVertices) // nothing but the area moved
+    d.Cutters.VerticesMoved(mesh, drag->patch);
+  else
+    d.Cutters.VerticesMoved(mesh, drag->transaction->Moved());
   d.Session.RememberVersion(mesh);
 }
 

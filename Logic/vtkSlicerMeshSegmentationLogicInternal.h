@@ -40,6 +40,7 @@ struct vtkSlicerMeshSegmentationLogic::vtkInternal
     int axis = 0, index = 0;
     meshseg::DragPress press; ///< the plane, the centre and the area, the reach
     Vec3 release;             ///< projected onto the slice
+    meshseg::VertexPatch patch; ///< the faces and normals the area's moves change, built at the press
     std::unique_ptr<meshseg::MeshTransaction> transaction; // the drag is an operation in progress
   };
 
@@ -78,6 +79,7 @@ struct vtkSlicerMeshSegmentationLogic::vtkInternal
   std::string ActiveMeshID, ActiveVolumeID, ActiveSequenceID;
   int ActiveItem = -1;
   meshseg::CutterCache Cutters;
+  meshseg::VertexPatchBuilder PatchBuilder;
   std::unique_ptr<DragState> Drag;
   std::unique_ptr<meshseg::LiveTransform> LiveTransform;
   meshseg::DeformationAreaFinder AreaFinder;

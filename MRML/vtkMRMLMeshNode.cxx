@@ -118,6 +118,12 @@ void vtkMRMLMeshNode::PointsModified(const std::vector<int>& movedVertices)
   this->MeshChanged();
 }
 
+void vtkMRMLMeshNode::PointsModified(const meshseg::VertexPatch& patch)
+{
+  meshseg::UpdatePatchNormals(this->Own(), patch);
+  this->MeshChanged();
+}
+
 void vtkMRMLMeshNode::MeshChanged()
 {
   ++this->PointsVersion;

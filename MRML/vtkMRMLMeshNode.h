@@ -80,6 +80,9 @@ public:
   /// Only these vertices moved: recompute the normals around them (the cost of a mouse move is
   /// then proportional to the moved region, not to the mesh), fire MeshModifiedEvent.
   void PointsModified(const std::vector<int>& movedVertices);
+  /// The same for the patch's moved vertices (a patch built for this mesh's topology: a drag's
+  /// area, built at the press and used at every move).
+  void PointsModified(const meshseg::VertexPatch& patch);
   /// Recompute the normals around these vertices only, without an event: for an operation's
   /// intermediate states, which it commits with one PointsModified at the end.
   void UpdateNormals(const std::vector<int>& movedVertices);

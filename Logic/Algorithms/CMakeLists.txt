@@ -2,6 +2,7 @@
 # and ITK images (docs/architecture.md). They know no scene: the library links Core's data types
 # and no node class, and it is linked with --no-undefined, so a call into a node would not link.
 add_library(MeshSegAlgorithms
+  MeshSegAreaDiffusion.cxx
   MeshSegAreaRefinement.cxx
   MeshSegAttenuation.cxx
   MeshSegAutoSmoothing.cxx
@@ -12,6 +13,7 @@ add_library(MeshSegAlgorithms
   MeshSegEdgeBox.cxx
   MeshSegEdgeClassification.cxx
   MeshSegEdgeDetection.cxx
+  MeshSegEdgeFilters.cxx
   MeshSegGeodesicContour.cxx
   MeshSegIcosphere.cxx
   MeshSegInterpolation.cxx

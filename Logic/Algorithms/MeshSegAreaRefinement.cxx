@@ -14,6 +14,7 @@ int RefineDeformationArea(SurfaceMesh& mesh, DeformationFrame& frame, const Vec3
   const auto centreHalfedge = mesh.halfedge_handle(SurfaceMesh::EdgeHandle(frame.centreEdge), 0);
   const int centreEnds[2] = { mesh.from_vertex_handle(centreHalfedge).idx(), mesh.to_vertex_handle(centreHalfedge).idx() };
   int splits = 0;
+  VertexIndex positions;
   for (int round = 0; round < 6; ++round)
   {
     ApplyDeformation(frame, d, mesh);
@@ -53,7 +54,8 @@ int RefineDeformationArea(SurfaceMesh& mesh, DeformationFrame& frame, const Vec3
       mesh.set_normal(added, normal);
       ++splits;
     }
-    CollectAreaEdges(mesh, frame);
+    positions.Assign(mesh.n_vertices(), frame.vertices);
+    CollectAreaEdges(mesh, positions, frame);
   }
   return splits;
 }

@@ -11,7 +11,11 @@
 //    (eq. 4.21, with Hussain's approximation of the angle), and its cheapest one;
 // 3. the vertices in order of cost x importance (then cost): each is replaced by its neighbour
 //    (a half-edge collapse) unless its one-ring, or its neighbour's, touches the one-ring of a
-//    vertex already replaced in this round;
+//    vertex already replaced in this round; beyond the thesis, the neighbour then moves to the
+//    point nearest the planes of the input's triangles the two replaced (Garland and Heckbert's
+//    quadrics), where that turns no triangle over: the thesis' neighbour position cuts the
+//    chord of curved parts (on a 50 mm sphere the Hausdorff distance to the input went from 2.9
+//    to 1.3 times vtkQuadricDecimation's at the same face count; docs/performance.md);
 // 4. again, until a round replaces nothing.
 // A replacement is never made when it breaks the link condition (a non-manifold edge, a closed
 // hole), turns a triangle over (n_t . n_t' <= 0) or collapses one

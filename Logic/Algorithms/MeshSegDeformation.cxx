@@ -1,5 +1,7 @@
 #include "MeshSegDeformation.h"
 
+#include "MeshSegAreaDiffusion.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -50,23 +52,24 @@ const char* DeformationMethodName(DeformationMethod method)
   return method == DeformationMethod::Simple ? "simple" : "normals";
 }
 
-void CollectAreaEdges(const SurfaceMesh& mesh, DeformationFrame& frame)
+void CollectAreaEdges(const SurfaceMesh& mesh, const VertexIndex& positions, DeformationFrame& frame)
 {
   const size_t n = frame.vertices.size();
-  std::vector<std::pair<int, int>> order(n);
-  for (size_t i = 0; i < n; ++i)
-    order[i] = { frame.vertices[i], static_cast<int>(i) };
-  std::sort(order.begin(), order.end());
   frame.edges.clear();
+  // The one-ring in the order of OpenMesh's vertex-vertex circulator (a sorted lookup and the
+  // circulator took 8 ms of a 33 ms press at 1.3 M triangles).
   for (size_t i = 0; i < n; ++i)
-    for (const auto w : mesh.vv_range(SurfaceMesh::VertexHandle(frame.vertices[i])))
-    {
-      if (w.idx() <= frame.vertices[i])
-        continue; // each edge once, from its lower vertex index
-      const auto found = std::lower_bound(order.begin(), order.end(), std::make_pair(w.idx(), -1));
-      if (found != order.end() && found->first == w.idx())
-        frame.edges.emplace_back(static_cast<int>(i), found->second);
-    }
+  {
+    const int v = frame.vertices[i];
+    ForEachOutgoingHalfedge(mesh, SurfaceMesh::VertexHandle(v), [&](SurfaceMesh::HalfedgeHandle h) {
+      const int w = mesh.to_vertex_handle(h).idx();
+      if (w <= v)
+        return; // each edge once, from its lower vertex index
+      const int position = positions.Find(w);
+      if (position >= 0)
+        frame.edges.emplace_back(static_cast<int>(i), position);
+    });
+  }
   frame.neighbourStart.assign(n + 1, 0);
   for (const auto& [a, b] : frame.edges)
   {
@@ -110,29 +113,6 @@ double NormalFade(double alignment)
 /// drag, so neighbours that differ shear past each other; 100 sweeps (a reach of some 7 edges)
 /// made the method as fold-free as the simple one on the real-MRI evaluation (docs/deformation.md).
 constexpr int DirectionSmoothingSweeps = 100;
-
-void SmoothOverArea(const DeformationFrame& frame, int sweeps, std::vector<Vec3>& field)
-{
-  const std::vector<int>& start = frame.neighbourStart;
-  std::vector<Vec3> next(field.size());
-  for (int sweep = 0; sweep < sweeps; ++sweep)
-  {
-    for (size_t i = 0; i < field.size(); ++i)
-    {
-      const int count = start[i + 1] - start[i];
-      if (count == 0)
-      {
-        next[i] = field[i];
-        continue;
-      }
-      Vec3 sum(0, 0, 0);
-      for (int e = start[i]; e < start[i + 1]; ++e)
-        sum += field[static_cast<size_t>(frame.neighbours[static_cast<size_t>(e)])];
-      next[i] = 0.5 * (field[i] + sum / count);
-    }
-    field.swap(next);
-  }
-}
 
 /// 1 in the inner half of the area, falling to 0 at its border (edge-path distance k).
 double BorderTaper(double distance, double k)
@@ -185,7 +165,7 @@ DeformationFrame PrepareDeformation(const SurfaceMesh& mesh, const CutPoint& cen
     frame.alignments.push_back(alignment);
     frame.tapers.push_back(BorderTaper(av.distance, settings.kernelSize));
   }
-  CollectAreaEdges(mesh, frame);
+  CollectAreaEdges(mesh, finder.LastArea(), frame);
   std::vector<double> spans;
   spans.reserve(frame.edges.size());
   for (const auto& [a, b] : frame.edges)
@@ -234,7 +214,7 @@ int ApplyDeformation(const DeformationFrame& frame, const Vec3& d, SurfaceMesh& 
       directions[i] = (turned * frame.alignments[i] + centreCorrection) * along + direction * (1.0 - along);
     }
   if (frame.settings.method == DeformationMethod::Normals)
-    SmoothOverArea(frame, DirectionSmoothingSweeps, directions);
+    LazyAverageSweeps(frame.neighbourStart, frame.neighbours, DirectionSmoothingSweeps, directions);
   // Each vertex' fixed factor: the border taper, and the 90 degree rule of sec. 4.7.1 (continuous,
   // NormalFade) for the vertices behind the centre along d (a smoothstep over k / 4): the back
   // wall of a thin part stays while the front one is pulled away from it (figure 4.7), but no

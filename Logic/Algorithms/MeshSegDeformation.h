@@ -102,8 +102,10 @@ struct DeformationFrame
   double medianEdgeLength = 0.0;      ///< of those edges at the press, mm
 };
 
-/// Fill frame.edges and the neighbour rows with the mesh edges between the frame's vertices.
-MESHSEGALGORITHMS_EXPORT void CollectAreaEdges(const SurfaceMesh& mesh, DeformationFrame& frame);
+/// Fill frame.edges and the neighbour rows with the mesh edges between the frame's vertices;
+/// \p positions holds each frame vertex' position in frame.vertices.
+MESHSEGALGORITHMS_EXPORT void CollectAreaEdges(const SurfaceMesh& mesh, const VertexIndex& positions,
+                                               DeformationFrame& frame);
 
 /// The number of sub-steps a drag by d takes: \p length = |d|, \p fieldSlope = L_f (1/mm).
 MESHSEGALGORITHMS_EXPORT int DeformationSubSteps(const DeformationSettings& settings, double length, double fieldSlope);

@@ -8,6 +8,28 @@
 
 namespace meshseg {
 
+void VertexIndex::Reset(size_t vertexCount)
+{
+  if (this->Stamp.size() != vertexCount)
+  {
+    this->Position.assign(vertexCount, -1);
+    this->Stamp.assign(vertexCount, 0);
+    this->Current = 0;
+  }
+  if (++this->Current == 0)
+  {
+    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+    this->Current = 1;
+  }
+}
+
+void VertexIndex::Assign(size_t vertexCount, const std::vector<int>& vertices)
+{
+  this->Reset(vertexCount);
+  for (size_t i = 0; i < vertices.size(); ++i)
+    this->Set(vertices[i], static_cast<int>(i));
+}
+
 std::vector<AreaVertex> DeformationAreaFinder::Find(const SurfaceMesh& mesh, int centreEdge, const Vec3& centre,
                                                     double kernelSize)
 {
@@ -63,6 +85,7 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const AreaVertex* se
   const std::greater<std::pair<double, int>> later;
   heap.clear();
   area.clear();
+  this->Positions.Reset(mesh.n_vertices());
   for (int s = 0; s < seedCount; ++s)
   {
     const AreaVertex& seed = seeds[s];
@@ -80,23 +103,17 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const AreaVertex* se
     heap.pop_back();
     if (distance > this->Distance[v])
       continue; // an outdated heap entry
+    this->Positions.Set(v, static_cast<int>(area.size()));
     area.push_back({ v, distance });
     const OpenMesh::Vec3d& p = points[v];
-    // The one-ring by plain halfedge steps and scalar arithmetic: OpenMesh's circulators check
-    // every handle and its vector operations stay loops at -O2 (together 2x here).
-    const auto first = mesh.halfedge_handle(SurfaceMesh::VertexHandle(v));
-    if (!first.is_valid())
-      continue;
-    auto h = first;
-    do
-    {
+    // Scalar arithmetic: OpenMesh's vector operations stay loops at -O2.
+    ForEachOutgoingHalfedge(mesh, SurfaceMesh::VertexHandle(v), [&](SurfaceMesh::HalfedgeHandle h) {
       const int w = mesh.to_vertex_handle(h).idx();
-      h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
       const OpenMesh::Vec3d& q = points[w];
       const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
       const double candidate = distance + std::sqrt(dx * dx + dy * dy + dz * dz);
       if (candidate >= kernelSize)
-        continue;
+        return;
       if (!known(w) || candidate < this->Distance[w])
       {
         this->Stamp[w] = this->Current;
@@ -104,7 +121,7 @@ void DeformationAreaFinder::Search(const SurfaceMesh& mesh, const AreaVertex* se
         heap.emplace_back(candidate, w);
         std::push_heap(heap.begin(), heap.end(), later);
       }
-    } while (h != first);
+    });
   }
 }
 

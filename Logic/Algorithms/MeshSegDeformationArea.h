@@ -23,6 +23,31 @@ struct AreaVertex
   double distance; ///< shortest edge-path distance from the centre point, mm
 };
 
+/// The position of each vertex in a list of vertices (-1: not in it); marks sized to the mesh are
+/// kept between lists, so that a list costs time in proportion to its length.
+class MESHSEGALGORITHMS_EXPORT VertexIndex
+{
+public:
+  /// Forget the last list; \p vertexCount is the mesh's.
+  void Reset(size_t vertexCount);
+  void Set(int vertex, int position)
+  {
+    this->Stamp[static_cast<size_t>(vertex)] = this->Current;
+    this->Position[static_cast<size_t>(vertex)] = position;
+  }
+  int Find(int vertex) const
+  {
+    return this->Stamp[static_cast<size_t>(vertex)] == this->Current ? this->Position[static_cast<size_t>(vertex)] : -1;
+  }
+  /// Reset, then each vertex of the list at its position.
+  void Assign(size_t vertexCount, const std::vector<int>& vertices);
+
+private:
+  std::vector<int> Position;
+  std::vector<uint32_t> Stamp;
+  uint32_t Current = 0;
+};
+
 class MESHSEGALGORITHMS_EXPORT DeformationAreaFinder
 {
 public:
@@ -37,6 +62,9 @@ public:
   void FindAroundVertices(const SurfaceMesh& mesh, const std::vector<AreaVertex>& seeds, double kernelSize,
                           std::vector<AreaVertex>& area);
 
+  /// Where each vertex is in the area the last call found.
+  const VertexIndex& LastArea() const { return this->Positions; }
+
 private:
   void Search(const SurfaceMesh& mesh, const AreaVertex* seeds, int seedCount, double kernelSize,
               std::vector<AreaVertex>& area);
@@ -44,6 +72,7 @@ private:
   std::vector<double> Distance;
   std::vector<uint32_t> Stamp;
   uint32_t Current = 0;
+  VertexIndex Positions;
 };
 
 } // namespace meshseg

@@ -1,12 +1,10 @@
 #include "MeshSegEdgeDetection.h"
 
+#include "MeshSegEdgeFilters.h"
 #include "MeshSegNoiseEstimate.h"
 
-#include <itkCannyEdgeDetectionImageFilter.h>
 #include <itkCurvatureAnisotropicDiffusionImageFilter.h>
-#include <itkDiscreteGaussianImageFilter.h>
 #include <itkImage.h>
-#include <itkLaplacianImageFilter.h>
 #include <itkRegionOfInterestImageFilter.h>
 
 #include <algorithm>
@@ -25,33 +23,25 @@ FloatImage3::RegionType RegionOf(int64_t i0, int64_t i1, int64_t j0, int64_t j1,
   return region;
 }
 
-FloatImage3::Pointer Smooth(FloatImage3* input, const EdgeDetectionSettings& settings)
+/// The edge-preserving pre-smoothing (off by default): ITK's curvature anisotropic diffusion, in
+/// place, on an image over the slab's values.
+void DiffuseInPlace(std::vector<float>& values, const VoxelBlock& block)
 {
-  FloatImage3::Pointer source = input;
-  if (settings.edgePreservingSmoothing)
-  {
-    auto diffusion = itk::CurvatureAnisotropicDiffusionImageFilter<FloatImage3, FloatImage3>::New();
-    diffusion->SetInput(source);
-    diffusion->SetNumberOfIterations(5);
-    diffusion->SetTimeStep(0.0625 * *std::min_element(input->GetSpacing().Begin(), input->GetSpacing().End()));
-    diffusion->SetConductanceParameter(3.0);
-    diffusion->Update();
-    source = diffusion->GetOutput();
-    source->DisconnectPipeline();
-  }
-  auto gaussian = itk::DiscreteGaussianImageFilter<FloatImage3, FloatImage3>::New();
-  gaussian->SetInput(source);
-  gaussian->SetVariance(settings.sigma * settings.sigma);
-  gaussian->SetMaximumKernelWidth(settings.kernelSize);
-  gaussian->SetUseImageSpacing(true);
-  // Truncating the kernel to the thesis' kernel size is intended; ITK warns about it every time.
-  const bool warnings = itk::Object::GetGlobalWarningDisplay();
-  itk::Object::SetGlobalWarningDisplay(false);
-  gaussian->Update();
-  itk::Object::SetGlobalWarningDisplay(warnings);
-  FloatImage3::Pointer smoothed = gaussian->GetOutput();
-  smoothed->DisconnectPipeline();
-  return smoothed;
+  FloatImage3::Pointer slab = FloatImage3::New();
+  FloatImage3::RegionType region;
+  region.SetSize({ { static_cast<size_t>(block.size[0]), static_cast<size_t>(block.size[1]),
+                     static_cast<size_t>(block.size[2]) } });
+  slab->SetRegions(region);
+  slab->SetSpacing(block.spacing.data());
+  slab->GetPixelContainer()->SetImportPointer(values.data(), values.size(), false);
+  auto diffusion = itk::CurvatureAnisotropicDiffusionImageFilter<FloatImage3, FloatImage3>::New();
+  diffusion->SetInput(slab);
+  diffusion->SetNumberOfIterations(5);
+  diffusion->SetTimeStep(0.0625 * *std::min_element(block.spacing.begin(), block.spacing.end()));
+  diffusion->SetConductanceParameter(3.0);
+  diffusion->Update();
+  const float* diffused = diffusion->GetOutput()->GetBufferPointer();
+  std::copy(diffused, diffused + block.Count(), values.begin());
 }
 
 } // namespace
@@ -86,20 +76,26 @@ DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>
   const auto spacing = image->GetSpacing();
   const auto& direction = image->GetDirection();
 
-  // The box's intensity range scales the thresholds; the noise estimate picks the method.
-  auto boxFilter = itk::RegionOfInterestImageFilter<FloatImage3, FloatImage3>::New();
+  // The box's intensity range scales the thresholds; the noise estimate picks the method. A box
+  // that is the whole volume is read in place (a copy of 434 MB at 512 x 512 x 414).
   DetectedEdges edges;
   double range = 0.0;
   {
-    boxFilter->SetInput(image);
-    boxFilter->SetRegionOfInterest(RegionOf(box[0], box[1], box[2], box[3], box[4], box[5]));
-    boxFilter->Update();
-    FloatImage3::Pointer boxImage = boxFilter->GetOutput();
+    const auto boxRegion = RegionOf(box[0], box[1], box[2], box[3], box[4], box[5]);
+    FloatImage3::ConstPointer boxImage = image;
+    if (boxRegion != image->GetLargestPossibleRegion())
+    {
+      auto boxFilter = itk::RegionOfInterestImageFilter<FloatImage3, FloatImage3>::New();
+      boxFilter->SetInput(image);
+      boxFilter->SetRegionOfInterest(boxRegion);
+      boxFilter->Update();
+      boxImage = boxFilter->GetOutput();
+    }
     range = IntensityRange(boxImage);
     edges.method = settings.method == "auto" ? (EstimateNoise(boxImage) > NoisyVolumeThreshold ? "canny" : "log")
                                              : settings.method;
-    boxFilter = nullptr; // release the copy before the slabs
-  }
+  } // the copy released before the slabs
+  const bool laplacianOfGaussian = edges.method == "log";
   if (range <= 0.0)
     return edges; // a constant box has no edges
 
@@ -115,6 +111,7 @@ DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>
   const int64_t sliceVoxels = (box[1] - box[0] + 1 + 2 * margin) * (box[3] - box[2] + 1 + 2 * margin);
   const int64_t slabSlices = std::max<int64_t>(1, static_cast<int64_t>(settings.slabVoxels) / sliceVoxels - 2 * margin);
   const int slabs = static_cast<int>((box[5] - box[4] + slabSlices) / slabSlices);
+  std::vector<float> slabValues, smoothedValues, responseValues, scratch;
   for (int64_t k0 = box[4]; k0 <= box[5]; k0 += slabSlices)
   {
     if (beforeSlab)
@@ -124,39 +121,34 @@ DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>
     const int64_t r[6] = { std::max<int64_t>(0, box[0] - margin), std::min<int64_t>(size[0] - 1, box[1] + margin),
                            std::max<int64_t>(0, box[2] - margin), std::min<int64_t>(size[1] - 1, box[3] + margin),
                            std::max<int64_t>(0, k0 - margin),     std::min<int64_t>(size[2] - 1, k1 + margin) };
-    auto roi = itk::RegionOfInterestImageFilter<FloatImage3, FloatImage3>::New();
-    roi->SetInput(image);
-    roi->SetRegionOfInterest(RegionOf(r[0], r[1], r[2], r[3], r[4], r[5]));
-    roi->Update();
-    FloatImage3::Pointer slab = roi->GetOutput();
-    slab->DisconnectPipeline();
-    roi = nullptr;
-    FloatImage3::Pointer smoothed = Smooth(slab, settings);
-    slab = nullptr;
-
+    // The slab copied into buffers kept from slab to slab (fresh images for every slab made the
+    // wall time two and a half times the CPU time: page faults).
     const int64_t nx = r[1] - r[0] + 1, ny = r[3] - r[2] + 1, nz = r[5] - r[4] + 1;
+    VoxelBlock block;
+    block.size = { { nx, ny, nz } };
+    block.spacing = { { spacing[0], spacing[1], spacing[2] } };
+    slabValues.resize(static_cast<size_t>(block.Count()));
+    for (int64_t k = 0; k < nz; ++k)
+      for (int64_t j = 0; j < ny; ++j)
+      {
+        const float* row = image->GetBufferPointer() + ((r[4] + k) * static_cast<int64_t>(size[1]) + r[2] + j) * static_cast<int64_t>(size[0]) + r[0];
+        std::copy(row, row + nx, slabValues.begin() + (k * ny + j) * nx);
+      }
+    if (settings.edgePreservingSmoothing)
+      DiffuseInPlace(slabValues, block);
+    smoothedValues.resize(slabValues.size());
+    SmoothAsDiscreteGaussian(slabValues.data(), block, settings.sigma * settings.sigma, settings.kernelSize,
+                             smoothedValues.data(), scratch);
+
     auto local = [&](int64_t i, int64_t j, int64_t k) { return ((k - r[4]) * ny + (j - r[2])) * nx + (i - r[0]); };
-    FloatImage3::Pointer response; // Laplacian, or Canny's edge image
-    if (edges.method == "log")
-    {
-      auto laplacian = itk::LaplacianImageFilter<FloatImage3, FloatImage3>::New();
-      laplacian->SetInput(smoothed);
-      laplacian->SetUseImageSpacing(true);
-      laplacian->Update();
-      response = laplacian->GetOutput();
-    }
+    responseValues.resize(slabValues.size()); // the Laplacian, or Canny's edge image
+    if (laplacianOfGaussian)
+      LaplacianAsITK(smoothedValues.data(), block, responseValues.data());
     else
-    {
-      auto canny = itk::CannyEdgeDetectionImageFilter<FloatImage3, FloatImage3>::New();
-      canny->SetInput(smoothed);
-      canny->SetVariance(0.0); // smoothed already, with the kernel size
-      canny->SetUpperThreshold(static_cast<float>(upper));
-      canny->SetLowerThreshold(static_cast<float>(lower));
-      canny->Update();
-      response = canny->GetOutput();
-    }
-    const float* L = response->GetBufferPointer();
-    const float* S = smoothed->GetBufferPointer();
+      CannyAsITK(smoothedValues.data(), block, static_cast<float>(upper), static_cast<float>(lower), responseValues.data(),
+                 scratch);
+    const float* L = responseValues.data();
+    const float* S = smoothedValues.data();
     const int64_t steps[3] = { 1, nx, nx * ny };
     const int64_t extents[3] = { nx, ny, nz };
 
@@ -167,7 +159,7 @@ DetectedEdges DetectEdges(const FloatImage3* image, const std::array<int64_t, 6>
           const int64_t v = local(i, j, k);
           const int64_t at[3] = { i - r[0], j - r[2], k - r[4] };
           bool edge = false;
-          if (edges.method == "log")
+          if (laplacianOfGaussian)
           {
             for (int d = 0; d < 3 && !edge; ++d)
               for (int side : { -1, 1 })

@@ -1,10 +1,12 @@
 #pragma once
 // 3D edge detection in a box of a volume (sec. 4.4), with the gradient direction of every edge
-// voxel. Both detectors first smooth with ITK's DiscreteGaussianImageFilter: variance sigma^2 in
+// voxel. Both detectors first smooth as ITK's DiscreteGaussianImageFilter does: variance sigma^2 in
 // physical units (mm^2, so anisotropic voxels are smoothed alike in millimetres), kernel no wider
-// than the thesis' kernel size (MaximumKernelWidth).
+// than the thesis' kernel size (MaximumKernelWidth); the same values, computed on buffers reused
+// from slab to slab (MeshSegEdgeFilters.h).
 //
-// - LoG / Marr-Hildreth (sec. 4.4.2): ITK's LaplacianImageFilter on the smoothed image; a voxel
+// - LoG / Marr-Hildreth (sec. 4.4.2): the Laplacian of the smoothed image (as ITK's
+//   LaplacianImageFilter computes it, MeshSegEdgeFilters.h); a voxel
 //   is an edge when the Laplacian changes sign towards a face neighbour, the voxel is the one of
 //   the pair nearer to zero, and the jump across the pair is at least
 //       zero_crossing_threshold * (intensity range) / sigma^2,

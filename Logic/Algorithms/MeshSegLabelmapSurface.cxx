@@ -188,16 +188,40 @@ size_t RepairSelfIntersections(SurfaceMesh& mesh, const std::vector<Vec3>& voxel
   throw std::runtime_error("The surface intersects itself where the voxels do not let it go apart");
 }
 
-/// Step 6: decimation with a threshold that doubles while the mesh has more faces than \p target.
+/// Step 6: decimation with a threshold that doubles while the mesh has more faces than \p target;
+/// a step that would go below 0.8 of the target instead takes the threshold between the last two
+/// (six bisections) whose result comes closest to the target from above or lands on it.
 int DecimateTo(SurfaceMesh& mesh, size_t target)
 {
+  auto decimated = [&mesh](double threshold, SurfaceMesh& step) {
+    step = mesh;
+    return DecimateMesh(step, threshold).collapses > 0;
+  };
   int steps = 0;
-  for (double threshold = DefaultDecimationThreshold; mesh.n_faces() > target && threshold <= 1.0; threshold *= 2.0)
+  double previous = 0.0;
+  for (double threshold = DefaultDecimationThreshold; mesh.n_faces() > target && threshold <= 1.0;
+       previous = threshold, threshold *= 2.0)
   {
-    SurfaceMesh step = mesh;
-    const DecimationResult result = DecimateMesh(step, threshold);
-    if (result.collapses == 0)
+    SurfaceMesh step;
+    if (!decimated(threshold, step))
       continue;
+    if (step.n_faces() < 0.8 * target) // too far: between the last threshold and this one
+    {
+      double low = previous, high = threshold;
+      for (int bisection = 0; bisection < 6; ++bisection)
+      {
+        const double middle = 0.5 * (low + high);
+        SurfaceMesh candidate;
+        const bool changed = decimated(middle, candidate);
+        if (changed && candidate.n_faces() >= 0.8 * target)
+        {
+          step = std::move(candidate);
+          low = middle;
+        }
+        else
+          high = middle;
+      }
+    }
     if (CountSelfIntersections(step) > 0)
       break;
     mesh = std::move(step);

@@ -84,12 +84,14 @@ void SliceCutter::Rebuild()
   this->BinStale.assign(count, 0);
   this->FaceStamp.assign(this->Mesh->n_faces(), 0);
   this->FaceRange.assign(this->Mesh->n_faces(), { 0, -1 });
-  this->MovedStamp.assign(this->Mesh->n_faces(), 0);
-  this->MovedCall = 0;
   for (const auto fh : this->Mesh->faces())
   {
+    std::array<int, 3> corners;
+    auto h = this->Mesh->halfedge_handle(fh);
+    for (int c = 0; c < 3; ++c, h = this->Mesh->next_halfedge_handle(h))
+      corners[c] = this->Mesh->to_vertex_handle(h).idx();
     long long first, last;
-    this->FaceBins(fh.idx(), first, last); // inside: the range covers every vertex
+    this->FaceBins(corners, first, last); // inside: the range covers every vertex
     this->AddEntries(fh.idx(), first, last);
   }
   this->EdgeStamp.assign(this->Mesh->n_edges(), 0);
@@ -97,12 +99,13 @@ void SliceCutter::Rebuild()
   this->CutStamp = 0;
 }
 
-bool SliceCutter::FaceBins(int face, long long& first, long long& last) const
+bool SliceCutter::FaceBins(const std::array<int, 3>& corners, long long& first, long long& last) const
 {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto vh : this->Mesh->fv_range(SurfaceMesh::FaceHandle(face)))
+  const OpenMesh::Vec3d* points = this->Mesh->points();
+  for (int v : corners)
   {
-    const double s = this->Normal | this->Mesh->point(vh);
+    const double s = this->Normal | points[v];
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
@@ -121,36 +124,33 @@ void SliceCutter::AddEntries(int face, long long first, long long last)
 
 void SliceCutter::VerticesMoved(const std::vector<int>& vertices)
 {
+  this->PatchBuilder.Build(*this->Mesh, vertices, this->Patch);
+  this->VerticesMoved(this->Patch);
+}
+
+void SliceCutter::VerticesMoved(const VertexPatch& patch)
+{
   if (this->FaceStamp.size() != this->Mesh->n_faces() || this->EdgeStamp.size() != this->Mesh->n_edges())
     return this->Rebuild(); // the topology changed
-  if (++this->MovedCall == 0)
-  {
-    std::fill(this->MovedStamp.begin(), this->MovedStamp.end(), 0);
-    this->MovedCall = 1;
-  }
   std::vector<int> touchedBins;
-  for (int v : vertices)
-    for (const auto fh : this->Mesh->vf_range(SurfaceMesh::VertexHandle(v)))
+  for (size_t i = 0; i < patch.faces.size(); ++i)
+  {
+    const int f = patch.faces[i];
+    long long first, last;
+    if (!this->FaceBins(patch.corners[i], first, last))
+      return this->Rebuild(); // a vertex left the indexed range
+    const auto [oldFirst, oldLast] = this->FaceRange[f];
+    if (first == oldFirst && last == oldLast)
+      continue; // still in the same bins: its entries stay valid
+    // The old entries become stale; they are dropped when they outnumber a bin's live ones.
+    for (int b = oldFirst; b <= oldLast; ++b)
     {
-      const int f = fh.idx();
-      if (this->MovedStamp[f] == this->MovedCall)
-        continue;
-      this->MovedStamp[f] = this->MovedCall;
-      long long first, last;
-      if (!this->FaceBins(f, first, last))
-        return this->Rebuild(); // a vertex left the indexed range
-      const auto [oldFirst, oldLast] = this->FaceRange[f];
-      if (first == oldFirst && last == oldLast)
-        continue; // still in the same bins: its entries stay valid
-      // The old entries become stale; they are dropped when they outnumber a bin's live ones.
-      for (int b = oldFirst; b <= oldLast; ++b)
-      {
-        ++this->BinStale[b];
-        touchedBins.push_back(b);
-      }
-      ++this->FaceStamp[f];
-      this->AddEntries(f, first, last);
+      ++this->BinStale[b];
+      touchedBins.push_back(b);
     }
+    ++this->FaceStamp[f];
+    this->AddEntries(f, first, last);
+  }
   for (int b : touchedBins)
   {
     std::vector<Entry>& bin = this->Bins[b];

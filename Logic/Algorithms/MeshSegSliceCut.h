@@ -17,6 +17,7 @@
 // their faces.
 
 #include "MeshSegAlgorithmsExport.h"
+#include "MeshSegLocalNormals.h"
 #include "MeshSegSurfaceMesh.h"
 
 #include <array>
@@ -80,6 +81,8 @@ public:
   void Rebuild();
   /// Re-index the faces of these vertices after they moved.
   void VerticesMoved(const std::vector<int>& vertices);
+  /// The same for the patch's moved vertices (built for them while the topology stayed the same).
+  void VerticesMoved(const VertexPatch& patch);
 
   /// The cut with the plane n . p = offset.
   SliceCut Cut(double offset) const;
@@ -92,8 +95,8 @@ private:
     int face;
     uint32_t stamp;
   };
-  /// The face's bin range now; false when it lies outside the indexed range.
-  bool FaceBins(int face, long long& first, long long& last) const;
+  /// The bin range of a face with these vertices now; false when it lies outside the indexed range.
+  bool FaceBins(const std::array<int, 3>& corners, long long& first, long long& last) const;
   void AddEntries(int face, long long first, long long last);
   long long BinOf(double s) const;
 
@@ -105,8 +108,8 @@ private:
   std::vector<uint32_t> FaceStamp;          // an entry is current when its stamp matches
   std::vector<std::array<int, 2>> FaceRange; // the bins a face's current entries are in
   std::vector<size_t> BinStale;             // outdated entries per bin, removed when they dominate
-  std::vector<uint32_t> MovedStamp;         // which faces VerticesMoved has handled in this call
-  uint32_t MovedCall = 0;
+  VertexPatchBuilder PatchBuilder;          // for VerticesMoved(vertices)
+  VertexPatch Patch;
   // Scratch for Cut, sized to the mesh: which cut point an edge has, valid when stamped.
   mutable std::vector<uint32_t> EdgeStamp;
   mutable std::vector<int> EdgePoint;

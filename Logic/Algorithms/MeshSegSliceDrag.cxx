@@ -1,7 +1,6 @@
 #include "MeshSegSliceDrag.h"
 
 #include "MeshSegFormat.h"
-#include "MeshSegTransforms.h"
 
 #include <itkImage.h>
 
@@ -47,7 +46,7 @@ CutPoint PickCutPoint(const SliceCut& cut, const SlicePlane& plane, const Vec3& 
   return cut.points[nearest];
 }
 
-double DragReach(const SurfaceMesh& mesh, const FloatImage3& image)
+double DragReach(const Vec3& centre, const FloatImage3& image)
 {
   const auto size = image.GetLargestPossibleRegion().GetSize();
   itk::ContinuousIndex<double, 3> first, last;
@@ -57,7 +56,8 @@ double DragReach(const SurfaceMesh& mesh, const FloatImage3& image)
   itk::Point<double, 3> p, q;
   image.TransformContinuousIndexToPhysicalPoint(first, p);
   image.TransformContinuousIndexToPhysicalPoint(last, q);
-  return MeshExtent(mesh).norm() + (Vec3(q[0], q[1], q[2]) - Vec3(p[0], p[1], p[2])).norm();
+  const Vec3 first3(p[0], p[1], p[2]), last3(q[0], q[1], q[2]);
+  return (centre - 0.5 * (first3 + last3)).norm() + (last3 - first3).norm();
 }
 
 DragPress PressOnSlice(const SurfaceMesh& mesh, const FloatImage3& image, const SlicePlane& plane, SliceCutter& cutter,
@@ -69,7 +69,7 @@ DragPress PressOnSlice(const SurfaceMesh& mesh, const FloatImage3& image, const 
   result.press = result.plane.Project(press);
   const CutPoint centre =
     PickCutPoint(cutter.Cut(result.plane.offset), result.plane, result.press, settings.kernelSize, axis, index);
-  result.reach = DragReach(mesh, image);
+  result.reach = DragReach(centre.position, image);
   result.frame = PrepareDeformation(mesh, centre, result.plane.normal, settings, areaFinder);
   return result;
 }
@@ -84,7 +84,7 @@ Vec3 DropVector(const DragPress& press, const Vec3& release, Vec3& onPlane)
   const Vec3 vector = onPlane - press.frame.centre;
   if (vector.norm() > press.reach)
     throw std::invalid_argument(Format("The drop is %.3g mm from the centre; a drag reaches at most %.3g mm (the "
-                                       "volume's and the mesh's diagonals)", vector.norm(), press.reach));
+                                       "distance to the volume's centre plus its diagonal)", vector.norm(), press.reach));
   return vector;
 }
 

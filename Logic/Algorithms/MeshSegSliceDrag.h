@@ -21,9 +21,11 @@ MESHSEGALGORITHMS_EXPORT void CheckDragArguments(const DeformationSettings& sett
 MESHSEGALGORITHMS_EXPORT CutPoint PickCutPoint(const SliceCut& cut, const SlicePlane& plane, const Vec3& onPlane,
                                                double kernelSize, int axis, int index);
 
-/// The longest drag accepted: the image's diagonal plus the mesh's (anything farther is outside
-/// every slice view, and a huge vector would only overflow the later stages).
-MESHSEGALGORITHMS_EXPORT double DragReach(const SurfaceMesh& mesh, const FloatImage3& image);
+/// The longest drag accepted from \p centre: its distance to the image's centre plus the image's
+/// diagonal (anything farther is outside every slice view, and a huge vector would only overflow
+/// the later stages). Costs nothing in the mesh's size (the mesh's extent, used before, was a tenth
+/// of a press at 1.3 M triangles).
+MESHSEGALGORITHMS_EXPORT double DragReach(const Vec3& centre, const FloatImage3& image);
 
 struct DragPress
 {

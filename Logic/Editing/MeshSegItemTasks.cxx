@@ -35,10 +35,13 @@ void RunItemTasks(size_t count, int threads, const std::function<void()>& progre
         }
       --running;
     });
+  // Progress at once, then every 20 ms while the items run: the caller hears of the work at least
+  // once, however fast the items are (a Cancel from it must not depend on the items' speed).
   std::exception_ptr stopped;
-  while (running > 0)
+  for (bool first = true; first || running > 0; first = false)
   {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!first)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (!stopped)
       try
       {

@@ -26,4 +26,20 @@ using Vec3 = OpenMesh::Vec3d;
 /// All three coordinates are finite (no NaN, no infinity).
 inline bool IsFinite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
+/// Calls f(h) for each halfedge going out of vertex v, clockwise as OpenMesh's vertex circulators
+/// go, by plain halfedge steps: the circulators check every handle, which in the hot loops (the
+/// deformation area, the normals of a move, decimation) took about half the time.
+template <typename F> void ForEachOutgoingHalfedge(const SurfaceMesh& mesh, SurfaceMesh::VertexHandle v, F&& f)
+{
+  const auto first = mesh.halfedge_handle(v);
+  if (!first.is_valid())
+    return;
+  auto h = first;
+  do
+  {
+    f(h);
+    h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+  } while (h != first);
+}
+
 } // namespace meshseg

@@ -1,6 +1,7 @@
 // Deformation core: attenuation weights, the deformation area, both methods, drags, and the
 // properties the thesis relies on (centre follows the vector, nothing beyond k moves, thin
 // structures keep their back side, the normals method keeps a convex cap's shape).
+#include "MeshSegAreaDiffusion.h"
 #include "MeshSegAttenuation.h"
 #include "MeshSegDeformation.h"
 #include "MeshSegDeformationArea.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 using namespace meshseg;
@@ -109,6 +111,57 @@ TEST(MeshSegDeformationArea, IsTheVerticesWithinKAlongEdgePaths)
     }
   EXPECT_THROW(finder.Find(sphere, edge, centrePoint, 0.0), std::invalid_argument);
   EXPECT_THROW(finder.Find(sphere, -1, centrePoint, 5.0), std::invalid_argument);
+}
+
+TEST(MeshSegAreaDiffusion, EqualsTheLazyAverageSweepsItReplaces)
+{
+  // The sweeps written out here, f <- (f + mean of the neighbours) / 2, against the expansion.
+  const SurfaceMesh sphere = MakeIcosphere({ 0, 0, 0 }, 20.0, 4);
+  std::vector<int> start{ 0 }, neighbours;
+  for (const auto vh : sphere.vertices())
+  {
+    if (vh.idx() == 17)
+    {
+      start.push_back(start.back()); // a vertex without neighbours keeps its value
+      continue;
+    }
+    for (const auto w : sphere.vv_range(vh))
+      if (w.idx() != 17)
+        neighbours.push_back(w.idx());
+    start.push_back(static_cast<int>(neighbours.size()));
+  }
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Vec3> rough(sphere.n_vertices()), smooth(sphere.n_vertices());
+  for (const auto vh : sphere.vertices())
+  {
+    rough[vh.idx()] = Vec3(value(random), value(random), value(random));
+    smooth[vh.idx()] = sphere.point(vh) / 20.0 + Vec3(1, 0, 0);
+  }
+  for (int sweeps : { 1, 2, 7, 100, 150 })
+    for (const std::vector<Vec3>* field : { &rough, &smooth })
+    {
+      std::vector<Vec3> expected = *field, next(expected.size());
+      for (int s = 0; s < sweeps; ++s)
+      {
+        for (size_t i = 0; i < expected.size(); ++i)
+        {
+          Vec3 sum(0, 0, 0);
+          for (int e = start[i]; e < start[i + 1]; ++e)
+            sum += expected[static_cast<size_t>(neighbours[static_cast<size_t>(e)])];
+          const int count = start[i + 1] - start[i];
+          next[i] = count ? 0.5 * (expected[i] + sum / count) : expected[i];
+        }
+        expected.swap(next);
+      }
+      std::vector<Vec3> expanded = *field;
+      LazyAverageSweeps(start, neighbours, sweeps, expanded);
+      double largest = 0.0;
+      for (size_t i = 0; i < expanded.size(); ++i)
+        largest = std::max(largest, (expanded[i] - expected[i]).norm());
+      EXPECT_LT(largest, 1e-6) << sweeps << " sweeps";
+      EXPECT_LT((expanded[17] - (*field)[17]).norm(), 1e-12) << "kept, to rounding";
+    }
 }
 
 TEST(MeshSegDeformation, CentreMovesExactlyByTheVectorAndNothingBeyondKMoves)

@@ -3,6 +3,7 @@
 #include "MeshSegEdgeBox.h"
 #include "MeshSegEdgeClassification.h"
 #include "MeshSegEdgeDetection.h"
+#include "MeshSegEdgeFilters.h"
 #include "MeshSegEdgesTestUtilities.h"
 #include "MeshSegIcosphere.h"
 #include "MeshSegNodeAdapters.h"
@@ -11,6 +12,10 @@
 #include "vtkMRMLMeshSegVolumeNode.h"
 
 #include <gtest/gtest.h>
+#include <itkCannyEdgeDetectionImageFilter.h>
+#include <itkDiscreteGaussianImageFilter.h>
+#include <itkImageRegionIteratorWithIndex.h>
+#include <itkLaplacianImageFilter.h>
 #include <vtkNew.h>
 
 #include <algorithm>
@@ -77,6 +82,78 @@ TEST_P(EdgeDetector, FindsASphereWithinOneVoxel)
 }
 
 INSTANTIATE_TEST_SUITE_P(Both, EdgeDetector, ::testing::Values("log", "canny"));
+
+TEST(MeshSegEdges, BufferFiltersGiveITKsGaussianLaplacianAndCannyBitForBit)
+{
+  // An anisotropic block, a bright ball with noise, so that every boundary row and every rounding
+  // shows and Canny has an edge to find.
+  FloatImage3::Pointer image = FloatImage3::New();
+  FloatImage3::RegionType region;
+  region.SetSize({ { 23, 17, 11 } });
+  image->SetRegions(region);
+  const double spacing[3] = { 0.7, 0.9, 1.3 };
+  image->SetSpacing(spacing);
+  image->Allocate();
+  std::mt19937 random(9);
+  std::normal_distribution<float> noise(0.0f, 10.0f);
+  for (itk::ImageRegionIteratorWithIndex<FloatImage3> it(image, region); !it.IsAtEnd(); ++it)
+  {
+    const auto index = it.GetIndex();
+    const double x = 0.7 * (index[0] - 11.0), y = 0.9 * (index[1] - 8.0), z = 1.3 * (index[2] - 5.0);
+    it.Set((x * x + y * y + z * z < 25.0 ? 300.0f : 100.0f) + noise(random));
+  }
+  VoxelBlock block;
+  block.size = { { 23, 17, 11 } };
+  block.spacing = { { 0.7, 0.9, 1.3 } };
+  for (const auto& [sigma, width] : { std::pair<double, int>{ 2.3, 7 }, { 0.8, 3 }, { 1.5, 9 } })
+  {
+    auto gaussian = itk::DiscreteGaussianImageFilter<FloatImage3, FloatImage3>::New();
+    gaussian->SetInput(image);
+    gaussian->SetVariance(sigma * sigma);
+    gaussian->SetMaximumKernelWidth(width);
+    gaussian->SetUseImageSpacing(true);
+    const bool warnings = itk::Object::GetGlobalWarningDisplay();
+    itk::Object::SetGlobalWarningDisplay(false);
+    gaussian->Update();
+    itk::Object::SetGlobalWarningDisplay(warnings);
+    auto laplacian = itk::LaplacianImageFilter<FloatImage3, FloatImage3>::New();
+    laplacian->SetInput(gaussian->GetOutput());
+    laplacian->SetUseImageSpacing(true);
+    laplacian->Update();
+
+    std::vector<float> smoothed(static_cast<size_t>(block.Count())), response(smoothed.size()), scratch;
+    SmoothAsDiscreteGaussian(image->GetBufferPointer(), block, sigma * sigma, width, smoothed.data(), scratch);
+    LaplacianAsITK(smoothed.data(), block, response.data());
+    const float* itkSmoothed = gaussian->GetOutput()->GetBufferPointer();
+    const float* itkLaplacian = laplacian->GetOutput()->GetBufferPointer();
+    for (size_t v = 0; v < smoothed.size(); ++v)
+    {
+      ASSERT_EQ(smoothed[v], itkSmoothed[v]) << "voxel " << v << ", sigma " << sigma;
+      ASSERT_EQ(response[v], itkLaplacian[v]) << "voxel " << v << ", sigma " << sigma;
+    }
+    // Canny on the smoothed image, at thresholds that keep some edges and drop others.
+    for (const auto& [upper, lower] : { std::pair<float, float>{ 28.0f, 14.0f }, { 20.0f, 5.0f }, { 24.0f, 24.0f } })
+    {
+      auto canny = itk::CannyEdgeDetectionImageFilter<FloatImage3, FloatImage3>::New();
+      canny->SetInput(gaussian->GetOutput());
+      canny->SetVariance(0.0);
+      canny->SetUpperThreshold(upper);
+      canny->SetLowerThreshold(lower);
+      canny->Update();
+      std::vector<float> edges(smoothed.size());
+      CannyAsITK(smoothed.data(), block, upper, lower, edges.data(), scratch);
+      const float* itkEdges = canny->GetOutput()->GetBufferPointer();
+      size_t count = 0;
+      for (size_t v = 0; v < edges.size(); ++v)
+      {
+        ASSERT_EQ(edges[v], itkEdges[v]) << "voxel " << v << ", sigma " << sigma << ", thresholds " << upper;
+        count += edges[v] > 0.0f;
+      }
+      EXPECT_GT(count, 0u) << "sigma " << sigma << ", thresholds " << upper;
+      EXPECT_LT(count, edges.size() / 2) << "sigma " << sigma << ", thresholds " << upper;
+    }
+  }
+}
 
 TEST(MeshSegEdges, NoiseEstimateOrdersVolumesByNoise)
 {

@@ -250,7 +250,7 @@ TEST(MeshSegPropagation, ACancelLeavesEveryTargetAsItWas)
   const size_t nodes = f.scene->GetNumberOfNodes(), steps = f.logic->GetHistoryLabels().size();
   int calls = 0;
   f.logic->SetStageCallback([&](const std::string& stage) {
-    if (stage == "propagation" && ++calls == 2)
+    if (stage == "propagation" && ++calls == 1) // the first progress report, however fast the items run
       throw std::runtime_error("Cancelled");
   });
   EXPECT_THROW(f.logic->Propagate(ops), std::runtime_error);

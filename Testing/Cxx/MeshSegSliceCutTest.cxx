@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -178,6 +179,56 @@ TEST(MeshSegSliceCut, IndexFollowsMovedVertices)
         ASSERT_GE(same, 0);
         EXPECT_EQ(incremental.points[same].position, p.position);
       }
+    }
+  }
+}
+
+TEST(MeshSegSliceCut, APatchBuiltOnceKeepsTheIndexAndTheNormalsAsOpenMeshWould)
+{
+  // A drag builds the patch of its area at the press and moves those vertices again and again.
+  SurfaceMesh sphere = MakeIcosphere({ 0, 0, 0 }, 20.0, 4);
+  sphere.update_normals();
+  SliceCutter cutter(sphere, Vec3(0, 0, 1), 1.0);
+  std::vector<int> area;
+  for (const auto vh : sphere.vertices())
+    if ((sphere.point(vh) - Vec3(20, 0, 0)).norm() < 9.0)
+      area.push_back(vh.idx());
+  VertexPatchBuilder builder;
+  VertexPatch patch;
+  builder.Build(sphere, area, patch);
+  EXPECT_EQ(patch.movedVertices, area);
+  EXPECT_GT(patch.normalVertices.size(), area.size()) << "the ring around the area changes its normals too";
+  const std::vector<Vec3> before = [&] {
+    std::vector<Vec3> p;
+    for (const auto vh : sphere.vertices())
+      p.push_back(sphere.point(vh));
+    return p;
+  }();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> shift(-4.0, 4.0);
+  for (int move = 0; move < 10; ++move)
+  {
+    const Vec3 d(shift(random), shift(random), shift(random));
+    for (int v : area) // from the press positions, as a drag's moves are
+    {
+      const double w = std::exp(-(before[v] - Vec3(20, 0, 0)).sqrnorm() / 20.0);
+      sphere.set_point(SurfaceMesh::VertexHandle(v), before[v] + d * w);
+    }
+    UpdatePatchNormals(sphere, patch);
+    cutter.VerticesMoved(patch);
+    SurfaceMesh reference = sphere;
+    reference.update_normals();
+    for (const auto vh : sphere.vertices())
+      ASSERT_EQ(sphere.normal(vh), reference.normal(vh)) << "vertex " << vh.idx() << ", move " << move;
+    for (const auto fh : sphere.faces())
+      ASSERT_EQ(sphere.normal(fh), reference.normal(fh)) << "face " << fh.idx() << ", move " << move;
+    for (double offset : { -3.25, 0.0, 4.5 })
+    {
+      const SliceCut incremental = cutter.Cut(offset);
+      const SliceCut fresh = SliceCutter(sphere, Vec3(0, 0, 1), 1.0).Cut(offset);
+      ASSERT_EQ(incremental.points.size(), fresh.points.size()) << "move " << move << " offset " << offset;
+      for (const CutPoint& p : fresh.points)
+        ASSERT_GE(incremental.FindByEdge(p.edge), 0);
     }
   }
 }
