@@ -166,16 +166,19 @@ DeformationFrame PrepareDeformation(const SurfaceMesh& mesh, const CutPoint& cen
     frame.tapers.push_back(BorderTaper(av.distance, settings.kernelSize));
   }
   CollectAreaEdges(mesh, finder.LastArea(), frame);
+  return frame;
+}
+
+double MedianAreaEdgeLength(const DeformationFrame& frame)
+{
   std::vector<double> spans;
   spans.reserve(frame.edges.size());
   for (const auto& [a, b] : frame.edges)
     spans.push_back((frame.positions[a] - frame.positions[b]).norm());
-  if (!spans.empty())
-  {
-    std::nth_element(spans.begin(), spans.begin() + spans.size() / 2, spans.end());
-    frame.medianEdgeLength = spans[spans.size() / 2];
-  }
-  return frame;
+  if (spans.empty())
+    return 0.0;
+  std::nth_element(spans.begin(), spans.begin() + spans.size() / 2, spans.end());
+  return spans[spans.size() / 2];
 }
 
 int ApplyDeformation(const DeformationFrame& frame, const Vec3& d, SurfaceMesh& mesh)

@@ -99,8 +99,10 @@ struct DeformationFrame
   /// The same edges as rows: vertex i's area neighbours are neighbours[neighbourStart[i]] up to
   /// neighbours[neighbourStart[i + 1]] (exclusive), in the order of `edges`.
   std::vector<int> neighbourStart, neighbours;
-  double medianEdgeLength = 0.0;      ///< of those edges at the press, mm
 };
+
+/// The median length of the area's edges at the press (mm; 0 without edges).
+MESHSEGALGORITHMS_EXPORT double MedianAreaEdgeLength(const DeformationFrame& frame);
 
 /// Fill frame.edges and the neighbour rows with the mesh edges between the frame's vertices;
 /// \p positions holds each frame vertex' position in frame.vertices.

@@ -33,7 +33,8 @@ DropStagesResult RunDropStages(SurfaceMesh& m, MeshTransaction& transaction, Def
   // The stages run on the edited mesh, or on a refined copy of it (a topology change).
   std::unique_ptr<SurfaceMesh> refined;
   SurfaceMesh* work = &m;
-  if (settings.keepResolution && frame.medianEdgeLength > 0.0)
+  const double pressEdgeLength = settings.keepResolution ? MedianAreaEdgeLength(frame) : 0.0;
+  if (pressEdgeLength > 0.0)
   {
     context.stage("refinement");
     // The area's edge length at the press, but not finer than k / 8: the next area of this size
@@ -41,7 +42,7 @@ DropStagesResult RunDropStages(SurfaceMesh& m, MeshTransaction& transaction, Def
     auto copy = std::make_unique<SurfaceMesh>(m);
     DeformationFrame refinedFrame = frame;
     const int splits =
-      RefineDeformationArea(*copy, refinedFrame, vector, std::max(frame.medianEdgeLength, settings.kernelSize / 8.0));
+      RefineDeformationArea(*copy, refinedFrame, vector, std::max(pressEdgeLength, settings.kernelSize / 8.0));
     if (splits > 0 && (!context.guard || !RefinementShowsAFold(*copy, refinedFrame, vector, context.finder)))
     {
       result.refinementSplits = splits;

@@ -1,8 +1,7 @@
-# Core: the allocator settings the library runs with, the data types every layer shares (the surface mesh, the image type and the comparison of
+# Core: the data types every layer shares (the surface mesh, the image type and the comparison of
 # two images' grids, edge voxels, the error types), the mesh builder that checks a mesh's input, and the conversion to and from VTK's
 # polydata. No scene, no nodes: the algorithms (Logic/Algorithms) build on this alone.
 add_library(MeshSegCore
-  MeshSegAllocatorSettings.cxx
   MeshSegEdgeVoxels.cxx
   MeshSegImageGeometry.cxx
   MeshSegLocalNormals.cxx

@@ -41,8 +41,8 @@
 //   BM_Smooth_vtkWindowedSinc/<t>      vtkWindowedSincPolyDataFilter, 10 iterations
 //
 // Compare ratios of medians: run with --benchmark_repetitions=9 --benchmark_report_aggregates_only.
-// The library's allocator settings (MRML/Core/MeshSegAllocatorSettings.cxx, set when it is loaded)
-// keep a row from depending on the rows before it; the benchmark adds none of its own.
+// The rows run with glibc's default allocator settings, as the library and the module do; some
+// rows depend on the rows before them through them (docs/performance.md).
 
 #include "MeshSegAutoSmoothing.h"
 #include "MeshSegDecimation.h"
@@ -789,8 +789,8 @@ BENCHMARK(BM_Smooth_vtkWindowedSinc)->Apply(OptimisationSizes);
 
 int main(int argc, char** argv)
 {
-  // The library's own allocator settings, as the module and the host run with; none of the
-  // benchmark's own, which users would not get (docs/performance.md).
+  // glibc's default allocator settings, as the library and the module run with: a setting only
+  // the benchmark had would not be a speed-up users get (docs/performance.md).
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
     return 1;

@@ -319,9 +319,10 @@ TEST(MeshSegAreaRefinement, SplitsStretchedEdgesWithoutChangingTheSurfaceAtThePr
   SurfaceMesh mesh = f.mesh->GetMesh();
   DeformationAreaFinder finder;
   DeformationFrame frame = PrepareDeformation(mesh, centre, Vec3(0, 0, 1), settings, finder);
+  const double pressEdgeLength = MedianAreaEdgeLength(frame);
   const size_t vertices = mesh.n_vertices();
   const Vec3 d(0.0, 8.0, 0.0); // tangential and long: it stretches the area
-  const int splits = RefineDeformationArea(mesh, frame, d, frame.medianEdgeLength);
+  const int splits = RefineDeformationArea(mesh, frame, d, pressEdgeLength);
   EXPECT_GT(splits, 10);
   EXPECT_EQ(mesh.n_vertices(), vertices + splits);
   EXPECT_EQ(MeshInvariantViolation(mesh, true), "");
@@ -330,7 +331,7 @@ TEST(MeshSegAreaRefinement, SplitsStretchedEdgesWithoutChangingTheSurfaceAtThePr
   {
     const double now = (mesh.point(SurfaceMesh::VertexHandle(frame.vertices[a])) -
                         mesh.point(SurfaceMesh::VertexHandle(frame.vertices[b]))).norm();
-    EXPECT_LT(now, 4.0 * frame.medianEdgeLength);
+    EXPECT_LT(now, 4.0 * pressEdgeLength);
   }
   // At the press the refined mesh is the same surface: clean, and every new vertex on a sphere.
   ApplyDeformation(frame, Vec3(0, 0, 0), mesh);
