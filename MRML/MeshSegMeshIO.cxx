@@ -8,6 +8,8 @@
 
 
 #include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -22,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -187,7 +190,7 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path, MeshCheckReport* report)
   }
 }
 
-static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport* report)
+static vtkSmartPointer<vtkPolyData> ReadMeshPolyData(const std::string& path)
 {
   RequireExistingPath(path);
   if (fs::is_directory(path))
@@ -237,7 +240,55 @@ static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport*
                       "'" + path + "': unknown mesh file type (use .obj, .stl, .ply, .off, .vtk or .vtp)");
     polyData = ReadWithVTK(reader, path);
   }
-  return PolyDataToSurfaceMesh(polyData, "'" + path + "'", report);
+  return polyData;
+}
+
+static SurfaceMesh ReadSurfaceMeshFile(const std::string& path, MeshCheckReport* report)
+{
+  return PolyDataToSurfaceMesh(ReadMeshPolyData(path), "'" + path + "'", report);
+}
+
+std::string DifferenceToMeshFile(const SurfaceMesh& mesh, const std::string& path)
+{
+  if (FileExtension(path) == ".stl")
+    return "an STL file stores single precision and merges vertices";
+  vtkSmartPointer<vtkPolyData> file;
+  try
+  {
+    file = ReadMeshPolyData(path);
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw DataError("'" + path + "' declares more data than fits in memory");
+  }
+  const vtkSmartPointer<vtkPolyData> expected = SurfaceMeshToPolyData(mesh);
+  if (file->GetNumberOfPoints() != expected->GetNumberOfPoints())
+    return std::to_string(file->GetNumberOfPoints()) + " vertices instead of " +
+           std::to_string(expected->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < expected->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    file->GetPoint(i, a);
+    expected->GetPoint(i, b);
+    if (std::memcmp(a, b, sizeof a) != 0)
+      return "vertex " + std::to_string(i) + " differs";
+  }
+  vtkCellArray* filePolys = file->GetPolys();
+  vtkCellArray* expectedPolys = expected->GetPolys();
+  if (file->GetNumberOfCells() != filePolys->GetNumberOfCells() ||
+      filePolys->GetNumberOfCells() != expectedPolys->GetNumberOfCells())
+    return std::to_string(file->GetNumberOfCells()) + " cells instead of " +
+           std::to_string(expectedPolys->GetNumberOfCells()) + " triangles";
+  vtkNew<vtkIdList> a, b;
+  for (vtkIdType c = 0; c < expectedPolys->GetNumberOfCells(); ++c)
+  {
+    filePolys->GetCellAtId(c, a);
+    expectedPolys->GetCellAtId(c, b);
+    if (a->GetNumberOfIds() != b->GetNumberOfIds() ||
+        !std::equal(a->begin(), a->end(), b->begin()))
+      return "triangle " + std::to_string(c) + " differs";
+  }
+  return "";
 }
 
 void WriteSurfaceMesh(const SurfaceMesh& mesh, const std::string& path)

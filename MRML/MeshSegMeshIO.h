@@ -24,4 +24,10 @@ MESHSEGMRML_EXPORT SurfaceMesh ReadSurfaceMesh(const std::string& path, MeshChec
 /// STL stores single precision; OBJ, OFF, PLY, VTK and VTP keep doubles exactly.
 MESHSEGMRML_EXPORT void WriteSurfaceMesh(const SurfaceMesh& mesh, const std::string& path);
 
+/// What differs between a mesh file and the mesh: "" when the file holds exactly the mesh's
+/// vertices, bit for bit, and its triangles in order (how a written file is checked without
+/// building a mesh from it again); else the first difference. An STL file never holds a mesh
+/// exactly (single precision, merged vertices). Throws as ReadSurfaceMesh for an unreadable file.
+MESHSEGMRML_EXPORT std::string DifferenceToMeshFile(const SurfaceMesh& mesh, const std::string& path);
+
 } // namespace meshseg

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>
@@ -38,6 +39,54 @@ public:
 };
 vtkStandardNewMacro(CollectingOutputWindow);
 
+/// The collector of this thread's innermost capture (none: messages go to the window that was
+/// there before the first capture).
+thread_local CollectingOutputWindow* threadCollector = nullptr;
+
+/// VTK's output window is one for the process; the Python module releases the GIL during reads,
+/// so captures on several threads overlap. One routing window is installed at the first capture
+/// and stays: each message goes to the collector of the thread that produced it.
+class RoutingOutputWindow : public vtkOutputWindow
+{
+public:
+  static RoutingOutputWindow* New();
+  vtkTypeMacro(RoutingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (!threadCollector)
+      this->Outside->DisplayText(text);
+  }
+  void DisplayErrorText(const char* text) override
+  {
+    threadCollector ? threadCollector->DisplayErrorText(text) : this->Outside->DisplayErrorText(text);
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    threadCollector ? threadCollector->DisplayWarningText(text) : this->Outside->DisplayWarningText(text);
+  }
+  void DisplayGenericWarningText(const char* text) override
+  {
+    threadCollector ? threadCollector->DisplayGenericWarningText(text) : this->Outside->DisplayGenericWarningText(text);
+  }
+  void DisplayDebugText(const char* text) override
+  {
+    if (!threadCollector)
+      this->Outside->DisplayDebugText(text);
+  }
+  vtkSmartPointer<vtkOutputWindow> Outside;
+};
+vtkStandardNewMacro(RoutingOutputWindow);
+
+void InstallRoutingOutputWindow()
+{
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    auto router = vtkSmartPointer<RoutingOutputWindow>::New();
+    router->Outside = vtkOutputWindow::GetInstance();
+    vtkOutputWindow::SetInstance(router);
+  });
+}
+
 /// "ERROR: In file, line 12\nvtkXReader (0x...): message\n\n" -> "message"; also
 /// "Generic Warning: In file, line 12\nmessage".
 std::string WithoutPrefix(std::string message)
@@ -60,14 +109,16 @@ namespace meshseg {
 void SilenceToolkitLogging() { vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); }
 
 VTKMessageCapture::VTKMessageCapture()
-  : Previous(vtkOutputWindow::GetInstance()), Collector(vtkSmartPointer<CollectingOutputWindow>::New())
+  : Collector(vtkSmartPointer<CollectingOutputWindow>::New())
 {
-  vtkOutputWindow::SetInstance(this->Collector);
+  InstallRoutingOutputWindow();
+  this->Outer = threadCollector;
+  threadCollector = static_cast<CollectingOutputWindow*>(this->Collector.Get());
 }
 
 VTKMessageCapture::~VTKMessageCapture()
 {
-  vtkOutputWindow::SetInstance(this->Previous);
+  threadCollector = static_cast<CollectingOutputWindow*>(this->Outer);
 }
 
 bool VTKMessageCapture::HasError() const

@@ -1,7 +1,8 @@
 #pragma once
 // While an object of this class lives, VTK's error and warning messages are collected instead of
 // printed, so that a failed read becomes one clear exception rather than a screen of pipeline
-// messages. Not thread-safe: VTK's output window is global.
+// messages. A capture collects the messages of its own thread only (captures on other threads
+// run at the same time); an inner capture on the same thread takes them until it ends.
 
 #include "MeshSegMRMLExport.h"
 
@@ -31,8 +32,8 @@ public:
   bool HasError() const;
 
 private:
-  vtkSmartPointer<vtkOutputWindow> Previous;
   vtkSmartPointer<vtkOutputWindow> Collector;
+  vtkOutputWindow* Outer = nullptr; // the thread's enclosing capture's collector, or none
 };
 
 } // namespace meshseg

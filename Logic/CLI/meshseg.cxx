@@ -3,6 +3,7 @@
 // stderr, a wrong command line with status 2.
 
 #include "MeshSegCliArguments.h"
+#include "MeshSegCliBatch.h"
 #include "MeshSegCliSegmentations.h"
 #include "MeshSegSegmentationFile.h"
 #include "MeshSegVTKMessageCapture.h"
@@ -507,6 +508,7 @@ std::map<std::string, Subcommand> Subcommands()
                         "  --threads N      one task per item on N threads (default: all cores)",
                         Track };
   meshseg::cli::AddSegmentationSubcommands(commands);
+  meshseg::cli::AddBatchSubcommand(commands);
   return commands;
 }
 

@@ -8,6 +8,7 @@
 #include <itkMultiThreaderBase.h>
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -47,21 +48,46 @@ namespace {
 /// to ITK's thread pool than it gained (BM_TrackMesh, 24 items: 4.5 s on one task thread with
 /// ITK's threads, 2.8 s with one; 3.5 and 1.4 s on two task threads). ITK reads the default when
 /// a filter is made, so the items' filters take it; a filter another task makes meanwhile (an
-/// edge detection in the background) runs on one thread too, with the same result.
+/// edge detection in the background) runs on one thread too, with the same result. Trackings on
+/// several threads at once (Python threads: the module releases the GIL) share one setting: the
+/// first sets it, the last restores what was there before.
 class OneITKThreadPerFilter
 {
 public:
   OneITKThreadPerFilter()
-    : Previous(itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads())
   {
-    itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(1);
+    const std::lock_guard<std::mutex> lock(Mutex());
+    if (Users()++ == 0)
+    {
+      Previous() = itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
+      itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(1);
+    }
   }
-  ~OneITKThreadPerFilter() { itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(this->Previous); }
+  ~OneITKThreadPerFilter()
+  {
+    const std::lock_guard<std::mutex> lock(Mutex());
+    if (--Users() == 0)
+      itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(Previous());
+  }
   OneITKThreadPerFilter(const OneITKThreadPerFilter&) = delete;
   OneITKThreadPerFilter& operator=(const OneITKThreadPerFilter&) = delete;
 
 private:
-  itk::ThreadIdType Previous;
+  static std::mutex& Mutex()
+  {
+    static std::mutex mutex;
+    return mutex;
+  }
+  static int& Users()
+  {
+    static int users = 0;
+    return users;
+  }
+  static itk::ThreadIdType& Previous()
+  {
+    static itk::ThreadIdType previous = 1;
+    return previous;
+  }
 };
 
 } // namespace

@@ -1,6 +1,8 @@
 // The `meshseg` Python module (docs/scripting-api.md): a thin layer over the scene nodes and the
 // logic. Every call checks its arguments and raises a Python exception with a clear message;
-// a failed call leaves the scene unchanged.
+// a failed call leaves the scene unchanged. Every long call (file IO, conversions, the edits, edge
+// detection, tracking, propagation) runs without the GIL, so other Python threads (and Dask's
+// threaded workers) run meanwhile; two threads must not edit one scene at the same time.
 
 #include "MeshSegPythonConversions.h"
 #include "MeshSegVTKMessageCapture.h"
@@ -38,9 +40,33 @@ namespace {
 using meshseg::python::Vector3;
 using namespace meshseg::python;
 
+/// Recorded operations from the dicts stop_recording returns (by way of their JSON).
+std::vector<meshseg::OperationRecord> RecordsFromPython(const py::list& ops, const std::string& caller)
+{
+  std::vector<meshseg::OperationRecord> records;
+  py::object dumps = py::module_::import("json").attr("dumps");
+  for (py::handle op : ops)
+  {
+    if (!py::isinstance<py::dict>(op))
+      throw std::invalid_argument(caller + ": every operation must be a dict as stop_recording returns them");
+    records.push_back(meshseg::OperationFromJson(dumps(op).cast<std::string>()));
+  }
+  return records;
+}
+
+/// A binding's option: the call runs without the GIL (its arguments are converted before, its result after).
+using WithoutGIL = py::call_guard<py::gil_scoped_release>;
+
+/// What `call` returns, computed without the GIL (the logic's long operations).
+template <typename Call> auto Released(Call&& call)
+{
+  py::gil_scoped_release release;
+  return call();
+}
+
 } // namespace
 
-PYBIND11_MODULE(meshseg, m)
+PYBIND11_MODULE(_core, m)
 {
   meshseg::SilenceToolkitLogging();
   m.doc() = "MeshSegmentation: deformation-based segmentation of 3D and 4D medical images.";
@@ -72,6 +98,10 @@ PYBIND11_MODULE(meshseg, m)
   m.def("set_allocation_limit", &meshseg::SetAllocationLimit, py::arg("nbytes"),
         "Change the allocation limit; a file declaring more is refused with DataError before it is read.");
 
+  m.def("count_volumes", &meshseg::CountVolumesInFile, WithoutGIL(), py::arg("path"),
+        "How many 3D volumes a file holds (the items of a 4D file; 1 for a 3D file or a DICOM folder), from its\n"
+        "header only.");
+
   py::class_<vtkMRMLMeshSegNode, Holder<vtkMRMLMeshSegNode>>(m, "Node", "A node of the scene.")
     .def_property_readonly("id", &vtkMRMLMeshSegNode::GetID)
     .def_property("name", &vtkMRMLMeshSegNode::GetName, &vtkMRMLMeshSegNode::SetName)
@@ -98,7 +128,7 @@ PYBIND11_MODULE(meshseg, m)
          py::arg("xyz"))
     .def("save", [](vtkMRMLMeshSegVolumeNode& v, const std::string& path) {
       meshseg::WriteVolume(v.GetImage(), v.GetOriginalComponentType(), path);
-    }, py::arg("path"), "Write .nrrd, .nii, .nii.gz or .mha in the original pixel type.");
+    }, WithoutGIL(), py::arg("path"), "Write .nrrd, .nii, .nii.gz or .mha in the original pixel type.");
 
   py::class_<vtkMRMLMeshDisplayNode, vtkMRMLMeshSegNode, Holder<vtkMRMLMeshDisplayNode>>(m, "MeshDisplayNode")
     .def_property("color", &vtkMRMLMeshDisplayNode::GetColor, &vtkMRMLMeshDisplayNode::SetColor)
@@ -115,10 +145,22 @@ PYBIND11_MODULE(meshseg, m)
     .def_property_readonly("n_vertices", [](vtkMRMLMeshNode& n) { return n.GetMesh().n_vertices(); })
     .def_property_readonly("n_faces", [](vtkMRMLMeshNode& n) { return n.GetMesh().n_faces(); })
     .def_property_readonly("display", [](vtkMRMLMeshNode& n) { return Holder<vtkMRMLMeshDisplayNode>(n.GetDisplayNode()); })
-    .def("check", [](vtkMRMLMeshNode& n) { return CheckReportToDict(meshseg::CheckSurfaceMesh(n.GetMesh())); },
+    .def("check", [](vtkMRMLMeshNode& n) {
+      meshseg::MeshCheckReport report;
+      {
+        py::gil_scoped_release release;
+        report = meshseg::CheckSurfaceMesh(n.GetMesh());
+      }
+      return CheckReportToDict(report);
+    },
          "dict: vertices, faces, closed, manifold, euler_characteristic, boundary_edges, zero_area_faces, warnings")
+    .def("difference_to_file", [](vtkMRMLMeshNode& n, const std::string& path) {
+      return meshseg::DifferenceToMeshFile(n.GetMesh(), path);
+    }, WithoutGIL(), py::arg("path"),
+       "'' when the file holds exactly this mesh (vertices bit for bit, triangles in order), else the first\n"
+       "difference; an STL file never does (single precision, merged vertices).")
     .def("save", [](vtkMRMLMeshNode& n, const std::string& path) { meshseg::WriteSurfaceMesh(n.GetMesh(), path); },
-         py::arg("path"), "Write OBJ, STL, PLY, OFF, VTK or VTP (by extension).");
+         WithoutGIL(), py::arg("path"), "Write OBJ, STL, PLY, OFF, VTK or VTP (by extension).");
 
   py::class_<vtkMRMLVolumeSequenceNode, vtkMRMLMeshSegNode, Holder<vtkMRMLVolumeSequenceNode>>(
     m, "VolumeSequenceNode", "A 4D data set: volumes of one grid (time points or modalities), one mesh each.")
@@ -139,22 +181,31 @@ PYBIND11_MODULE(meshseg, m)
                   [](vtkMRMLVolumeSequenceNode& s, int item) { s.SetCurrentItem(NormalisedItem(s, item)); })
     .def("mesh", [](vtkMRMLVolumeSequenceNode& s, int item) {
       return Holder<vtkMRMLMeshNode>(s.GetMesh(NormalisedItem(s, item)));
-    }, py::arg("item"), "The mesh of an item, or None.");
+    }, py::arg("item"), "The mesh of an item, or None.")
+    .def("save", [](vtkMRMLVolumeSequenceNode& s, const std::string& path) {
+      std::vector<const meshseg::FloatImage3*> images;
+      for (int item = 0; item < s.GetNumberOfItems(); ++item)
+        images.push_back(s.GetVolume(item)->GetImage());
+      meshseg::WriteVolumeSeries(images, s.GetVolume(0)->GetOriginalComponentType(), path);
+    }, WithoutGIL(), py::arg("path"),
+       "Write the items as one 4D file (.nrrd, .nii, .nii.gz, .mha) in the first item's pixel type.");
 
   py::class_<vtkMeshSegScene, Holder<vtkMeshSegScene>>(m, "Scene", "The scene: owns volumes, sequences and meshes.")
     .def(py::init([] { return Holder<vtkMeshSegScene>::New(); }))
     .def("add_volume_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
       return Holder<vtkMRMLMeshSegVolumeNode>(meshseg::AddVolumeFromFile(s, path, name));
-    }, py::arg("path"), py::arg("name") = "", "NRRD, NIfTI (.nii, .nii.gz), MetaImage or a DICOM series folder.")
+    }, WithoutGIL(), py::arg("path"), py::arg("name") = "",
+       "NRRD, NIfTI (.nii, .nii.gz), MetaImage or a DICOM series folder.")
     .def("add_volume_sequence_from_files", [](vtkMeshSegScene* s, const std::vector<std::string>& paths,
                                               const std::string& kind, const std::string& name) {
       return Holder<vtkMRMLVolumeSequenceNode>(meshseg::AddVolumeSequenceFromFiles(s, paths, kind, name));
-    }, py::arg("paths"), py::arg("kind") = "time", py::arg("name") = "",
+    }, WithoutGIL(), py::arg("paths"), py::arg("kind") = "time", py::arg("name") = "",
        "3D files in the given order; kind 'time' or 'modality'. The volumes must share one grid.")
     .def("add_volume_sequence_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& kind,
                                              const std::string& name) {
       return Holder<vtkMRMLVolumeSequenceNode>(meshseg::AddVolumeSequenceFromFile(s, path, kind, name));
-    }, py::arg("path"), py::arg("kind") = "time", py::arg("name") = "", "A 4D NRRD, NIfTI or MetaImage file.")
+    }, WithoutGIL(), py::arg("path"), py::arg("kind") = "time", py::arg("name") = "",
+       "A 4D NRRD, NIfTI or MetaImage file.")
     .def("add_volume_from_array", [](vtkMeshSegScene* s, const py::array& array, const Vector3& spacing,
                                      const Vector3& origin, std::optional<py::array> direction, const std::string& name) {
       auto volume = VolumeFromArray(array, spacing, origin, direction, name);
@@ -166,7 +217,11 @@ PYBIND11_MODULE(meshseg, m)
        "the direction of index axis c (identity by default).")
     .def("add_mesh_from_file", [](vtkMeshSegScene* s, const std::string& path, const std::string& name) {
       meshseg::MeshCheckReport report;
-      auto node = Holder<vtkMRMLMeshNode>(meshseg::AddMeshFromFile(s, path, &report, name));
+      Holder<vtkMRMLMeshNode> node;
+      {
+        py::gil_scoped_release release;
+        node = meshseg::AddMeshFromFile(s, path, &report, name);
+      }
       for (const std::string& warning : report.warnings) // e.g. degenerate triangles dropped, an open mesh
         if (PyErr_WarnEx(PyExc_UserWarning, ("'" + path + "': " + warning).c_str(), 1) != 0)
           throw py::error_already_set();
@@ -177,7 +232,7 @@ PYBIND11_MODULE(meshseg, m)
     .def("add_icosphere", [](vtkMeshSegScene* s, const Vector3& center, double radius, int subdivisions,
                              const std::string& name) {
       return Holder<vtkMRMLMeshNode>(meshseg::AddIcosphere(s, center, radius, subdivisions, name));
-    }, py::arg("center") = Vector3{ 0, 0, 0 }, py::arg("radius") = 10.0, py::arg("subdivisions") = 5,
+    }, WithoutGIL(), py::arg("center") = Vector3{ 0, 0, 0 }, py::arg("radius") = 10.0, py::arg("subdivisions") = 5,
        py::arg("name") = "Sphere", "Icosphere start mesh: 20 * 4^subdivisions triangles (5 -> 20480).")
     .def("set_sequence_mesh", [](vtkMeshSegScene* s, vtkMRMLVolumeSequenceNode* sequence, vtkMRMLMeshNode* mesh, int item) {
       meshseg::AssignMeshToSequence(s, sequence, mesh, item);
@@ -213,22 +268,30 @@ PYBIND11_MODULE(meshseg, m)
       s->AddNode(node);
       return Holder<vtkMRMLMeshSegNode>(node);
     }, py::arg("node"), "Add a node made outside a scene (labelmap.from_meshes); returns the node in the scene.")
-    .def("save", &vtkMeshSegScene::Save, py::arg("path"), "Scene file (XML) with its data files beside it.")
-    .def("import_file", &vtkMeshSegScene::Import, py::arg("path"), "Add the nodes of a scene file.")
+    .def("save", &vtkMeshSegScene::Save, WithoutGIL(), py::arg("path"),
+         "Scene file (XML) with its data files beside it.")
+    .def("import_file", &vtkMeshSegScene::Import, WithoutGIL(), py::arg("path"), "Add the nodes of a scene file.")
     .def_property_readonly("import_warnings", &vtkMeshSegScene::GetImportWarnings,
                            "What the last load or import left out (e.g. an edge map of a changed volume).")
     .def_static("load", [](const std::string& path) {
       auto scene = Holder<vtkMeshSegScene>::New();
       scene->Import(path);
       return scene;
-    }, py::arg("path"), "A new scene read from a scene file.");
+    }, WithoutGIL(), py::arg("path"), "A new scene read from a scene file.");
 
   py::module_ metrics = m.def_submodule("metrics", "Mesh quality figures (sec. 6.2.3).");
   metrics.def("quality", [](vtkMRMLMeshNode* mesh) {
     if (!mesh)
       throw py::value_error("quality: no mesh");
-    py::dict quality = QualityToDict(meshseg::MeasureQuality(mesh->GetMesh()));
-    quality["self_intersections"] = meshseg::CountSelfIntersections(mesh->GetMesh());
+    meshseg::MeshQuality figures;
+    size_t selfIntersections = 0;
+    {
+      py::gil_scoped_release release;
+      figures = meshseg::MeasureQuality(mesh->GetMesh());
+      selfIntersections = meshseg::CountSelfIntersections(mesh->GetMesh());
+    }
+    py::dict quality = QualityToDict(figures);
+    quality["self_intersections"] = selfIntersections;
     return quality;
   }, py::arg("mesh"),
      "dict: smoothness (mm), gaussian_curvature (1/mm^2), mean_curvature (1/mm), min_angle_deg; each a\n"
@@ -238,7 +301,7 @@ PYBIND11_MODULE(meshseg, m)
     if (!mesh)
       throw py::value_error("self_intersections: no mesh");
     return meshseg::CountSelfIntersections(mesh->GetMesh());
-  }, py::arg("mesh"), "Pairs of triangles that share no vertex and intersect (touching counts).");
+  }, WithoutGIL(), py::arg("mesh"), "Pairs of triangles that share no vertex and intersect (touching counts).");
 
   metrics.def("dice", [](py::object a, py::object b) {
     auto mask = [](py::object x) {
@@ -271,7 +334,7 @@ PYBIND11_MODULE(meshseg, m)
     label->SetOriginalComponentType("unsigned_char");
     label->SetName(mesh->GetName() + " labelmap");
     return label;
-  }, py::arg("mesh"), py::arg("reference_volume"),
+  }, WithoutGIL(), py::arg("mesh"), py::arg("reference_volume"),
      "VolumeNode on the reference's grid: 1 where the voxel centre is inside the closed mesh, else 0.");
 
   using Logic = vtkSlicerMeshSegmentationLogic;
@@ -311,8 +374,9 @@ PYBIND11_MODULE(meshseg, m)
                       const std::string& method, const std::string& attenuation, bool stickyEdges, bool autoSmooth,
                       bool keepResolution) {
       const double kernelSize = KernelSizeArgument(l, kernel, (ToVec3(release) - ToVec3(press)).norm());
-      return DeformResultToDict(l.Deform(axis, index, ToVec3(press), ToVec3(release),
-                                         Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution)));
+      const auto settings = Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution);
+      return DeformResultToDict(
+        Released([&] { return l.Deform(axis, index, ToVec3(press), ToVec3(release), settings); }));
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("release"), py::arg("kernel_size"),
        py::arg("method") = "simple", py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true,
        py::arg("auto_smooth") = true, py::arg("keep_resolution") = false,
@@ -326,8 +390,9 @@ PYBIND11_MODULE(meshseg, m)
     .def("begin_drag", [](Logic& l, int axis, int index, const Vector3& press, const py::object& kernel, const std::string& method,
                           const std::string& attenuation, bool stickyEdges, bool autoSmooth, bool keepResolution) {
       const double kernelSize = KernelSizeArgument(l, kernel, std::nullopt);
-      l.BeginDrag(axis, index, ToVec3(press),
-                  Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution));
+      const auto settings = Settings(kernelSize, method, attenuation, stickyEdges, autoSmooth, keepResolution);
+      py::gil_scoped_release release;
+      l.BeginDrag(axis, index, ToVec3(press), settings);
     }, py::arg("axis"), py::arg("index"), py::arg("press"), py::arg("kernel_size"), py::arg("method") = "simple",
        py::arg("attenuation") = "gauss", py::arg("sticky_edges") = true, py::arg("auto_smooth") = true,
        py::arg("keep_resolution") = false)
@@ -339,7 +404,12 @@ PYBIND11_MODULE(meshseg, m)
       std::optional<double> kernelSize;
       if (!(py::isinstance<py::str>(kernel) && kernel.cast<std::string>() == "auto"))
         kernelSize = KernelSizeArgument(l, kernel, std::nullopt);
-      const auto result = l.DeformToOutline(axis, index, outline, closed, kernelSize, meshseg::AttenuationFromName(attenuation));
+      const auto falloff = meshseg::AttenuationFromName(attenuation);
+      vtkSlicerMeshSegmentationLogic::OutlineResult result;
+      {
+        py::gil_scoped_release release;
+        result = l.DeformToOutline(axis, index, outline, closed, kernelSize, falloff);
+      }
       py::dict d;
       d["label"] = result.label;
       d["moved"] = result.moved;
@@ -362,8 +432,11 @@ PYBIND11_MODULE(meshseg, m)
          py::arg("drag_length") = py::none(),
          "The kernel (mm) that kernel_size='auto' takes for a drag of this length on the active mesh: it follows\n"
          "the mesh's thickness scale R = 3V/A, clamp(2.5 * drag, 0.35 R, R), and 0.5 R without a drag.")
-    .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); }, py::arg("release"))
-    .def("end_drag", [](Logic& l) { return DeformResultToDict(l.EndDrag()); })
+    .def("update_drag", [](Logic& l, const Vector3& release) { return l.UpdateDrag(ToVec3(release)); },
+         WithoutGIL(), py::arg("release"))
+    .def("end_drag", [](Logic& l) {
+      return DeformResultToDict(Released([&] { return l.EndDrag(); }));
+    })
     .def("detect_edges", [](Logic& l, const std::string& method, int kernelSize, double sigma, double zeroCrossing,
                             std::optional<double> upper, std::optional<double> lower, bool edgePreserving) {
       meshseg::EdgeDetectionSettings settings;
@@ -374,7 +447,11 @@ PYBIND11_MODULE(meshseg, m)
       settings.cannyUpper = upper;
       settings.cannyLower = lower;
       settings.edgePreservingSmoothing = edgePreserving;
-      const auto result = l.DetectEdges(settings);
+      vtkSlicerMeshSegmentationLogic::EdgeResult result;
+      {
+        py::gil_scoped_release release;
+        result = l.DetectEdges(settings);
+      }
       py::dict d;
       d["edge_voxels"] = result.edgeVoxels;
       d["classes"] = result.classes;
@@ -386,54 +463,60 @@ PYBIND11_MODULE(meshseg, m)
        py::arg("zero_crossing_threshold") = 0.05, py::arg("canny_upper") = py::none(), py::arg("canny_lower") = py::none(),
        py::arg("edge_preserving") = false,
        "Edges of the active volume around the active mesh (sec. 4.3-4.5); bbox = (i0, i1, j0, j1, k0, k1).")
-    .def("cancel_drag", &Logic::CancelDrag)
+    .def("cancel_drag", &Logic::CancelDrag, WithoutGIL())
     .def("smooth", [](Logic& l, const std::string& method, int iterations, std::optional<std::vector<int>> vertices) {
       if (vertices && vertices->empty())
         throw py::value_error("smooth: the vertex list is empty (pass None for the whole mesh)");
-      return OptimisationResultToDict(
-        l.Smooth(meshseg::SmoothingMethodFromName(method), iterations, vertices ? *vertices : std::vector<int>()));
+      const auto smoothing = meshseg::SmoothingMethodFromName(method);
+      return OptimisationResultToDict(Released([&] {
+        return l.Smooth(smoothing, iterations, vertices ? *vertices : std::vector<int>());
+      }));
     }, py::arg("method") = "recursive_umbrella", py::arg("iterations") = 1, py::arg("vertices") = py::none(),
        "Smooth the vertices, or the whole mesh (sec. 4.12): 'recursive_umbrella', 'umbrella' or 'barycentre'.")
     .def("subdivide", [](Logic& l, std::optional<std::vector<int>> faces, bool uniform) {
       if (faces && faces->empty())
         throw py::value_error("subdivide: the face list is empty (pass None for the whole-mesh criterion)");
-      return OptimisationResultToDict(l.Subdivide(faces ? *faces : std::vector<int>(), uniform));
+      return OptimisationResultToDict(
+        Released([&] { return l.Subdivide(faces ? *faces : std::vector<int>(), uniform); }));
     }, py::arg("faces") = py::none(), py::arg("uniform") = false,
        "Adaptive sqrt(3) subdivision of the marked faces and their neighbours (sec. 4.10.2); None: the\n"
        "whole-mesh criterion (edges sharper than 40 degrees, at most 5 steps, sec. 4.15.3);\n"
        "uniform=True: one uniform step (sec. 4.10.1). Old vertices keep their indices.\n"
        "Returns dict(label, vertices_before, vertices_after, faces_before, faces_after, moved, steps);\n"
        "when nothing changed the label is empty and no undo step is made (as for every optimisation).")
-    .def("decimate", [](Logic& l, double threshold) { return OptimisationResultToDict(l.Decimate(threshold)); },
+    .def("decimate", [](Logic& l, double threshold) {
+      return OptimisationResultToDict(Released([&] { return l.Decimate(threshold); }));
+    },
          py::arg("threshold") = meshseg::DefaultDecimationThreshold,
          "Decimation after Hussain et al. (sec. 4.11); threshold on the visual importance. Indices change.")
     .def("interpolate", [](Logic& l, int vertex, const std::vector<int>& sampling) {
-      return OptimisationResultToDict(l.Interpolate(vertex, sampling));
+      return OptimisationResultToDict(Released([&] { return l.Interpolate(vertex, sampling); }));
     }, py::arg("vertex"), py::arg("sampling_vertices"),
        "Move the vertex towards its sampling vertices' weighted mean (sec. 4.9, eq. 4.11-4.13).")
     .def("set_mesh_from_labelmap", [](Logic& l, vtkMRMLMeshSegVolumeNode* labelmap, double label, int targetFaces,
                                       std::optional<double> targetEdgeMm, int smoothingIterations) {
       return l.SetMeshFromLabelmap(labelmap, label, SurfaceSettings(targetFaces, targetEdgeMm, smoothingIterations));
-    }, py::arg("label_volume"), py::arg("label") = 1.0, py::arg("target_faces") = 20000,
+    }, WithoutGIL(), py::arg("label_volume"), py::arg("label") = 1.0, py::arg("target_faces") = 20000,
        py::arg("target_edge_mm") = py::none(), py::arg("smoothing_iterations") = 10,
        "Replace the active mesh by the surface of a label (as labelmap.to_mesh makes it): one undo step;\n"
        "returns its label.")
     .def("grow_from_click", [](Logic& l, const Vector3& point, std::optional<double> radius, const std::string& method) {
       return Holder<vtkMRMLMeshNode>(l.GrowFromClick(ToVec3(point), radius, meshseg::GrowingMethodFromName(method)));
-    }, py::arg("point"), py::arg("radius") = py::none(), py::arg("method") = "confidence",
+    }, WithoutGIL(), py::arg("point"), py::arg("radius") = py::none(), py::arg("method") = "confidence",
        "A start mesh grown in the active volume from the clicked point (LPS, mm): the connected region whose\n"
        "intensities are like the click's (ITK's confidence-connected growing) within a box of `radius` mm (None:\n"
        "10, 20, 40 mm until the region stays inside), as a valid mesh. Replaces the active mesh (one undo step),\n"
        "or in a bare start adds a mesh node 'Grown' and makes it active. method 'geodesic': a geodesic active\n"
        "contour from the click instead. -> MeshNode. ValueError for a point\n"
        "outside the volume, RuntimeError when the region leaks past its box.")
-    .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, py::arg("vector"))
+    .def("translate", [](Logic& l, const Vector3& v) { return l.Translate(ToVec3(v)); }, WithoutGIL(),
+         py::arg("vector"))
     .def("rotate", [](Logic& l, const Vector3& axis, double angle, std::optional<Vector3> center) {
       return l.Rotate(ToVec3(axis), angle, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);
-    }, py::arg("axis_vector"), py::arg("angle_degrees"), py::arg("center") = py::none())
+    }, WithoutGIL(), py::arg("axis_vector"), py::arg("angle_degrees"), py::arg("center") = py::none())
     .def("scale", [](Logic& l, double factor, std::optional<Vector3> center) {
       return l.Scale(factor, center ? std::optional<meshseg::Vec3>(ToVec3(*center)) : std::nullopt);
-    }, py::arg("factor"), py::arg("center") = py::none())
+    }, WithoutGIL(), py::arg("factor"), py::arg("center") = py::none())
     .def("transform_from_mouse", [](Logic& l, const std::string& mode, const Vector3& press, const Vector3& current,
                                     const Vector3& viewNormal) {
       return l.TransformFromMouse(mode, ToVec3(press), ToVec3(current), ToVec3(viewNormal));
@@ -443,12 +526,12 @@ PYBIND11_MODULE(meshseg, m)
       if (!l.CanUndo() && !l.IsDragging())
         throw py::value_error("Nothing to undo");
       l.Undo();
-    })
+    }, WithoutGIL())
     .def("redo", [](Logic& l) {
       if (!l.CanRedo() && !l.IsDragging())
         throw py::value_error("Nothing to redo");
       l.Redo();
-    })
+    }, WithoutGIL())
     .def_property("self_intersection_guard", &Logic::GetSelfIntersectionGuard, &Logic::SetSelfIntersectionGuard,
                   "After every operation the changed triangles are tested against the rest and the change is\n"
                   "scaled back until none intersect (on by default).")
@@ -479,16 +562,31 @@ PYBIND11_MODULE(meshseg, m)
     .def("mesh_of", [](Logic& l, int item) { return Holder<vtkMRMLMeshNode>(l.MeshOf(item)); }, py::arg("item"),
          "The MeshNode of an item of the active sequence (None when it has none).")
     .def("set_mesh_to", [](Logic& l, const std::vector<int>& targets) { return l.SetMeshTo(targets); },
-         py::arg("targets"), "Copy the active item's mesh into those items (alg. 4.16); one undo step. Returns its label.")
+         WithoutGIL(), py::arg("targets"),
+         "Copy the active item's mesh into those items (alg. 4.16); one undo step. Returns its label.")
+    .def("replay", [](Logic& l, py::list ops) {
+      const std::vector<meshseg::OperationRecord> records = RecordsFromPython(ops, "replay");
+      py::gil_scoped_release release;
+      std::vector<std::string> labels;
+      for (size_t r = 0; r < records.size(); ++r)
+        try
+        {
+          labels.push_back(l.ApplyRecorded(records[r]));
+        }
+        catch (const std::exception& error)
+        {
+          for (size_t undo = 0; undo < labels.size(); ++undo) // all or nothing: the applied ones undone
+            l.Undo();
+          throw meshseg::DataError("replay: operation " + std::to_string(r) + " (" + records[r].label +
+                                   "): " + error.what());
+        }
+      return labels;
+    }, py::arg("ops"),
+       "Apply recorded operations (as stop_recording returns them) in order to the active mesh: a drag as the\n"
+       "same drag in the same slice, a transformation or optimisation with its numbers (as `meshseg replay`).\n"
+       "One undo step each; if one fails, those before it are undone and DataError names it. -> their labels")
     .def("propagate", [](Logic& l, py::list ops, py::object targets, bool weighted, py::object sigma, int threads) {
-      std::vector<meshseg::OperationRecord> records;
-      py::object dumps = py::module_::import("json").attr("dumps");
-      for (py::handle op : ops)
-      {
-        if (!py::isinstance<py::dict>(op))
-          throw std::invalid_argument("propagate: every operation must be a dict as stop_recording returns them");
-        records.push_back(meshseg::OperationFromJson(dumps(op).cast<std::string>()));
-      }
+      const std::vector<meshseg::OperationRecord> records = RecordsFromPython(ops, "propagate");
       const std::vector<int> items = targets.is_none() ? std::vector<int>() : targets.cast<std::vector<int>>();
       const std::optional<double> s = sigma.is_none() ? std::nullopt : std::optional<double>(sigma.cast<double>());
       vtkSlicerMeshSegmentationLogic::PropagationResult result;

@@ -6,7 +6,7 @@ set(MESHSEG_PYTEST_ENVIRONMENT
   "MESHSEG_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data"
   "PYTHONDONTWRITEBYTECODE=1")
 foreach(test_file test_bindings test_cli test_fewer_interactions test_logic test_propagation test_segmentations test_segmentation_files test_hostile_inputs test_bad_corpus
-    test_soak)
+    test_soak test_batch test_threads)
   add_test(NAME python_${test_file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py)
   if(test_file STREQUAL "test_bad_corpus" OR test_file STREQUAL "test_soak") # they measure their memory
