@@ -35,8 +35,9 @@ class Progress:
         left = self.total - finished
         eta = f", ~{_clock(elapsed / ran * left)} left" if ran and left else ""
         filled = self.width * finished // max(self.total, 1)
+        tasks = "task" if running == 1 else "tasks"
         line = (f"batch: [{'#' * filled}{'-' * (self.width - filled)}] {finished}/{self.total} studies: "
-                f"{complete} complete, {failed} failed, {skipped} skipped, {running} tasks running; "
+                f"{complete} complete, {failed} failed, {skipped} skipped, {running} {tasks} running; "
                 f"{_clock(elapsed)}{eta}")
         if self.tty:
             self.stream.write("\r\033[K" + line)
