@@ -107,7 +107,7 @@ LONG_CALLS = {
     "labelmap.to_mesh": lambda b: meshseg.labelmap.to_mesh(b["label"]),
     "metrics.quality": lambda b: meshseg.metrics.quality(b["fine"]),
     "metrics.self_intersections": lambda b: meshseg.metrics.self_intersections(b["fine"]),
-    "metrics.compare": lambda b: meshseg.metrics.compare(b["coarse"], b["fine"]),
+    "metrics.compare": lambda b: meshseg.metrics.compare(b["coarse"], b["fine"], samples_per_mm2=1),
     "Logic.detect_edges": lambda b: b["logic6"].detect_edges(),
     "Logic.deform": lambda b: b["logic7"].deform(2, 80, (55, 0, 0), (59, 0, 0), kernel_size=12, method="normals"),
     "Logic.smooth": lambda b: b["logic7"].smooth(iterations=2),
