@@ -94,14 +94,16 @@ def edit_logic(big, subdivisions):
 
 
 LONG_CALLS = {
-    "Scene.add_volume_from_file": lambda b: meshseg.Scene().add_volume_from_file(b["volume_file"]),
+    "Scene.add_volume_from_file": lambda b: [meshseg.Scene().add_volume_from_file(b["volume_file"])
+                                             for _ in range(3)] and None,
     "VolumeNode.save": lambda b: b["volume"].save(os.path.join(b["folder"], "again.nii.gz")),
     "Scene.add_mesh_from_file": lambda b: meshseg.Scene().add_mesh_from_file(b["mesh_file"]),
     "MeshNode.save": lambda b: b["fine"].save(os.path.join(b["folder"], "again.vtp")),
     "MeshNode.check": lambda b: [b["fine"].check() for _ in range(8)] and None,
     "Scene.save": lambda b: b["scene"].save(b["scene_path"]),
     "Scene.load": lambda b: meshseg.Scene.load(b["scene_path"]),
-    "Scene.save_segmentation": lambda b: b["scene"].save_segmentation(b["seg"], [b["coarse"]], b["volume"]),
+    "Scene.save_segmentation": lambda b: [b["scene"].save_segmentation(b["seg"], [b["coarse"]], b["volume"])
+                                          for _ in range(3)] and None,
     "Scene.add_segmentation_from_file": lambda b: meshseg.Scene().add_segmentation_from_file(b["seg"]),
     "labelmap.from_mesh": lambda b: [meshseg.labelmap.from_mesh(b["fine"], b["volume"]) for _ in range(4)] and None,
     "labelmap.to_mesh": lambda b: meshseg.labelmap.to_mesh(b["label"]),
@@ -112,9 +114,9 @@ LONG_CALLS = {
     "Logic.deform": lambda b: b["logic7"].deform(2, 80, (55, 0, 0), (59, 0, 0), kernel_size=12, method="normals"),
     "Logic.smooth": lambda b: b["logic7"].smooth(iterations=2),
     "Logic.subdivide": lambda b: b["logic6"].subdivide(uniform=True),
-    "Logic.decimate": lambda b: b["logic5"].decimate(),
+    "Logic.decimate": lambda b: b["logic6"].decimate(),  # after the subdivision: 327680 triangles
     "Logic.rotate": lambda b: b["logic7"].rotate((0, 0, 1), 2.0),
-    "Logic.undo": lambda b: b["logic7"].undo(),
+    "Logic.undo": lambda b: [b["logic7"].undo() for _ in range(3)] and None,  # the rotation, smoothing, drag
 }
 
 
@@ -122,7 +124,7 @@ LONG_CALLS = {
 def prepared(big):
     big = dict(big, scene_path=str(big["folder"] / "saved.mrml"))
     big["scene"].save(big["scene_path"])
-    for subdivisions in (5, 6, 7):
+    for subdivisions in (6, 7):
         big[f"logic{subdivisions}"] = edit_logic(big, subdivisions)[3]
     return big
 
