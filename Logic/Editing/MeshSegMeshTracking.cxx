@@ -51,43 +51,30 @@ namespace {
 /// edge detection in the background) runs on one thread too, with the same result. Trackings on
 /// several threads at once (Python threads: the module releases the GIL) share one setting: the
 /// first sets it, the last restores what was there before.
+std::mutex oneThreadMutex;
+int oneThreadUsers = 0;                  // trackings running now
+itk::ThreadIdType threadsBeforeTracking = 1; // ITK's default before the first of them
+
 class OneITKThreadPerFilter
 {
 public:
   OneITKThreadPerFilter()
   {
-    const std::lock_guard<std::mutex> lock(Mutex());
-    if (Users()++ == 0)
+    const std::lock_guard<std::mutex> lock(oneThreadMutex);
+    if (oneThreadUsers++ == 0)
     {
-      Previous() = itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
+      threadsBeforeTracking = itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
       itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(1);
     }
   }
   ~OneITKThreadPerFilter()
   {
-    const std::lock_guard<std::mutex> lock(Mutex());
-    if (--Users() == 0)
-      itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(Previous());
+    const std::lock_guard<std::mutex> lock(oneThreadMutex);
+    if (--oneThreadUsers == 0)
+      itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(threadsBeforeTracking);
   }
   OneITKThreadPerFilter(const OneITKThreadPerFilter&) = delete;
   OneITKThreadPerFilter& operator=(const OneITKThreadPerFilter&) = delete;
-
-private:
-  static std::mutex& Mutex()
-  {
-    static std::mutex mutex;
-    return mutex;
-  }
-  static int& Users()
-  {
-    static int users = 0;
-    return users;
-  }
-  static itk::ThreadIdType& Previous()
-  {
-    static itk::ThreadIdType previous = 1;
-    return previous;
-  }
 };
 
 } // namespace

@@ -24,7 +24,8 @@ class ManifestError(ValueError):
 
 
 class _Field:
-    """One checked field: `check(value, where)` returns the value as the runner uses it."""
+    """One checked field: `check(value, where, context)` returns the value as the runner uses it
+    (`context` resolves the paths a field may name)."""
 
     def __init__(self, check, required=False, default=None):
         self.check, self.required, self.default = check, required, default
@@ -35,7 +36,7 @@ def _fail(where, message):
 
 
 def _number(low=None, high=None, integer=False, low_open=False, allow_none=False):
-    def check(value, where):
+    def check(value, where, context=None):
         if value is None and allow_none:
             return None
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -50,24 +51,18 @@ def _number(low=None, high=None, integer=False, low_open=False, allow_none=False
     return check
 
 
-def _boolean(value, where):
+def _boolean(value, where, context=None):
     if not isinstance(value, bool):
         _fail(where, f"needs true or false, not {json.dumps(value)}")
     return value
 
 
 def _choice(*options):
-    def check(value, where):
+    def check(value, where, context=None):
         if value not in options:
             _fail(where, f"must be one of {', '.join(map(json.dumps, options))}, not {json.dumps(value)}")
         return value
     return check
-
-
-def _text(value, where):
-    if not isinstance(value, str) or not value:
-        _fail(where, f"needs a non-empty string, not {json.dumps(value)}")
-    return value
 
 
 class _Context:
@@ -105,7 +100,7 @@ def _operations(value, where, context):
     return value
 
 
-def _formats(value, where):
+def _formats(value, where, context=None):
     if not isinstance(value, list) or not value or any(v not in EXPORT_FORMATS for v in value) \
             or len(set(value)) != len(value):
         _fail(where, f"needs a list of distinct formats from {', '.join(EXPORT_FORMATS)}, not {json.dumps(value)}")
@@ -125,7 +120,7 @@ STEPS = {
         "edge_preserving": _Field(_boolean),
     },
     "replay": {
-        "operations": _Field(None, required=True),  # checked by _operations (it reads a file)
+        "operations": _Field(_operations, required=True),
         "propagate": _Field(_boolean, default=True),
         "weighted": _Field(_boolean, default=True),
         "sigma": _Field(_number(0, low_open=True)),
@@ -168,10 +163,8 @@ def _step(value, where, context, study):
                 _fail(here, "is required")
             if field.default is not None:
                 step[key] = field.default
-        elif name == "replay" and key == "operations":
-            step[key] = _operations(value[key], here, context)
         else:
-            step[key] = field.check(value[key], here)
+            step[key] = field.check(value[key], here, context)
     if name == "track" and ("sequence" not in study or study["kind"] != "time"):
         _fail(where, 'track needs a time series ("sequence" with "kind": "time")')
     if name == "compare" and "reference" not in study:

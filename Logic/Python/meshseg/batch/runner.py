@@ -206,6 +206,22 @@ class _SerialExecutor:
         pass
 
 
+def _task_status(record):
+    """'interrupted' (no record: it did not run to its end), 'skipped', 'complete' or 'failed'."""
+    if record is None:
+        return "interrupted"
+    return "skipped" if record.get("skipped") else record["status"]
+
+
+def _study_status(task_statuses):
+    """A study's status from its tasks': failed if one failed, interrupted if one did not finish,
+    skipped if all were complete before, else complete."""
+    for status in ("failed", "interrupted"):
+        if status in task_statuses:
+            return status
+    return "skipped" if all(s == "skipped" for s in task_statuses) else "complete"
+
+
 def _study_entry(study, records, tasks, failure):
     """A study's line of the report from its tasks' records."""
     entry = {"id": study["id"], "tasks": [], "outputs": {}, "metrics": {}, "seconds": 0.0, "attempts": 0,
@@ -217,9 +233,7 @@ def _study_entry(study, records, tasks, failure):
     for task in tasks:
         record = records.get(task["name"])
         attempts = _attempts(task)
-        status = "interrupted" if record is None else record["status"]
-        if record is not None and record.get("skipped"):
-            status = "skipped"
+        status = _task_status(record)
         statuses.append(status)
         summary = {"task": task["name"], "status": status, "attempts": len(attempts)}
         if record is not None:
@@ -238,15 +252,9 @@ def _study_entry(study, records, tasks, failure):
             entry["retried"].append(task["name"])
         entry["attempts"] += len(attempts)
         entry["tasks"].append(summary)
-    errors = [t["error"] for t in entry["tasks"] if t.get("error")]
-    if "failed" in statuses:
-        entry.update(status="failed", error=errors[0] if errors else "failed")
-    elif "interrupted" in statuses:
-        entry["status"] = "interrupted"
-    elif all(s == "skipped" for s in statuses):
-        entry["status"] = "skipped"
-    else:
-        entry["status"] = "complete"
+    entry["status"] = _study_status(statuses)
+    if entry["status"] == "failed":
+        entry["error"] = next(t["error"] for t in entry["tasks"] if t.get("error"))
     return entry
 
 
@@ -322,18 +330,10 @@ def run(manifest, out, client=None, scheduler=None, workers=None, retries=2, thr
         tasks_of.setdefault(task["study"]["id"], []).append(task)
     state = {"running": 0}
 
-    def finished_studies():
-        counts = {"complete": 0, "failed": len(failures), "skipped": 0}
-        for study_id, study_tasks in tasks_of.items():
-            done = [records.get(t["name"]) for t in study_tasks]
-            if any(r is not None and r["status"] == "failed" for r in done):
-                counts["failed"] += 1
-            elif all(r is not None for r in done):
-                counts["skipped" if all(r.get("skipped") for r in done) else "complete"] += 1
-        return counts
-
     def draw():
-        counts = finished_studies()
+        counts = {"complete": 0, "failed": len(failures), "skipped": 0, "interrupted": 0}
+        for study_tasks in tasks_of.values():  # a study still running counts as "interrupted" here
+            counts[_study_status([_task_status(records.get(t["name"])) for t in study_tasks])] += 1
         bar.update(counts["complete"], state["running"], counts["failed"], counts["skipped"])
 
     def on_record(task, record):

@@ -13,9 +13,8 @@ import warnings
 import numpy
 
 from .. import _core
+from .manifest import MESH_EXTENSIONS
 from .outputs import RECORDS, TaskOutputs, write_json
-
-MESH_EXTENSIONS = (".obj", ".stl", ".ply", ".off", ".vtk", ".vtp")
 
 
 def task_name(study_id, item=None):
@@ -112,7 +111,7 @@ def _parameters(step, *names):
 
 
 def _detect_edges(state, step):
-    result = state.study.logic.detect_edges(**_parameters(step, *(k for k in step if k != "step")))
+    result = state.study.logic.detect_edges(**{k: v for k, v in step.items() if k != "step"})
     return {"edge_voxels": result["edge_voxels"], "classes": result["classes"], "method": result["method"]}
 
 
